@@ -46,9 +46,7 @@ def _wrap(angle: np.ndarray) -> np.ndarray:
     return np.pi - np.mod(np.pi - angle, 2.0 * np.pi)
 
 
-def _nearest_wrap(
-    angle: np.ndarray, ref: np.ndarray, lo: np.ndarray, hi: np.ndarray
-) -> np.ndarray:
+def _nearest_wrap(angle: np.ndarray, ref: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """Chooses angle + 2 pi k inside [lo, hi] closest to ref (or angle if none fits)."""
     cands = angle[..., None] + 2.0 * np.pi * np.array([-2.0, -1.0, 0.0, 1.0, 2.0])
     lo, hi = np.asarray(lo)[..., None], np.asarray(hi)[..., None]
@@ -88,9 +86,7 @@ class Puma560IK:
                 "(d1 a2 a3 d3 d4) and 'tool' (d6 tool_x tool_z); use ik: newton for other arms"
             )
         d1, a2, a3, d3, d4 = (float(x) for x in dh)
-        return cls(
-            d1, a2, a3, d3, d4, np.array([tool[1], 0.0, tool[2]]), robot.lower, robot.upper
-        )
+        return cls(d1, a2, a3, d3, d4, np.array([tool[1], 0.0, tool[2]]), robot.lower, robot.upper)
 
     def branch_signs(self, q: np.ndarray) -> np.ndarray:
         """(arm, elbow, wrist) signs of configurations q (..., 6)."""
@@ -152,11 +148,21 @@ class Puma560IK:
         c23, s23 = np.cos(q2 + q3), np.sin(q2 + q3)
         zero, one = np.zeros_like(c1), np.ones_like(c1)
         rz1 = np.stack(
-            [np.stack([c1, -s1, zero], -1), np.stack([s1, c1, zero], -1),
-             np.stack([zero, zero, one], -1)], -2)
+            [
+                np.stack([c1, -s1, zero], -1),
+                np.stack([s1, c1, zero], -1),
+                np.stack([zero, zero, one], -1),
+            ],
+            -2,
+        )
         ry23 = np.stack(
-            [np.stack([c23, zero, -s23], -1), np.stack([zero, one, zero], -1),
-             np.stack([s23, zero, c23], -1)], -2)
+            [
+                np.stack([c23, zero, -s23], -1),
+                np.stack([zero, one, zero], -1),
+                np.stack([s23, zero, c23], -1),
+            ],
+            -2,
+        )
         r03 = rz1 @ ry23
         r36 = np.swapaxes(r03, -1, -2) @ rot
         sb = np.hypot(r36[..., 0, 2], r36[..., 1, 2])
@@ -278,7 +284,8 @@ class NewtonBranch:
         if pos.ndim == 1:
             res = solve_newton(self.kinematics, pose, q_ref)
             return res.q, np.bool_(res.success)
-        q_ref = np.broadcast_to(q_ref, (*pos.shape[:-1], len(q_ref[-1]) if np.ndim(q_ref) > 1
-                                        else len(q_ref)))
+        q_ref = np.broadcast_to(
+            q_ref, (*pos.shape[:-1], len(q_ref[-1]) if np.ndim(q_ref) > 1 else len(q_ref))
+        )
         out = [solve_newton(self.kinematics, pose[i], q_ref[i]) for i in range(pos.shape[0])]
         return np.array([r.q for r in out]), np.array([r.success for r in out])

@@ -124,15 +124,19 @@ class Robot:
         for b in reversed(chain):
             for j in range(model.body_jntadr[b], model.body_jntadr[b] + model.body_jntnum[b]):
                 if model.jnt_type[j] != mujoco.mjtJoint.mjJNT_HINGE:
-                    raise RobotModelError(f"{path}: joint {j} is not a hinge; only hinges are supported")
+                    raise RobotModelError(
+                        f"{path}: joint {j} is not a hinge; only hinges are supported"
+                    )
                 joint_ids.append(j)
         joint_ids = np.array(joint_ids, dtype=int)
         if len(joint_ids) == 0:
             raise RobotModelError(f"{path}: no hinge joints between '{base_body}' and '{site}'")
         names = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j) for j in joint_ids]
-        unlimited = [nm for nm, j in zip(names, joint_ids) if not model.jnt_limited[j]]
+        unlimited = [
+            nm for nm, j in zip(names, joint_ids, strict=False) if not model.jnt_limited[j]
+        ]
         if unlimited:
-            raise RobotModelError(f"{path}: joints {unlimited} have no range; add range=\"lo hi\"")
+            raise RobotModelError(f'{path}: joints {unlimited} have no range; add range="lo hi"')
         ranges = model.jnt_range[joint_ids]
         # Kinematics are computed in the base frame: put the base at the identity.
         model.body_pos[base_id] = 0.0

@@ -39,7 +39,7 @@ def test_the_branch_of_q_reproduces_q(robot):
 
 def test_eight_distinct_solutions(robot):
     ik = Puma560IK.from_robot(robot)
-    q, poses = _poses(robot, 1, seed=12)
+    _q, poses = _poses(robot, 1, seed=12)
     sols, ok = ik.solve_all(poses[0])
     assert ok.all()
     dists = np.linalg.norm(sols[:, None] - sols[None], axis=-1) + np.eye(8)

@@ -25,7 +25,7 @@ def test_jacobian_matches_central_finite_differences(robot):
     base = _random_base()
     h = 1e-6
     for q in _random_q(robot, 20):
-        pose, jac = kin.forward_jacobian(q, base)
+        _pose, jac = kin.forward_jacobian(q, base)
         fd = np.zeros((6, robot.n))
         for i in range(robot.n):
             dq = np.zeros(robot.n)
@@ -72,8 +72,9 @@ def test_world_frame_equals_mujoco_with_the_base_moved(robot):
         mujoco.mj_jacSite(model, data, jacp, jacr, robot.site_id)
         pose, jac = kin.forward_jacobian(q, base)
         np.testing.assert_allclose(pose.pos, data.site_xpos[robot.site_id], atol=1e-12)
-        np.testing.assert_allclose(pose.rot, data.site_xmat[robot.site_id].reshape(3, 3),
-                                   atol=1e-12)
+        np.testing.assert_allclose(
+            pose.rot, data.site_xmat[robot.site_id].reshape(3, 3), atol=1e-12
+        )
         np.testing.assert_allclose(jac[:3], jacp[:, robot.dof_adr], atol=1e-12)
         np.testing.assert_allclose(jac[3:], jacr[:, robot.dof_adr], atol=1e-12)
 

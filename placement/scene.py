@@ -1,0 +1,309 @@
+"""Scene files: the robot, the path, the speed law, tolerances, weights, a placement.
+
+A scene is a YAML file (keys below; lengths in m, angles in rad unless a key ends in
+``_mm`` or ``_deg``, which the loader converts here and nowhere else)::
+
+    name: paper_puma560                     # optional, default: the file stem
+    robot:
+      model: ../models/puma560_paper/puma560.xml   # relative to the scene file
+      site: tcp                             # TCP site (default tcp)
+      base_body: base                       # body whose pose is the base (default base)
+      ik: analytic                          # analytic (PUMA 560) | newton (any 6-joint arm)
+    path: {curve: {...}, orientation: {...}}    # see placement.path
+    speed: {type: constant, duration: 5.0}      # see placement.speed_law
+    tolerance: {position_mm: 1.0, orientation_deg: 0.1}
+    mvr: {wx: [1, 1, 1, 1, 1, 1], wq: [1, 1, 1, 1, 1, 1]}   # diagonal W_x, W_q
+    checks: {sigma_min: 0.001, max_nodes: 128, deviation_checks: 3, march_samples: 16}
+    base:                                   # the placement under study (optional)
+      q_start_deg: [...]                    # start configuration q_s (free base, Fig. 2)
+      pos: [x, y, z]                        # and/or a base pose; with a pose and no q_s,
+      quat: [w, x, y, z]                    # q_s is IK at X_d(0) on `branch` (or the best)
+      branch: right-up-noflip
+    optimizer: {...}                        # read by `placement optimize`
+
+Errors are :class:`SceneError` with one line naming the file, the dotted field and the fix.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path as FilePath
+from typing import Any
+
+import numpy as np
+import yaml
+
+from placement.approximation import ApproximationOptions, Tolerance
+from placement.ik import BRANCHES
+from placement.mvr import MvrWeights
+from placement.path import Path, path_from_dict
+from placement.robot import Robot, RobotModelError
+from placement.speed_law import SpeedLaw, speed_law_from_dict
+
+TOP_KEYS = {
+    "name",
+    "robot",
+    "path",
+    "speed",
+    "tolerance",
+    "mvr",
+    "checks",
+    "base",
+    "optimizer",
+    "history",
+    "workcell",
+    "validation",
+}
+
+
+class SceneError(ValueError):
+    """A scene file is wrong; the message names the file, the field and the fix."""
+
+
+@dataclass(frozen=True)
+class Placement:
+    """A base placement given in the scene.
+
+    Attributes:
+        q_start: Start configuration q_s [rad], or None.
+        pos: Base position [m], or None.
+        quat: Base orientation (w, x, y, z), or None.
+        branch: IK branch name used with a pose and no q_s, or None for the best.
+    """
+
+    q_start: np.ndarray | None = None
+    pos: np.ndarray | None = None
+    quat: np.ndarray | None = None
+    branch: str | None = None
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A loaded, validated scene."""
+
+    name: str
+    file: FilePath
+    robot: Robot
+    ik: str
+    path: Path
+    speed_law: SpeedLaw
+    tolerance: Tolerance
+    weights: MvrWeights
+    options: ApproximationOptions
+    placement: Placement
+    optimizer: dict[str, Any] = field(default_factory=dict)
+    raw: dict[str, Any] = field(default_factory=dict, repr=False)
+
+
+class _Fields:
+    """Reads fields of one mapping with error messages carrying the file and dotted key."""
+
+    def __init__(self, file: FilePath, prefix: str, data: Any, allowed: set[str]):
+        self.file, self.prefix = file, prefix
+        if not isinstance(data, dict):
+            self.fail("", f"must be a mapping, got {type(data).__name__}", "write key: value pairs")
+        unknown = sorted(set(data) - allowed)
+        if unknown:
+            self.fail(unknown[0], "unknown key", f"use one of {sorted(allowed)}")
+        self.data = data
+
+    def fail(self, key: str, problem: str, fix: str):
+        where = f"{self.prefix}.{key}" if self.prefix and key else (self.prefix or key)
+        raise SceneError(f"{self.file}: {where}: {problem}; fix: {fix}")
+
+    def number(
+        self,
+        key: str,
+        default: float | None = None,
+        *,
+        positive: bool = True,
+        scale: dict[str, float] | None = None,
+    ) -> float | None:
+        """A number under ``key`` or one of its unit-suffixed spellings (``key_mm`` ...)."""
+        spelled = [(key, 1.0)] + [(key + suffix, f) for suffix, f in (scale or {}).items()]
+        present = [(k, f) for k, f in spelled if k in self.data]
+        if len(present) > 1:
+            self.fail(present[1][0], f"given together with '{present[0][0]}'", "keep one")
+        if not present:
+            return default
+        k, f = present[0]
+        v = self.data[k]
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
+            self.fail(k, f"must be a number, got {v!r}", "write a plain number")
+        if positive and v <= 0:
+            self.fail(k, f"must be > 0, got {v}", "use a positive value")
+        return float(v) * f
+
+    def vector(self, key: str, size: int, *, scale: float = 1.0, positive: bool = False):
+        v = self.data[key]
+        try:
+            arr = np.asarray(v, dtype=float)
+        except (TypeError, ValueError):
+            arr = np.zeros(0)
+        if arr.shape != (size,) or not np.all(np.isfinite(arr)):
+            self.fail(key, f"must be a list of {size} numbers, got {v!r}", f"give {size} numbers")
+        if positive and np.any(arr <= 0):
+            self.fail(key, "entries must be > 0", "use positive weights")
+        return arr * scale
+
+    def integer(self, key: str, default: int) -> int:
+        v = self.data.get(key, default)
+        if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+            self.fail(key, f"must be a positive integer, got {v!r}", "write e.g. 3")
+        return int(v)
+
+
+def _angles(f: _Fields, key: str, size: int) -> np.ndarray | None:
+    """A vector given as ``key`` [rad] or ``key_deg``."""
+    if key in f.data and key + "_deg" in f.data:
+        f.fail(key + "_deg", f"given together with '{key}'", "keep one")
+    if key in f.data:
+        return f.vector(key, size)
+    if key + "_deg" in f.data:
+        return f.vector(key + "_deg", size, scale=np.pi / 180.0)
+    return None
+
+
+def load_scene(path: str | FilePath) -> Scene:
+    """Loads and validates a scene file.
+
+    Args:
+        path: The YAML file.
+
+    Raises:
+        SceneError: One line naming the file, the field and the fix.
+    """
+    file = FilePath(path)
+    if not file.is_file():
+        raise SceneError(f"{file}: scene file not found; fix: check the path")
+    try:
+        raw = yaml.safe_load(file.read_text())
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"line {mark.line + 1}" if mark is not None else "?"
+        raise SceneError(f"{file}: {where}: not valid YAML; fix: check the indentation") from None
+    return scene_from_dict(raw, file)
+
+
+def scene_from_dict(raw: Any, file: FilePath) -> Scene:
+    """Builds a scene from its parsed YAML; ``file`` anchors relative paths and errors."""
+    top = _Fields(file, "", raw, TOP_KEYS)
+    for key in ("robot", "path", "speed", "tolerance"):
+        if key not in raw:
+            top.fail(key, "missing", f"add a '{key}:' section (see placement/scene.py)")
+
+    rf = _Fields(file, "robot", raw["robot"], {"model", "site", "base_body", "ik"})
+    if "model" not in rf.data:
+        rf.fail("model", "missing", "give the robot's MJCF file, relative to the scene file")
+    model_path = (file.parent / str(rf.data["model"])).resolve()
+    if not model_path.is_file():
+        rf.fail("model", f"file {model_path} not found", "give the path relative to the scene")
+    try:
+        robot = Robot.load(
+            model_path,
+            site=str(rf.data.get("site", "tcp")),
+            base_body=str(rf.data.get("base_body", "base")),
+        )
+    except RobotModelError as exc:
+        rf.fail("model", str(exc), "fix the model or the robot.site / robot.base_body keys")
+    ik = str(rf.data.get("ik", "analytic" if robot.numeric("puma_dh") is not None else "newton"))
+    if ik not in ("analytic", "newton"):
+        rf.fail("ik", f"unknown solver {ik!r}", "use analytic or newton")
+    if ik == "analytic" and robot.numeric("puma_dh") is None:
+        rf.fail("ik", "analytic IK needs the model's 'puma_dh' numeric", "use ik: newton")
+    if robot.n != 6:
+        rf.fail("model", f"the arm has {robot.n} joints", "use a non-redundant 6-joint arm")
+
+    try:
+        speed_law = speed_law_from_dict(raw["speed"], where="speed")
+    except (ValueError, TypeError, KeyError) as exc:
+        raise SceneError(f"{file}: {exc}") from None
+    try:
+        path = path_from_dict(raw["path"], speed_law=speed_law)
+    except (ValueError, TypeError, KeyError) as exc:
+        raise SceneError(f"{file}: {exc}") from None
+
+    tf = _Fields(
+        file,
+        "tolerance",
+        raw["tolerance"],
+        {"position", "position_mm", "orientation", "orientation_deg"},
+    )
+    pos_tol = tf.number("position", scale={"_mm": 1e-3})
+    ori_tol = tf.number("orientation", scale={"_deg": np.pi / 180.0})
+    if pos_tol is None or ori_tol is None:
+        tf.fail(
+            "position" if pos_tol is None else "orientation",
+            "missing",
+            "give position_mm and orientation_deg",
+        )
+    tolerance = Tolerance(pos_tol, ori_tol)
+
+    weights = MvrWeights.identity(robot.n)
+    if "mvr" in raw:
+        mf = _Fields(file, "mvr", raw["mvr"], {"wx", "wq"})
+        weights = MvrWeights(
+            mf.vector("wx", 6, positive=True) if "wx" in mf.data else weights.wx,
+            mf.vector("wq", robot.n, positive=True) if "wq" in mf.data else weights.wq,
+        )
+
+    cf = _Fields(
+        file,
+        "checks",
+        raw.get("checks", {}) or {},
+        {"sigma_min", "max_nodes", "deviation_checks", "march_samples"},
+    )
+    options = ApproximationOptions(
+        tolerance=tolerance,
+        sigma_min=cf.number("sigma_min", 1e-3),
+        max_nodes=cf.integer("max_nodes", 128),
+        deviation_checks=cf.integer("deviation_checks", 3),
+        march_samples=cf.integer("march_samples", 16),
+    )
+
+    placement = Placement()
+    if raw.get("base") is not None:
+        bf = _Fields(
+            file,
+            "base",
+            raw["base"],
+            {"q_start", "q_start_deg", "pos", "quat", "branch", "ammvr", "date", "method", "seed"},
+        )
+        q_start = _angles(bf, "q_start", robot.n)
+        pos = bf.vector("pos", 3) if "pos" in bf.data else None
+        quat = bf.vector("quat", 4) if "quat" in bf.data else None
+        if (pos is None) != (quat is None):
+            bf.fail("quat" if quat is None else "pos", "missing", "give both pos and quat")
+        if quat is not None:
+            if abs(np.linalg.norm(quat) - 1.0) > 1e-6:
+                bf.fail(
+                    "quat",
+                    f"not a unit quaternion (norm {np.linalg.norm(quat):.6g})",
+                    "normalize it (w, x, y, z)",
+                )
+            quat = quat / np.linalg.norm(quat)
+        branch = bf.data.get("branch")
+        if branch is not None and branch not in BRANCHES:
+            bf.fail("branch", f"unknown branch {branch!r}", f"use one of {list(BRANCHES)}")
+        if q_start is None and pos is None:
+            bf.fail("q_start_deg", "missing", "give q_start_deg or pos and quat")
+        placement = Placement(q_start, pos, quat, branch)
+
+    optimizer = raw.get("optimizer") or {}
+    if not isinstance(optimizer, dict):
+        top.fail("optimizer", "must be a mapping", "write key: value pairs")
+    name = str(raw.get("name", file.stem))
+    return Scene(
+        name,
+        file,
+        robot,
+        ik,
+        path,
+        speed_law,
+        tolerance,
+        weights,
+        options,
+        placement,
+        optimizer,
+        raw,
+    )

@@ -1,0 +1,243 @@
+"""Speed laws s(t): how the path is traversed in time.
+
+A speed law maps time t in [0, T] [s] to arc length s in [0, L] [m]. The joint-speed check
+(Eq. 16 of the paper) needs sdot(s) = ds/dt at the nodes, since q_dot = dq/ds * sdot.
+
+The paper uses s(t) = t over 5 s, i.e. ``ConstantSpeed(speed=1.0)``. Scene files describe a
+law as a mapping (YAML)::
+
+    speed_law: {type: constant, duration: 5.0}            # T [s], speed L/T
+    speed_law: {type: constant, speed: 1.0}               # sdot [m/s], T = L/speed
+    speed_law: {type: trapezoidal, duration: 6.0, accel_fraction: 0.2}
+
+``trapezoidal`` accelerates uniformly over ``accel_fraction * duration``, cruises, and
+decelerates symmetrically; accel_fraction in (0, 0.5], 0.5 being a triangular profile.
+Note that its speed is 0 at s=0 and s=L, so the twist vanishes at both ends: use
+``Path.dpose_ds`` (not the twist) where a direction of motion is needed, e.g. for the MVR.
+"""
+
+from __future__ import annotations
+
+import math
+from abc import ABC, abstractmethod
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+__all__ = ["ConstantSpeed", "SpeedLaw", "Trapezoidal", "speed_law_from_dict"]
+
+
+def _out(x: np.ndarray) -> np.ndarray:
+    # 0-d arrays become numpy scalars so that scalar input gives scalar output.
+    return x[()] if x.ndim == 0 else x
+
+
+def _check_length(length: float) -> float:
+    length = float(length)
+    if not (math.isfinite(length) and length > 0.0):
+        raise ValueError(f"length: must be a finite number > 0 [m], got {length}")
+    return length
+
+
+class SpeedLaw(ABC):
+    """How a path of length L [m] is traversed in time; all methods are vectorized."""
+
+    @abstractmethod
+    def duration(self, length: float) -> float:
+        """Traversal time T [s] of a path of ``length`` [m]."""
+
+    @abstractmethod
+    def speed(self, s: ArrayLike, length: float) -> np.ndarray:
+        """Path speed sdot = ds/dt [m/s] at arc lengths ``s`` [m] (clipped to [0, L])."""
+
+    @abstractmethod
+    def time(self, s: ArrayLike, length: float) -> np.ndarray:
+        """Time t [s] at which arc length ``s`` [m] (clipped to [0, L]) is reached."""
+
+    @abstractmethod
+    def arc_length(self, t: ArrayLike, length: float) -> np.ndarray:
+        """Arc length s [m] at times ``t`` [s] (clipped to [0, T]); inverse of ``time``."""
+
+    @abstractmethod
+    def to_dict(self) -> dict[str, Any]:
+        """The scene-file mapping that ``speed_law_from_dict`` turns back into this law."""
+
+
+class ConstantSpeed(SpeedLaw):
+    """Constant path speed, given either as a total duration or as a speed.
+
+    Args:
+        duration: Traversal time T [s]; the speed is then L/T.
+        speed: Path speed [m/s]; the duration is then L/speed. Exactly one of the two.
+    """
+
+    def __init__(self, duration: float | None = None, speed: float | None = None) -> None:
+        if (duration is None) == (speed is None):
+            raise ValueError(
+                "ConstantSpeed: give exactly one of duration [s] or speed [m/s]; "
+                "fix: e.g. ConstantSpeed(speed=1.0) for the paper's s(t) = t"
+            )
+        for name, v in (("duration", duration), ("speed", speed)):
+            if v is not None and not (math.isfinite(v) and v > 0.0):
+                raise ValueError(f"{name}: must be a finite number > 0, got {v}")
+        self._duration = None if duration is None else float(duration)
+        self._speed = None if speed is None else float(speed)
+
+    def __repr__(self) -> str:
+        if self._duration is not None:
+            return f"ConstantSpeed(duration={self._duration})"
+        return f"ConstantSpeed(speed={self._speed})"
+
+    def _v(self, length: float) -> float:
+        length = _check_length(length)
+        return self._speed if self._speed is not None else length / self._duration
+
+    def duration(self, length: float) -> float:
+        length = _check_length(length)
+        return self._duration if self._duration is not None else length / self._speed
+
+    def speed(self, s: ArrayLike, length: float) -> np.ndarray:
+        return _out(np.full(np.shape(s), self._v(length)))
+
+    def time(self, s: ArrayLike, length: float) -> np.ndarray:
+        return _out(np.clip(np.asarray(s, dtype=float), 0.0, length) / self._v(length))
+
+    def arc_length(self, t: ArrayLike, length: float) -> np.ndarray:
+        return _out(np.clip(np.asarray(t, dtype=float) * self._v(length), 0.0, length))
+
+    def to_dict(self) -> dict[str, Any]:
+        if self._duration is not None:
+            return {"type": "constant", "duration": self._duration}
+        return {"type": "constant", "speed": self._speed}
+
+
+class Trapezoidal(SpeedLaw):
+    """Trapezoidal speed profile: uniform acceleration, cruise, uniform deceleration.
+
+    With T the duration and Ta = accel_fraction * T the ramp time, the cruise speed is
+    v = L / (T - Ta) and the acceleration a = v / Ta. sdot > 0 strictly inside (0, L) and
+    sdot = 0 at s = 0 and s = L.
+
+    Args:
+        duration: Traversal time T [s], > 0.
+        accel_fraction: Ramp time as a fraction of T, in (0, 0.5]; 0.5 has no cruise.
+    """
+
+    def __init__(self, duration: float, accel_fraction: float) -> None:
+        if not (math.isfinite(duration) and duration > 0.0):
+            raise ValueError(f"duration: must be a finite number > 0 [s], got {duration}")
+        if not (math.isfinite(accel_fraction) and 0.0 < accel_fraction <= 0.5):
+            raise ValueError(f"accel_fraction: must be in (0, 0.5], got {accel_fraction}")
+        self._T = float(duration)
+        self._f = float(accel_fraction)
+
+    def __repr__(self) -> str:
+        return f"Trapezoidal(duration={self._T}, accel_fraction={self._f})"
+
+    def _params(self, length: float) -> tuple[float, float, float, float]:
+        length = _check_length(length)
+        ta = self._f * self._T
+        v = length / (self._T - ta)
+        return length, ta, v, v / ta  # L, ramp time, cruise speed, acceleration
+
+    def duration(self, length: float) -> float:
+        _check_length(length)
+        return self._T
+
+    def speed(self, s: ArrayLike, length: float) -> np.ndarray:
+        L, _, v, a = self._params(length)
+        s = np.clip(np.asarray(s, dtype=float), 0.0, L)
+        # sdot^2 = 2 a s on the ramps; the cap at v is the cruise.
+        return _out(np.minimum(np.sqrt(2.0 * a * np.minimum(s, L - s)), v))
+
+    def time(self, s: ArrayLike, length: float) -> np.ndarray:
+        L, ta, v, a = self._params(length)
+        s = np.clip(np.asarray(s, dtype=float), 0.0, L)
+        s_ramp = 0.5 * v * ta
+        t_up = np.sqrt(2.0 * s / a)
+        t_cruise = ta + (s - s_ramp) / v
+        t_down = self._T - np.sqrt(2.0 * np.maximum(L - s, 0.0) / a)
+        t = np.where(s < s_ramp, t_up, np.where(s > L - s_ramp, t_down, t_cruise))
+        return _out(t)
+
+    def arc_length(self, t: ArrayLike, length: float) -> np.ndarray:
+        L, ta, v, a = self._params(length)
+        t = np.clip(np.asarray(t, dtype=float), 0.0, self._T)
+        s_up = 0.5 * a * t**2
+        s_cruise = 0.5 * v * ta + v * (t - ta)
+        s_down = L - 0.5 * a * (self._T - t) ** 2
+        s = np.where(t < ta, s_up, np.where(t > self._T - ta, s_down, s_cruise))
+        return _out(np.clip(s, 0.0, L))
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"type": "trapezoidal", "duration": self._T, "accel_fraction": self._f}
+
+
+_FIELDS = {
+    "constant": ("duration", "speed"),
+    "trapezoidal": ("duration", "accel_fraction"),
+}
+
+
+def _number(d: Mapping[str, Any], key: str, where: str, fix: str) -> float:
+    v = d[key]
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        raise ValueError(f"{where}.{key}: expected a finite number, got {v!r}; fix: {fix}")
+    if v <= 0:
+        raise ValueError(f"{where}.{key}: must be > 0, got {v!r}; fix: {fix}")
+    return float(v)
+
+
+def speed_law_from_dict(d: Mapping[str, Any], where: str = "speed_law") -> SpeedLaw:
+    """Builds a speed law from a scene-file mapping (see the module docstring).
+
+    Args:
+        d: Mapping with ``type`` and the fields of that type.
+        where: Dotted name of the mapping in the scene, used in error messages.
+
+    Raises:
+        ValueError: Naming the offending field, the problem and the fix.
+    """
+    if not isinstance(d, Mapping):
+        raise ValueError(
+            f"{where}: expected a mapping, got {type(d).__name__}; "
+            "fix: write e.g. {type: constant, duration: 5.0}"
+        )
+    kind = d.get("type")
+    if kind not in _FIELDS:
+        raise ValueError(
+            f"{where}.type: {'missing' if kind is None else f'unknown type {kind!r}'}; "
+            f"fix: use one of {', '.join(_FIELDS)}"
+        )
+    allowed = ("type", *_FIELDS[kind])
+    for key in d:
+        if key not in allowed:
+            raise ValueError(
+                f"{where}.{key}: unknown key for type {kind}; fix: use only {', '.join(allowed)}"
+            )
+    if kind == "constant":
+        given = [k for k in ("duration", "speed") if k in d]
+        if len(given) != 1:
+            raise ValueError(
+                f"{where}: type constant needs exactly one of duration [s] or speed [m/s], "
+                f"got {given or 'neither'}; fix: keep one, e.g. speed: 1.0 (the paper's s(t)=t)"
+            )
+        key = given[0]
+        value = _number(d, key, where, "give a positive number, duration in s, speed in m/s")
+        return ConstantSpeed(**{key: value})
+    for key in ("duration", "accel_fraction"):
+        if key not in d:
+            raise ValueError(
+                f"{where}.{key}: missing for type trapezoidal; "
+                "fix: add it, e.g. {type: trapezoidal, duration: 6.0, accel_fraction: 0.2}"
+            )
+    duration = _number(d, "duration", where, "give the traversal time in s, e.g. 6.0")
+    frac = _number(d, "accel_fraction", where, "give a value in (0, 0.5], e.g. 0.2")
+    if frac > 0.5:
+        raise ValueError(
+            f"{where}.accel_fraction: must be <= 0.5 (ramp up and down share the duration), "
+            f"got {frac}; fix: give a value in (0, 0.5], 0.5 being a triangular profile"
+        )
+    return Trapezoidal(duration, frac)

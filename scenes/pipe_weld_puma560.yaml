@@ -1,0 +1,21 @@
+# A realistic cell: the real PUMA 560 with a 150 mm torch welds the upper third of a
+# circumferential seam (120 deg) around a horizontal 4" pipe (OD 114.3 mm, axis along y),
+# at 12 mm/s, tolerance 0.1 mm / 0.1 deg. The torch points at the pipe axis with a
+# 10 deg push angle. The full 360 deg seam is out of the wrist's range (q5 +-100 deg)
+# from any fixed base: real cells weld it in segments or turn the pipe on a positioner.
+name: pipe_weld_puma560
+robot:
+  model: ../models/puma560/puma560.xml
+  site: tcp
+  ik: analytic
+path:
+  curve: {type: arc, center: [0.55, 0.0, 0.30], normal: [0.0, -1.0, 0.0],
+          start: [0.55, 0.0, 0.35715], angle_deg: 120.0}
+  # Frenet normal points at the pipe axis; tool z = -n, so tilt 180 deg aims it inward.
+  orientation: {type: tangent, use_frenet: true, tilt_deg: 180.0, travel_deg: 10.0}
+speed: {type: constant, duration: 10.0}
+tolerance: {position_mm: 0.1, orientation_deg: 0.1}
+checks: {sigma_min: 0.001, max_nodes: 128, deviation_checks: 3}
+base:  # hand-chosen on a coarse floor grid: upright, 0.6 m beside the pipe, facing it
+  pos: [0.0, -0.6, 0.0]
+  quat: [0.9238795325112867, 0.0, 0.0, 0.3826834323650898]
