@@ -6,13 +6,14 @@ import dataclasses
 
 import numpy as np
 import pytest
-from conftest import ROOT, SCENES
 
 from placement.approximation import ApproximationOptions, Tolerance, free_base, hermite
 from placement.evaluation import evaluate, evaluate_at
 from placement.kinematics import MujocoKinematics
 from placement.pose import Pose
 from placement.scene import load_scene, scene_from_dict
+
+from conftest import ROOT, SCENES
 
 STRICT = Tolerance(1e-4, np.radians(0.001))  # the paper's second case: 0.1 mm / 0.001 deg
 

@@ -1,0 +1,75 @@
+"""The batched evaluator against the serial reference: same verdicts, AMMVR and nodes."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from placement.approximation import free_base
+from placement.batched import BatchedEvaluator
+from placement.evaluation import evaluate_at
+from placement.ik import Puma560IK
+from placement.kinematics import MujocoKinematics
+from placement.pose import Pose
+from placement.rotations import rot_z
+from placement.scene import load_scene
+
+from conftest import SCENES
+
+
+def _candidates(scene, count: int, seed: int):
+    """A mix like a GA sees: random q_s, and perturbations of the scene's placement."""
+    rng = np.random.default_rng(seed)
+    robot = scene.robot
+    kin = MujocoKinematics(robot)
+    if scene.placement.q_start is not None:
+        q = rng.uniform(robot.lower, robot.upper, (count, robot.n))
+        near = count // 4
+        q[:near] = np.clip(
+            scene.placement.q_start + rng.normal(scale=0.05, size=(near, robot.n)),
+            robot.lower,
+            robot.upper,
+        )
+        bases = [free_base(scene.path, kin, qi) for qi in q]
+        return q, Pose(np.array([b.pos for b in bases]), np.array([b.rot for b in bases]))
+    # A fixed-base scene: random upright bases around the scene's, every IK branch.
+    ik = Puma560IK.from_robot(robot)
+    pos0 = scene.placement.pos
+    rows_q, rows_pos, rows_rot = [], [], []
+    start_pos, start_quat = scene.path.pose(0.0)
+    start = Pose.from_quat(start_pos, start_quat)
+    while len(rows_q) < count:
+        b = Pose(
+            pos0 + np.r_[rng.normal(scale=0.3, size=2), 0.0], rot_z(rng.uniform(-np.pi, np.pi))
+        )
+        qs, ok = ik.solve_all(b.inverse() @ start)
+        for qi in qs[ok]:
+            rows_q.append(qi)
+            rows_pos.append(b.pos)
+            rows_rot.append(b.rot)
+    return np.array(rows_q[:count]), Pose(np.array(rows_pos[:count]), np.array(rows_rot[:count]))
+
+
+@pytest.mark.parametrize("path", SCENES, ids=[p.stem for p in SCENES])
+def test_batched_equals_serial_on_2000_candidates(path):
+    scene = load_scene(path)
+    q, base = _candidates(scene, 2000, seed=0)
+    batched = BatchedEvaluator(scene).evaluate(q, base)
+    kin = MujocoKinematics(scene.robot)
+    feasible = 0
+    for i in range(len(q)):
+        ref = evaluate_at(scene, q[i], base[i], kinematics=kin, dense=False)
+        assert batched.feasible[i] == ref.feasible, (i, ref.reason)
+        assert abs(batched.fitness[i] - ref.fitness) <= 1e-9
+        if ref.feasible:
+            feasible += 1
+            assert batched.nodes[i] == len(ref.nodes)
+    assert feasible >= 20  # the mix must exercise the feasible path too
+
+
+def test_free_base_default_matches_explicit_base():
+    scene = load_scene(SCENES[0])
+    q, base = _candidates(scene, 64, seed=1)
+    ev = BatchedEvaluator(scene)
+    np.testing.assert_array_equal(ev.evaluate(q).feasible, ev.evaluate(q, base).feasible)
+    np.testing.assert_allclose(ev.evaluate(q).fitness, ev.evaluate(q, base).fitness, atol=1e-12)
