@@ -287,14 +287,23 @@ class _Approximator:
 
     def march(self, q_start: np.ndarray) -> list[tuple[float, np.ndarray]]:
         """IK at the breakpoints, by continuity over a coarse march from q_s (Step 1)."""
-        bps, samples = march_schedule(self.path, self.opt.march_samples)
-        q_prev = q_start
-        out = [(0.0, q_start)]
-        for s, is_node in zip(samples[1:], bps[1:], strict=False):
-            q_prev = self.solve(float(s), q_prev)
-            if is_node:
-                out.append((float(s), q_prev))
-        return out
+        is_node, samples = march_schedule(self.path, self.opt.march_samples)
+        q, ok = self.solver.march(self.base_inv @ self.target(samples[1:]), q_start)
+        if not np.all(ok):
+            s = float(samples[1:][np.argmin(ok)])
+            raise InfeasibleError(
+                Infeasibility(
+                    "unreachable",
+                    s,
+                    -1,
+                    float("nan"),
+                    float("nan"),
+                    f"s={s:.4f} m: the path pose is out of reach on this branch (Eq. 13)",
+                )
+            )
+        return [(0.0, q_start)] + [
+            (float(s), qi) for s, qi, node in zip(samples[1:], q, is_node[1:], strict=True) if node
+        ]
 
     def run(self, q_start: np.ndarray) -> list[Node]:
         first = self.march(q_start)

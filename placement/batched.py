@@ -58,7 +58,7 @@ class PathCache:
             self._speed = np.concatenate([self._speed, self.law.speed(m, self.path.length)])
             for k, u in enumerate(missing):
                 self._index[u] = start + k
-        rows = np.array([self._index[u] for u in uniq.tolist()])[inverse]
+        rows = np.array([self._index[u] for u in uniq.tolist()], dtype=int)[inverse]
         return self._pos[rows], self._rot[rows], self._dx[rows], self._speed[rows]
 
 
@@ -107,22 +107,49 @@ class BatchedEvaluator:
         pos, rot, _, _ = self.cache.lookup(s)
         return inv @ Pose(pos, rot)
 
+    def _above_singularity(self, jac: np.ndarray) -> np.ndarray:
+        """sigma_min(J) > threshold (Eq. 14), an SVD only where bounds cannot decide.
+
+        With F = |J^-1|_Frobenius, 1/F <= sigma_min <= sqrt(n)/F: most nodes are far from
+        the threshold, and one batched LU inverse decides them.
+        """
+        thr = self.opt.sigma_min
+        with np.errstate(all="ignore"):
+            try:
+                frob = np.linalg.norm(np.linalg.inv(jac), axis=(1, 2))
+            except np.linalg.LinAlgError:
+                frob = np.full(len(jac), np.nan)
+        lower, upper = 1.0 / frob, np.sqrt(jac.shape[-1]) / frob
+        good = lower > thr
+        unsure = ~good & ~(upper <= thr)
+        if np.any(unsure):
+            good[unsure] = np.linalg.svd(jac[unsure], compute_uv=False)[:, -1] > thr
+        return good
+
     def _node_checks(self, q, s, base: Pose):
-        """Eq. (14)-(16) for nodes (M,): ok (M,), MVR (M,) (0 where not ok)."""
+        """Eq. (14)-(16) for nodes (M,): ok (M,), MVR (M,) (0 where not ok), dq/ds."""
         r = self.robot
         ok = np.all((q >= r.lower) & (q <= r.upper), axis=1)
-        _, jac = self.kin.forward_jacobian(q, base)
-        smin = np.linalg.svd(jac, compute_uv=False)[:, -1]
-        ok &= smin > self.opt.sigma_min
-        _, _, dx, speed = self.cache.lookup(s)
-        safe = np.where(ok[:, None, None], jac, np.eye(6))
-        dq_ds = np.linalg.solve(safe, dx[..., None])[..., 0]
-        qdot = dq_ds * speed[:, None]
-        ok &= np.all(np.abs(qdot) <= r.speed_limits, axis=1)
-        xdot = np.einsum("kij,kj->ki", safe, qdot)
+        rv = np.zeros(len(q))
+        dq_ds = np.zeros_like(q)
+        rows = np.nonzero(ok)[0]
+        if not len(rows):
+            return ok, rv, dq_ds
+        _, jac = self.kin.forward_jacobian(q[rows], base[rows])
+        good = self._above_singularity(jac)
+        rows, jac = rows[good], jac[good]
+        ok[:] = False
+        _, _, dx, speed = self.cache.lookup(s[rows])
+        d = np.linalg.solve(jac, dx[..., None])[..., 0]
+        qdot = d * speed[:, None]
+        fast = np.all(np.abs(qdot) <= r.speed_limits, axis=1)
+        rows, jac, d, qdot, dx = rows[fast], jac[fast], d[fast], qdot[fast], dx[fast]
+        ok[rows] = True
+        dq_ds[rows] = d
+        xdot = np.einsum("kij,kj->ki", jac, qdot)
         # Where s_dot = 0 (ends of a trapezoidal law) the direction is dX/ds: same MVR.
         xdot = np.where(np.linalg.norm(xdot, axis=1, keepdims=True) > 0, xdot, dx)
-        rv = np.where(ok, mvr(safe, xdot, self.scene.weights), 0.0)
+        rv[rows] = mvr(jac, xdot, self.scene.weights)
         return ok, rv, dq_ds
 
     def evaluate(self, q_start: np.ndarray, base: Pose | None = None) -> BatchedResult:
@@ -144,13 +171,13 @@ class BatchedEvaluator:
         branch = self.ik.branch_of(q_start)
         alive = np.ones(npop, dtype=bool)
 
-        # Step 1: march along the path by continuity; keep q at the initial nodes.
-        node_q = [q_start]
-        q_prev = q_start
-        for s in self.s_march[1:]:
-            q_prev, ok = self.ik.solve(self._targets(inv, np.full(npop, s)), branch, q_prev)
-            alive &= ok
-            node_q.append(q_prev)
+        # Step 1: IK along the march by continuity, all candidates and samples at once.
+        k = len(self.s_march) - 1
+        pos, rot, _, _ = self.cache.lookup(self.s_march[1:])
+        targets = inv[:, None] @ Pose(pos[None], rot[None])  # (P, K)
+        qm, ok = self.ik.march(targets, branch, q_start)
+        alive &= ok.all(axis=1)
+        node_q = [q_start] + [qm[:, i] for i in range(k)]
         idx = np.nonzero(self.is_node)[0]
         s0 = self.s_march[idx]
         n0 = len(idx)
@@ -216,6 +243,50 @@ class BatchedEvaluator:
         return BatchedResult(fitness, alive, np.where(alive, count, 0))
 
 
+class MemoizedFitness:
+    """Remembers the fitness of candidates already scored (exact byte match of q_s, base).
+
+    A GA re-submits many unchanged chromosomes (pairs not crossed, genes not mutated, the
+    elite); those are looked up instead of re-run. Bounded: the oldest entries go first.
+
+    Args:
+        evaluate: Batch fitness callable (q_start (P, n), base | None) -> (P,).
+        capacity: Entries kept.
+    """
+
+    def __init__(self, evaluate, capacity: int = 200_000):
+        self.evaluate = evaluate
+        self.capacity = capacity
+        self._memo: dict[bytes, float] = {}
+        self.hits = 0
+
+    def __call__(self, q_start: np.ndarray, base: Pose | None = None) -> np.ndarray:
+        q_start = np.ascontiguousarray(np.atleast_2d(q_start), dtype=float)
+        keys = [
+            q_start[i].tobytes()
+            if base is None
+            else q_start[i].tobytes() + base.pos[i].tobytes() + base.rot[i].tobytes()
+            for i in range(len(q_start))
+        ]
+        out = np.empty(len(q_start))
+        todo = []
+        for i, k in enumerate(keys):
+            v = self._memo.get(k)
+            if v is None:
+                todo.append(i)
+            else:
+                out[i] = v
+        self.hits += len(q_start) - len(todo)
+        if todo:
+            idx = np.array(todo)
+            out[idx] = self.evaluate(q_start[idx], None if base is None else base[idx])
+            for i in todo:
+                self._memo[keys[i]] = float(out[i])
+            while len(self._memo) > self.capacity:
+                self._memo.pop(next(iter(self._memo)))
+        return out
+
+
 _EVALUATORS: dict[int, BatchedEvaluator] = {}
 
 
@@ -229,3 +300,60 @@ def batched_fitness(scene: Scene, q_start: np.ndarray, base: Pose | None = None)
     if ev is None or ev.scene is not scene:
         ev = _EVALUATORS[id(scene)] = BatchedEvaluator(scene)
     return ev.evaluate(q_start, base).fitness
+
+
+_WORKER: BatchedEvaluator | None = None
+
+
+def _worker_init(scene: Scene) -> None:
+    global _WORKER
+    _WORKER = BatchedEvaluator(scene)
+
+
+def _worker_eval(args: tuple[np.ndarray, np.ndarray | None, np.ndarray | None]) -> np.ndarray:
+    q, pos, rot = args
+    return _WORKER.evaluate(q, None if pos is None else Pose(pos, rot)).fitness
+
+
+class ParallelEvaluator:
+    """The batched evaluator over a pool of worker processes, one chunk of the population each.
+
+    Each worker keeps its own evaluator and path cache for the life of the pool. Results
+    are those of :class:`BatchedEvaluator` exactly (the chunks are independent).
+
+    Args:
+        scene: The scene.
+        workers: Worker processes (>= 2; use :class:`BatchedEvaluator` for one).
+    """
+
+    def __init__(self, scene: Scene, workers: int = 2):
+        import multiprocessing as mp
+
+        if workers < 2:
+            raise ValueError(f"workers: must be >= 2, got {workers}; fix: use BatchedEvaluator")
+        self.workers = workers
+        # fork: the scene (compiled model, path) is inherited, not pickled.
+        self._pool = mp.get_context("fork").Pool(workers, _worker_init, (scene,))
+
+    def fitness(self, q_start: np.ndarray, base: Pose | None = None) -> np.ndarray:
+        q_start = np.atleast_2d(q_start)
+        chunks = np.array_split(np.arange(len(q_start)), self.workers)
+        args = [
+            (
+                q_start[c],
+                None if base is None else base.pos[c],
+                None if base is None else base.rot[c],
+            )
+            for c in chunks
+        ]
+        return np.concatenate(self._pool.map(_worker_eval, args))
+
+    def close(self) -> None:
+        self._pool.close()
+        self._pool.join()
+
+    def __enter__(self) -> ParallelEvaluator:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

@@ -47,14 +47,16 @@ def _wrap(angle: np.ndarray) -> np.ndarray:
 
 
 def _nearest_wrap(angle: np.ndarray, ref: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """Chooses angle + 2 pi k inside [lo, hi] closest to ref (or angle if none fits)."""
-    cands = angle[..., None] + 2.0 * np.pi * np.array([-2.0, -1.0, 0.0, 1.0, 2.0])
-    lo, hi = np.asarray(lo)[..., None], np.asarray(hi)[..., None]
-    inside = (cands >= lo - 1e-12) & (cands <= hi + 1e-12)
-    cost = np.where(inside, np.abs(cands - ref[..., None]), np.inf)
-    best = np.argmin(cost, axis=-1)
-    chosen = np.take_along_axis(cands, best[..., None], axis=-1)[..., 0]
-    return np.where(np.isfinite(np.min(cost, axis=-1)), chosen, angle)
+    """The wrap angle + 2 pi k nearest ref, moved one turn inward if it leaves [lo, hi].
+
+    Falls back to ``angle`` when no wrap fits (the caller's limit check then fails).
+    """
+    two_pi = 2.0 * np.pi
+    cand = angle + two_pi * np.round((ref - angle) / two_pi)
+    cand = np.where(cand > hi + 1e-12, cand - two_pi, cand)
+    cand = np.where(cand < lo - 1e-12, cand + two_pi, cand)
+    inside = (cand >= lo - 1e-12) & (cand <= hi + 1e-12)
+    return np.where(inside, cand, angle)
 
 
 @dataclass(frozen=True)
@@ -109,6 +111,8 @@ class Puma560IK:
         pose: Pose,
         branch: int | np.ndarray,
         q_ref: np.ndarray | None = None,
+        *,
+        wrapped_only: bool = False,
     ) -> tuple[np.ndarray, np.ndarray]:
         """Solves for the joint values of one branch, vectorized over poses.
 
@@ -116,7 +120,9 @@ class Puma560IK:
             pose: TCP pose(s) in the base frame, pos (..., 3), rot (..., 3, 3).
             branch: Branch index (scalar or per pose), see :data:`BRANCHES`.
             q_ref: Reference configuration(s) (..., 6) [rad] that picks among the 2 pi
-                wraps of each joint (inside its range) and the wrist split at q5 = 0; default zeros.
+                wraps of each joint (inside its range) and the wrist split at q5 = 0;
+                default zeros.
+            wrapped_only: Return the angles wrapped to (-pi, pi] without choosing wraps.
 
         Returns:
             q (..., 6) [rad] and ok (...): False where the pose is out of reach.
@@ -143,28 +149,14 @@ class Puma560IK:
         big_a = self.a2 + self.a3 * c3 - self.d4 * s3
         big_b = self.a3 * s3 + self.d4 * c3
         q2 = np.arctan2(pz, xx) - np.arctan2(big_b, big_a)
-        # Wrist: R36 = R03^T R06 = Rz(q4) Ry(-q5) Rz(q6), with R03 = Rz(q1) Ry(-(q2+q3)).
-        c1, s1 = np.cos(q1), np.sin(q1)
-        c23, s23 = np.cos(q2 + q3), np.sin(q2 + q3)
-        zero, one = np.zeros_like(c1), np.ones_like(c1)
-        rz1 = np.stack(
-            [
-                np.stack([c1, -s1, zero], -1),
-                np.stack([s1, c1, zero], -1),
-                np.stack([zero, zero, one], -1),
-            ],
-            -2,
-        )
-        ry23 = np.stack(
-            [
-                np.stack([c23, zero, -s23], -1),
-                np.stack([zero, one, zero], -1),
-                np.stack([s23, zero, c23], -1),
-            ],
-            -2,
-        )
-        r03 = rz1 @ ry23
-        r36 = np.swapaxes(r03, -1, -2) @ rot
+        # Wrist: R36 = R03^T R06 = Rz(q4) Ry(-q5) Rz(q6), with R03 = Rz(q1) Ry(-(q2+q3)),
+        # so R36 = Ry(q23) Rz(-q1) R06, written out row by row (no 3x3 products).
+        c1, s1 = np.cos(q1)[..., None], np.sin(q1)[..., None]
+        c23, s23 = np.cos(q2 + q3)[..., None], np.sin(q2 + q3)[..., None]
+        m0 = c1 * rot[..., 0, :] + s1 * rot[..., 1, :]
+        m1 = c1 * rot[..., 1, :] - s1 * rot[..., 0, :]
+        m2 = rot[..., 2, :]
+        r36 = np.stack([c23 * m0 + s23 * m2, m1, c23 * m2 - s23 * m0], axis=-2)
         sb = np.hypot(r36[..., 0, 2], r36[..., 1, 2])
         b = -s_wrist * np.arctan2(sb, r36[..., 2, 2])  # b = -q5
         sgn = np.where(b >= 0.0, 1.0, -1.0)
@@ -174,9 +166,36 @@ class Puma560IK:
         degenerate = sb < 1e-12
         a = np.where(degenerate, q_ref[..., 3], a)
         c = np.where(degenerate, np.arctan2(r36[..., 1, 0], r36[..., 0, 0]) - a, c)
-        raw = np.stack([q1, q2, q3, a, -b, c], axis=-1)
+        raw = _wrap(np.stack([q1, q2, q3, a, -b, c], axis=-1))
+        if wrapped_only:
+            return raw, ok
         # Ranges may exceed +-pi (q2, q3, q4, q6): pick the in-range wrap nearest q_ref.
-        q = _nearest_wrap(_wrap(raw), q_ref, self.lower, self.upper)
+        return self.nearest(raw, q_ref), ok
+
+    def nearest(self, q: np.ndarray, q_ref: np.ndarray) -> np.ndarray:
+        """The 2 pi wraps of q (..., 6) nearest q_ref inside the joint ranges."""
+        return _nearest_wrap(q, q_ref, self.lower, self.upper)
+
+    def march(
+        self, poses: Pose, branch: int | np.ndarray, q_start: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """IK along a sequence of poses by continuity from q_start.
+
+        Args:
+            poses: K poses along the path per candidate: pos (..., K, 3), rot (..., K, 3, 3).
+            branch: Branch per candidate (...).
+            q_start: Start configuration per candidate (..., 6).
+
+        Returns:
+            q (..., K, 6), each sample the wrap nearest the previous one, and ok (..., K).
+        """
+        k = poses.pos.shape[-2]
+        br = np.broadcast_to(np.asarray(branch)[..., None], poses.pos.shape[:-1])
+        raw, ok = self.solve(poses, br, wrapped_only=True)  # one vectorized solve
+        q = np.empty_like(raw)
+        prev = np.asarray(q_start, dtype=float)
+        for i in range(k):
+            prev = q[..., i, :] = self.nearest(raw[..., i, :], prev)
         return q, ok
 
     def solve_all(self, pose: Pose, q_ref: np.ndarray | None = None):
@@ -261,6 +280,10 @@ class BranchSolver(Protocol):
 
     def solve(self, pose: Pose, q_ref: np.ndarray) -> tuple[np.ndarray, np.ndarray]: ...
 
+    def march(self, poses: Pose, q_start: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """IK at K poses (K, ...) by continuity from q_start: q (K, n), ok (K,)."""
+        ...
+
 
 @dataclass(frozen=True)
 class AnalyticBranch:
@@ -271,6 +294,9 @@ class AnalyticBranch:
 
     def solve(self, pose: Pose, q_ref: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return self.ik.solve(pose, self.branch, q_ref)
+
+    def march(self, poses: Pose, q_start: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return self.ik.march(poses, self.branch, q_start)
 
 
 @dataclass(frozen=True)
@@ -289,3 +315,19 @@ class NewtonBranch:
         )
         out = [solve_newton(self.kinematics, pose[i], q_ref[i]) for i in range(pos.shape[0])]
         return np.array([r.q for r in out]), np.array([r.success for r in out])
+
+    def march(self, poses: Pose, q_start: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        qs, oks = [], []
+        prev = np.asarray(q_start, dtype=float)
+        for i in range(len(poses.pos)):
+            res = solve_newton(self.kinematics, poses[i], prev)
+            if not res.success:  # later samples would start from a failed solve
+                n = len(poses.pos) - i
+                return (
+                    np.vstack([*qs, np.tile(res.q, (n, 1))]) if qs else np.tile(res.q, (n, 1)),
+                    np.array([*oks, *([False] * n)]),
+                )
+            prev = res.q
+            qs.append(res.q)
+            oks.append(True)
+        return np.array(qs), np.array(oks)

@@ -129,6 +129,14 @@ class ChainKinematics:
                 for j in range(m.body_jntadr[b], m.body_jntadr[b] + m.body_jntnum[b])
             ]
             self._steps.append((m.body_pos[b].copy(), quat_to_mat(m.body_quat[b].copy()), joints))
+        # +1 / -1 for joints about the body's +z / -z axis (the fast path), else 0.
+        axes = {i: ax for _, _, joints in self._steps for i, _, ax in joints}
+        self._z_axis = np.array(
+            [
+                float(np.sign(axes[i][2])) if np.allclose(np.abs(axes[i]), (0, 0, 1)) else 0.0
+                for i in range(len(robot.joint_ids))
+            ]
+        )
         self._site_pos = m.site_pos[robot.site_id].copy()
         self._site_rot = quat_to_mat(m.site_quat[robot.site_id].copy())
 
@@ -138,19 +146,32 @@ class ChainKinematics:
         rot = np.broadcast_to(np.eye(3), (nb, 3, 3)).copy()
         anchors, axes = [], []
         for off_pos, off_rot, joints in self._steps:
-            pos = pos + rot @ off_pos
-            rot = rot @ off_rot
+            # One GEMM/GEMV for the whole batch: (N*3, 3) @ (3, 3) and (N*3, 3) @ (3,).
+            pos = pos + (rot.reshape(-1, 3) @ off_pos).reshape(nb, 3)
+            rot = (rot.reshape(-1, 3) @ off_rot).reshape(nb, 3, 3)
             for i, anchor, axis in joints:
-                a_world = pos + rot @ anchor
+                fast = self._z_axis[i] != 0.0 and not np.any(anchor)
                 if with_jac:
-                    anchors.append(a_world)
-                    axes.append(rot @ axis)
+                    anchors.append(pos if fast else pos + rot @ anchor)
+                    axes.append(rot[:, :, 2] * self._z_axis[i] if fast else rot @ axis)
+                if fast:
+                    # Rotation about the local z axis through the origin: mix two columns.
+                    angle = q[:, i] * self._z_axis[i]
+                    c, s = np.cos(angle)[:, None], np.sin(angle)[:, None]
+                    x, y = rot[:, :, 0], rot[:, :, 1]
+                    new = np.empty_like(rot)
+                    new[:, :, 0] = c * x + s * y
+                    new[:, :, 1] = c * y - s * x
+                    new[:, :, 2] = rot[:, :, 2]
+                    rot = new
+                    continue
+                a_world = pos + rot @ anchor
                 rj = _axis_angle_mats(axis, q[:, i])
-                # Rotation about the anchor: p' = a + R_j (p - a), in the body frame.
-                pos = a_world + (rot @ rj) @ (-anchor) if np.any(anchor) else pos
+                # Rotation about the anchor: p' = a + R R_j (-a), in the body frame.
+                pos = a_world + (rot @ rj) @ (-anchor)
                 rot = rot @ rj
-        tcp = pos + rot @ self._site_pos
-        tcp_rot = rot @ self._site_rot
+        tcp = pos + (rot.reshape(-1, 3) @ self._site_pos).reshape(nb, 3)
+        tcp_rot = (rot.reshape(-1, 3) @ self._site_rot).reshape(nb, 3, 3)
         if not with_jac:
             return Pose(tcp, tcp_rot), None
         z = np.stack(axes, axis=2)  # (N, 3, n)
