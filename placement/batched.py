@@ -287,19 +287,23 @@ class MemoizedFitness:
         return out
 
 
-_EVALUATORS: dict[int, BatchedEvaluator] = {}
+_EVALUATORS: dict[int, tuple[Scene, MemoizedFitness]] = {}
 
 
 def batched_fitness(scene: Scene, q_start: np.ndarray, base: Pose | None = None) -> np.ndarray:
-    """Fitness (P,) of a population; reuses one evaluator (and path cache) per scene."""
+    """Fitness (P,) of a population; one memoized evaluator (and path cache) per scene."""
     if scene.ik != "analytic":
         from placement.fitness import population_fitness
 
         return population_fitness(scene, q_start, base, evaluator="serial")
-    ev = _EVALUATORS.get(id(scene))
-    if ev is None or ev.scene is not scene:
-        ev = _EVALUATORS[id(scene)] = BatchedEvaluator(scene)
-    return ev.evaluate(q_start, base).fitness
+    entry = _EVALUATORS.get(id(scene))
+    if entry is None or entry[0] is not scene:
+        ev = BatchedEvaluator(scene)
+        entry = _EVALUATORS[id(scene)] = (
+            scene,
+            MemoizedFitness(lambda q, b: ev.evaluate(q, b).fitness),
+        )
+    return entry[1](q_start, base)
 
 
 _WORKER: BatchedEvaluator | None = None

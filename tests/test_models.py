@@ -17,7 +17,8 @@ import numpy as np
 import pytest
 
 MODELS = Path(__file__).resolve().parents[1] / "models"
-XML_FILES = sorted(MODELS.glob("*/*.xml"))
+CELL_FILES = sorted(MODELS.glob("cells/*.xml"))  # workcells: no robot, see test_cells_*
+XML_FILES = sorted(p for p in MODELS.glob("*/*.xml") if p.parent.name != "cells")
 ROBOT_FILES = [p for p in XML_FILES if p.name != "scene.xml"]
 SCENE_FILES = [p for p in XML_FILES if p.name == "scene.xml"]
 PUMA_DIRS = ("puma560", "puma560_paper")
@@ -402,3 +403,13 @@ def test_scene_adds_a_world_and_leaves_the_robot_alone(path):
     ):
         np.testing.assert_array_equal(getattr(scene, attr), getattr(robot, attr), err_msg=attr)
     assert scene.opt.integrator == robot.opt.integrator == mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+
+
+@pytest.mark.parametrize("path", CELL_FILES, ids=_ids(CELL_FILES))
+def test_cells_compile_and_step_without_warnings(path):
+    model = _load(path)
+    data = mujoco.MjData(model)
+    for _ in range(50):
+        mujoco.mj_step(model, data)
+    assert all(w.number == 0 for w in data.warning)
+    assert np.all(np.isfinite(data.qpos))

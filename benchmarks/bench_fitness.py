@@ -1,0 +1,221 @@
+"""Fitness-evaluation benchmark: serial reference vs batched, measured side by side.
+
+Run by hand (not a test):  python benchmarks/bench_fitness.py [--quick]
+Its output is pasted into docs/performance.md.
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import dataclasses
+import pstats
+import resource
+import sys
+import time
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from placement.approximation import Tolerance  # noqa: E402
+from placement.batched import BatchedEvaluator, MemoizedFitness, ParallelEvaluator  # noqa: E402
+from placement.fitness import population_fitness  # noqa: E402
+from placement.ga import GaSettings, run_ga  # noqa: E402
+from placement.kinematics import ChainKinematics  # noqa: E402
+from placement.scene import load_scene  # noqa: E402
+
+SCENE = ROOT / "scenes" / "paper_puma560.yaml"
+
+
+def with_tolerance(scene, position: float, orientation: float):
+    tol = Tolerance(position, orientation)
+    return dataclasses.replace(
+        scene, tolerance=tol, options=dataclasses.replace(scene.options, tolerance=tol)
+    )
+
+
+def recorded_populations(scene, population: int, generations: int, seed: int) -> np.ndarray:
+    """The populations an actual GA run submits (a realistic feasible/infeasible mix)."""
+    ev = BatchedEvaluator(scene)
+    seen: list[np.ndarray] = []
+
+    def fitness(x: np.ndarray) -> np.ndarray:
+        seen.append(x.copy())
+        return ev.evaluate(x).fitness
+
+    settings = GaSettings(population=population, generations=generations, seed=seed,
+                          mutation=0.1, stall=10**6)
+    run_ga(fitness, scene.robot.lower, scene.robot.upper, settings)
+    return np.stack(seen)  # (G, P, n)
+
+
+def rate(fn, batches) -> tuple[float, float]:
+    """Evaluations per second and the total time of fn over the batches."""
+    t = time.perf_counter()
+    n = 0
+    for b in batches:
+        fn(b)
+        n += len(b)
+    dt = time.perf_counter() - t
+    return n / dt, dt
+
+
+def ga_run(scene, fitness, population=200, generations=500, seed=1):
+    t = time.perf_counter()
+    res = run_ga(fitness, scene.robot.lower, scene.robot.upper,
+                 GaSettings(population=population, generations=generations, seed=seed,
+                            mutation=0.1, stall=10**6))
+    return time.perf_counter() - t, res
+
+
+def c_level_cost(scene, rows: int = 20000) -> tuple[float, float]:
+    """Seconds per mj_kinematics + mj_comPos + mj_jacSite: a plain loop and MuJoCo batch."""
+    robot = scene.robot
+    m, d = robot.model, mujoco.MjData(robot.model)
+    q = np.random.default_rng(0).uniform(robot.lower, robot.upper, (rows, robot.n))
+    jp, jr = np.zeros((3, m.nv)), np.zeros((3, m.nv))
+    t = time.perf_counter()
+    for qi in q[:5000]:
+        d.qpos[robot.qpos_adr] = qi
+        mujoco.mj_kinematics(m, d)
+        mujoco.mj_comPos(m, d)
+        mujoco.mj_jacSite(m, d, jp, jr, robot.site_id)
+    loop = (time.perf_counter() - t) / 5000
+    import mujoco.batch as mb
+
+    out = {}
+    for nthread in (1, 2):
+        b = mb.Batch(m, rows, nthread=nthread)
+        b.forward(stage=0)
+        qpos = b.bind("qpos")
+        qpos[:, robot.qpos_adr] = q
+        t = time.perf_counter()
+        for _ in range(5):
+            b.forward(stage=0)
+            pts = b.bind("site_xpos")[:, robot.site_id]
+            b.jac(m.site_bodyid[robot.site_id], pts)
+        out[nthread] = (time.perf_counter() - t) / (5 * rows)
+    return loop, out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="small sizes, for a smoke run")
+    args = ap.parse_args()
+    gens = 20 if args.quick else 500
+    scene = load_scene(SCENE)
+    print(f"# bench_fitness on {SCENE.name}: tolerance {scene.tolerance.position * 1e3:g} mm / "
+          f"{np.degrees(scene.tolerance.orientation):g} deg, numpy {np.__version__}, "
+          f"mujoco {mujoco.__version__}")
+
+    # (a) serial vs batched on the populations of a real GA run.
+    pops = recorded_populations(scene, 200, 10 if args.quick else 60, seed=7)
+    rng = np.random.default_rng(0)
+    picks = pops[rng.choice(len(pops), size=5 if args.quick else 10, replace=False)]
+    feas = np.mean(population_fitness(scene, picks.reshape(-1, 6), evaluator="batched") > 0)
+    serial_rate, _ = rate(lambda b: population_fitness(scene, b, evaluator="serial"), picks)
+    ev = BatchedEvaluator(scene)
+    ev.evaluate(picks[0])  # warm the path cache as a GA run would
+    batched_rate, _ = rate(lambda b: ev.evaluate(b), picks)
+    print("\n## (a) evaluations per second, GA-run populations of 200 "
+          f"({len(picks)} generations sampled, {100 * feas:.1f}% feasible)")
+    print(f"serial (mj_jacSite per call)   {serial_rate:10.0f} /s")
+    print(f"batched (one call per pop.)    {batched_rate:10.0f} /s")
+    print(f"ratio batched / serial         {batched_rate / serial_rate:10.1f} x")
+
+    # (b) a full 200 x 500 GA run, three ways, and the peak memory.
+    print(f"\n## (b) full GA run 200 x {gens} (seed 1), wall time")
+    ev = BatchedEvaluator(scene)
+    t_plain, res = ga_run(scene, lambda x: ev.evaluate(x).fitness, generations=gens)
+    print(f"batched                        {t_plain:8.2f} s   best AMMVR {res.best_fitness:.6f}")
+    ev = BatchedEvaluator(scene)
+    memo = MemoizedFitness(lambda q, b: ev.evaluate(q, b).fitness)
+    t_memo, res_m = ga_run(scene, memo, generations=gens)
+    print(f"batched + memo                 {t_memo:8.2f} s   best AMMVR {res_m.best_fitness:.6f}"
+          f"   ({memo.hits} of {res_m.evaluations} looked up)")
+    with ParallelEvaluator(scene, 2) as par:
+        memo2 = MemoizedFitness(par.fitness)
+        t_par, res_p = ga_run(scene, memo2, generations=gens)
+    print(f"batched + memo, 2 processes    {t_par:8.2f} s   best AMMVR {res_p.best_fitness:.6f}")
+    same = res.best_fitness == res_m.best_fitness == res_p.best_fitness
+    print(f"same result all three ways     {same}")
+    print(f"peak RSS                       {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:8.0f} MiB")
+
+    # (c) cost vs tolerance, and vs population size.
+    print("\n## (c1) cost vs tolerance (the populations of (a), batched)")
+    print(f"{'tolerance':>22} {'nodes/eval (feasible)':>22} {'evals/s':>10} {'feasible':>9}")
+    flat = picks.reshape(-1, 6)
+    for pos_mm, ori_deg in ((1.0, 0.1), (0.1, 0.01), (0.01, 0.001)):
+        sc = with_tolerance(scene, pos_mm * 1e-3, np.radians(ori_deg))
+        ev = BatchedEvaluator(sc)
+        ev.evaluate(flat[:200])
+        t = time.perf_counter()
+        out = ev.evaluate(flat)
+        r = len(flat) / (time.perf_counter() - t)
+        nodes = out.nodes[out.feasible].mean() if out.feasible.any() else float("nan")
+        print(f"{pos_mm:>8g} mm / {ori_deg:<6g} deg {nodes:>22.1f} {r:>10.0f} "
+              f"{100 * out.feasible.mean():>8.1f}%")
+    print("\n## (c2) cost vs population size (batched, random mix from (a))")
+    ev = BatchedEvaluator(scene)
+    ev.evaluate(flat[:200])
+    for size in (50, 100, 200, 500, 1000, 2000):
+        batch = flat[rng.choice(len(flat), size=size, replace=size > len(flat))]
+        reps = max(1, 2000 // size)
+        t = time.perf_counter()
+        for _ in range(reps):
+            ev.evaluate(batch)
+        r = size * reps / (time.perf_counter() - t)
+        print(f"population {size:>5}: {r:10.0f} evals/s")
+
+    # (d) where the time goes, and the floor.
+    print("\n## (d) profile of the batched evaluator (GA-run populations)")
+    ev = BatchedEvaluator(scene)
+    ev.evaluate(flat[:200])
+    rows = {"n": 0, "calls": 0}
+    run = ev.kin._run
+
+    def counted(q, with_jac):
+        rows["n"] += len(q)
+        rows["calls"] += 1
+        return run(q, with_jac)
+
+    ev.kin._run = counted
+    prof = cProfile.Profile()
+    prof.enable()
+    for b in picks:
+        ev.evaluate(b)
+    prof.disable()
+    stats = pstats.Stats(prof)
+    total = sum(v[2] for v in stats.stats.values() if v[2] == v[2])  # tottime
+    kin = sum(v[2] for k, v in stats.stats.items() if k[2] in ("_run", "counted"))
+    lin = sum(v[2] for k, v in stats.stats.items() if k[2] in ("svd", "inv", "solve"))
+    ik = sum(v[2] for k, v in stats.stats.items() if k[0].endswith("ik.py"))
+    print(f"kinematics (chain FK/J)        {100 * kin / total:5.1f}% of the time")
+    print(f"linear algebra (inv/solve/svd) {100 * lin / total:5.1f}%")
+    print(f"closed-form IK                 {100 * ik / total:5.1f}%")
+    print(f"the rest (numpy glue, Python)  {100 * (total - kin - lin - ik) / total:5.1f}%")
+    n_eval = picks.shape[0] * picks.shape[1]
+    per_eval = rows["n"] / n_eval
+    loop, batch = c_level_cost(scene)
+    print(f"kinematic rows per evaluation  {per_eval:8.1f} ({rows['calls'] / len(picks):.1f} "
+          "vectorized calls per population)")
+    print(f"mj_kinematics+mj_jacSite, Python loop    {loop * 1e6:6.2f} us/row")
+    print(f"mujoco.batch forward+jac, 1 thread       {batch[1] * 1e6:6.2f} us/row")
+    print(f"mujoco.batch forward+jac, 2 threads      {batch[2] * 1e6:6.2f} us/row")
+    chain = ChainKinematics(scene.robot)
+    q = rng.uniform(scene.robot.lower, scene.robot.upper, (5000, 6))
+    t = time.perf_counter()
+    for _ in range(10):
+        chain.forward_jacobian(q)
+    chain_row = (time.perf_counter() - t) / 50000
+    print(f"numpy chain FK+J (5000 rows)             {chain_row * 1e6:6.2f} us/row")
+    print(f"floor at the batch C cost: {per_eval * batch[1] * 1e6:.0f} us/eval "
+          f"= {1 / (per_eval * batch[1]):.0f} evals/s on one core; measured {batched_rate:.0f}")
+
+
+if __name__ == "__main__":
+    main()
