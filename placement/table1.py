@@ -284,7 +284,9 @@ def markdown(results: list[RowResult], *, command: str, quick: bool, scene: Scen
         "- *gens*: generations run, generation 0 included, against the paper's generation at "
         "termination. Budget: at most 500 generations (1000 for rows 8 and 10), stop after 100 "
         "generations without improvement (250 for row 8, as Section 6 says).",
-        "- *initial*: best AMMVR of generation 0 (the random population); *final*: the best "
+        "- *initial*: best AMMVR of generation 0 (uniform random q_s with the infeasible "
+        "members redrawn, up to 10 rounds: `init: feasible`; the paper draws it plainly at "
+        "random, but only about 1% of random starts are feasible on our path); *final*: the best "
         "found, re-evaluated with the serial reference; *ratio* = final / initial.",
         "- The absolute AMMVRs differ from the paper's: its path, robot figure and weights are "
         "not published and our path is a stand-in of the same size. Compare ratios and trends.",
