@@ -5,7 +5,11 @@ The public entry points: :func:`load_scene` and :func:`evaluate`.
 
 from __future__ import annotations
 
+import os
 from typing import TYPE_CHECKING, Any
+
+# MuJoCo picks its OpenGL backend at its first import: offscreen EGL unless the user chose.
+os.environ.setdefault("MUJOCO_GL", "egl")
 
 if TYPE_CHECKING:
     from placement.evaluation import Evaluation, evaluate

@@ -29,6 +29,13 @@ def atomic_path(path: str | Path, suffix: str | None = None) -> Iterator[Path]:
         suffix=suffix if suffix is not None else path.suffix,
     )
     os.close(fd)
+    # mkstemp makes the file 0600: give it the target's mode, or the umask's default.
+    if path.exists():
+        os.chmod(tmp, path.stat().st_mode & 0o7777)
+    else:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
     try:
         yield Path(tmp)
         os.replace(tmp, path)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -96,13 +96,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--radians", action="store_true", help="--q-start is in radians")
     p.add_argument("--json", action="store_true", help="machine-readable output")
     p.set_defaults(func=cmd_evaluate)
-    for register in EXTRA_COMMANDS:
+    from placement.cli_optimize import register as register_optimize
+    from placement.cli_visual import register as register_visual
+
+    for register in (register_optimize, register_visual):
         register(sub)
     return parser
-
-
-# Later modules register their subcommands here (optimize, paper, validate, render, plot).
-EXTRA_COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = []
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -293,17 +293,12 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
     if not isinstance(optimizer, dict):
         top.fail("optimizer", "must be a mapping", "write key: value pairs")
     name = str(raw.get("name", file.stem))
-    return Scene(
-        name,
-        file,
-        robot,
-        ik,
-        path,
-        speed_law,
-        tolerance,
-        weights,
-        options,
-        placement,
-        optimizer,
-        raw,
-    )
+    scene = Scene(
+        name, file, robot, ik, path, speed_law, tolerance, weights, options, placement,
+        optimizer, raw,
+    )  # fmt: skip
+    if raw.get("workcell") is not None:
+        from placement.workcell import workcell_config  # it imports this module
+
+        workcell_config(scene)  # a typo under workcell: fails at load, not at render time
+    return scene

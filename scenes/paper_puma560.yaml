@@ -20,3 +20,10 @@ checks: {sigma_min: 0.001, max_nodes: 128, deviation_checks: 3}
 # `placement optimize` improves on it.
 base:
   q_start_deg: [92.979, 114.356, -18.319, 177.452, 50.372, -51.402]
+# The open cell for renders: sky, lights, a ground plane far below and a fixture under the
+# path (no floor to collide with: the free base may float anywhere).
+workcell: {model: ../models/cells/paper_cell.xml}
+# `placement optimize` settings: Table 1, simulation 1 (GA, the paper's free base: the genes
+# are q_s, the base follows). 200 x 500 = 100,000 fitness evaluations at most.
+optimizer: {method: ga, mode: free, population: 200, generations: 500, crossover: 0.7,
+            mutation: 0.03, stall: 100, seed: 1, top: 3, min_distance: 0.25}

@@ -19,3 +19,19 @@ checks: {sigma_min: 0.001, max_nodes: 128, deviation_checks: 3}
 base:  # hand-chosen on a coarse floor grid: upright, 0.6 m beside the pipe, facing it
   pos: [0.0, -0.6, 0.0]
   quat: [0.9238795325112867, 0.0, 0.0, 0.3826834323650898]
+# The welding cell for renders (pipe, stands, clamps, wall, cameras); the robot hangs
+# below the cell's robot_mount site, at the base pose above.
+workcell: {model: ../models/cells/pipe_cell.xml, frame: robot_mount}
+# `placement optimize`: the base stands upright on the floor (z = 0) in front of the pipe,
+# clear of the fixture plate (x 0.41..0.69 m) and the wall (x >= 0.76 m); genes x, y, yaw.
+optimizer:
+  method: ga
+  mode: floor
+  population: 60
+  generations: 60
+  stall: 25
+  seed: 0
+  top: 3
+  min_distance: 0.1
+  floor: {height: 0.0, mount: floor, region: {box: {x: [-0.5, 0.3], y: [-0.9, -0.3]}},
+          yaw_deg: [-180, 180]}
