@@ -190,6 +190,9 @@ class BatchedEvaluator:
         alive &= ok.reshape(npop, n0).all(axis=1)
         ammvr = rv.reshape(npop, n0).min(axis=1)
         count = np.full(npop, n0)
+        # Every node created belongs to the final set: keep them for the collision check.
+        collide = self.scene.collisions is not None and self.scene.collisions.enabled
+        kept = [(cand, s_flat, q0.reshape(-1, q_start.shape[1]), dq)] if collide else []
         dq = dq.reshape(npop, n0, -1)
 
         # Segment queue: candidate, s and (q, dq/ds) of both ends.
@@ -231,6 +234,8 @@ class BatchedEvaluator:
             ok &= okn
             alive[c[~ok]] = False
             np.minimum.at(ammvr, c, np.where(ok, rvm, np.inf))
+            if collide:
+                kept.append((c[ok], sm[ok], qm[ok], dm[ok]))
             live = alive[c]
             c, sa, sb, qa, qb, da, db, sm, qm, dm = (
                 x[live] for x in (c, sa, sb, qa, qb, da, db, sm, qm, dm)
@@ -239,8 +244,27 @@ class BatchedEvaluator:
             sa, sb = np.concatenate([sa, sm]), np.concatenate([sm, sb])
             qa, qb = np.concatenate([qa, qm]), np.concatenate([qm, qb])
             da, db = np.concatenate([da, dm]), np.concatenate([dm, db])
+        if collide:
+            self._reject_collisions(alive, base, kept)
         fitness = np.where(alive, ammvr, 0.0)
         return BatchedResult(fitness, alive, np.where(alive, count, 0))
+
+    def _reject_collisions(self, alive: np.ndarray, base: Pose, kept: list) -> None:
+        """Marks dead the feasible candidates whose spline touches the cell or itself."""
+        from placement.collision import checker_for, spline_samples
+
+        checker = checker_for(self.scene)
+        c = np.concatenate([k[0] for k in kept])
+        s = np.concatenate([k[1] for k in kept])
+        q = np.concatenate([k[2] for k in kept])
+        dq = np.concatenate([k[3] for k in kept])
+        per = self.scene.collisions.samples_per_segment
+        for i in np.nonzero(alive)[0]:
+            rows = np.nonzero(c == i)[0]
+            rows = rows[np.argsort(s[rows], kind="stable")]
+            ss, qq = spline_samples(s[rows], q[rows], dq[rows], per)
+            if checker.first_contact(base[i], qq, ss) is not None:
+                alive[i] = False
 
 
 class MemoizedFitness:

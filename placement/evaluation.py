@@ -230,6 +230,16 @@ def evaluate_at(
     if not approx.feasible:
         f = approx.failure
         return Evaluation(False, 0.0, f.message, f, base.pos, base.quat, q_start, name, [])
+    if scene.collisions is not None and scene.collisions.enabled:
+        from placement.collision import checker_for
+
+        contact = checker_for(scene).check_nodes(base, approx.nodes)
+        if contact is not None:
+            f = Infeasibility(
+                "collision", contact.s, -1, contact.depth, scene.collisions.margin,
+                f"collision at {contact.message}",
+            )  # fmt: skip
+            return Evaluation(False, 0.0, f.message, f, base.pos, base.quat, q_start, name, [])
     reports = node_reports(scene, approx.nodes)
     profile = dense_profile(scene, kin, base, approx.nodes) if dense else None
     ammvr = min(r.mvr for r in reports)  # Eq. (23)

@@ -20,6 +20,8 @@ A scene is a YAML file (keys below; lengths in m, angles in rad unless a key end
       quat: [w, x, y, z]                    # q_s is IK at X_d(0) on `branch` (or the best)
       branch: right-up-noflip
     optimizer: {...}                        # read by `placement optimize`
+    workcell: {model: ../models/cells/x.xml, frame: robot_mount}   # see placement.workcell
+    collisions: {enabled: true, samples_per_segment: 8, margin: 0.0}  # see placement.collision
 
 Errors are :class:`SceneError` with one line naming the file, the dotted field and the fix.
 """
@@ -34,6 +36,7 @@ import numpy as np
 import yaml
 
 from placement.approximation import ApproximationOptions, Tolerance
+from placement.collision import CollisionOptions
 from placement.ik import BRANCHES
 from placement.mvr import MvrWeights
 from placement.path import Path, path_from_dict
@@ -53,6 +56,7 @@ TOP_KEYS = {
     "history",
     "workcell",
     "validation",
+    "collisions",
 }
 
 
@@ -93,6 +97,7 @@ class Scene:
     placement: Placement
     optimizer: dict[str, Any] = field(default_factory=dict)
     raw: dict[str, Any] = field(default_factory=dict, repr=False)
+    collisions: CollisionOptions | None = None
 
 
 class _Fields:
@@ -292,10 +297,29 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
     optimizer = raw.get("optimizer") or {}
     if not isinstance(optimizer, dict):
         top.fail("optimizer", "must be a mapping", "write key: value pairs")
+    collisions = None
+    if raw.get("collisions") is not None:
+        kf = _Fields(
+            file,
+            "collisions",
+            raw["collisions"],
+            {"enabled", "samples_per_segment", "margin", "margin_mm"},
+        )
+        enabled = kf.data.get("enabled", True)
+        if not isinstance(enabled, bool):
+            kf.fail("enabled", f"must be true or false, got {enabled!r}", "write true or false")
+        collisions = CollisionOptions(
+            enabled=enabled,
+            samples_per_segment=kf.integer("samples_per_segment", 8),
+            margin=kf.number("margin", 0.0, positive=False, scale={"_mm": 1e-3}),
+        )
+        if collisions.margin < 0:
+            kf.fail("margin", "must be >= 0", "give a penetration depth to tolerate, e.g. 0")
+
     name = str(raw.get("name", file.stem))
     scene = Scene(
         name, file, robot, ik, path, speed_law, tolerance, weights, options, placement,
-        optimizer, raw,
+        optimizer, raw, collisions,
     )  # fmt: skip
     if raw.get("workcell") is not None:
         from placement.workcell import workcell_config  # it imports this module

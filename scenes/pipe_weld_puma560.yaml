@@ -22,6 +22,9 @@ base:  # hand-chosen on a coarse floor grid: upright, 0.6 m beside the pipe, fac
 # The welding cell for renders (pipe, stands, clamps, wall, cameras); the robot hangs
 # below the cell's robot_mount site, at the base pose above.
 workcell: {model: ../models/cells/pipe_cell.xml, frame: robot_mount}
+# Collision-aware fitness: a placement whose motion (nodes and 8 points per segment) touches
+# the cell (pipe, stands, toggle clamp, wall, floor) or the robot itself is infeasible.
+collisions: {enabled: true, samples_per_segment: 8, margin: 0.0}
 # `placement optimize`: the base stands upright on the floor (z = 0) in front of the pipe,
 # clear of the fixture plate (x 0.41..0.69 m) and the wall (x >= 0.76 m); genes x, y, yaw.
 optimizer:

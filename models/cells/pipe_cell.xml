@@ -80,6 +80,10 @@
       <geom name="clamp_body_b" class="visual" type="box" pos="0 0.28 0.372" size="0.02 0.014 0.012" material="clamp_black"/>
       <geom name="clamp_lever_a" class="visual" type="capsule" fromto="0.0 -0.28 0.384 0.09 -0.28 0.40" size="0.006" material="clamp_red"/>
       <geom name="clamp_lever_b" class="visual" type="capsule" fromto="0.0 0.28 0.384 0.09 0.28 0.40" size="0.006" material="clamp_red"/>
+      <!-- Clamp A is a vertical toggle clamp: its handle stands up beside the seam side of
+           the pipe, where a robot reaching along the pipe axis would pass. -->
+      <geom name="toggle_handle_a" class="visual" type="capsule" fromto="0 -0.28 0.38 -0.03 -0.24 0.66" size="0.02" material="clamp_red"/>
+      <geom name="toggle_handle_a_collision" class="collision" type="capsule" fromto="0 -0.28 0.38 -0.03 -0.24 0.66" size="0.02"/>
       <geom name="clamp_a_collision" class="collision" type="cylinder" fromto="0 -0.292 0.30 0 -0.268 0.30" size="0.0635"/>
       <geom name="clamp_b_collision" class="collision" type="cylinder" fromto="0 0.268 0.30 0 0.292 0.30" size="0.0635"/>
       <!-- The pipe: two spools meeting at the seam y = 0, root gap 3 mm. -->
