@@ -73,3 +73,19 @@ def test_free_base_default_matches_explicit_base():
     ev = BatchedEvaluator(scene)
     np.testing.assert_array_equal(ev.evaluate(q).feasible, ev.evaluate(q, base).feasible)
     np.testing.assert_allclose(ev.evaluate(q).fitness, ev.evaluate(q, base).fitness, atol=1e-12)
+
+
+def test_a_ga_run_gives_the_same_result_with_either_evaluator():
+    from placement.optimize import optimize
+
+    scene = load_scene(SCENES[0])
+    runs = [
+        optimize(scene, population=16, generations=4, seed=2, evaluator=e)
+        for e in ("serial", "batched")
+    ]
+    serial, batched = (r.to_result_dict() for r in runs)
+    assert serial["feasible"] and batched["feasible"]
+    np.testing.assert_array_equal(serial["q_start"], batched["q_start"])
+    assert abs(serial["ammvr"] - batched["ammvr"]) <= 1e-9
+    np.testing.assert_allclose(serial["history"]["best"], batched["history"]["best"], atol=1e-9)
+    assert serial["evaluations"] == batched["evaluations"]
