@@ -30,7 +30,6 @@ the scene (:attr:`Stored`), so the round trip reproduces the AMMVR bit for bit.
 
 from __future__ import annotations
 
-import numbers
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from pathlib import Path as FilePath
@@ -40,6 +39,7 @@ import numpy as np
 
 from placement.approximation import Infeasibility, free_base
 from placement.evaluation import Evaluation, evaluate_at, evaluate_with_base, start_configurations
+from placement.fields import Fields
 from placement.fitness import population_fitness
 from placement.ik import BRANCHES, Puma560IK
 from placement.kinematics import ChainKinematics, MujocoKinematics
@@ -58,76 +58,9 @@ MOUNTS = {
 # --- reading the optimizer section -------------------------------------------------------
 
 
-class Section:
-    """Reads one mapping of the ``optimizer:`` section; errors name ``optimizer.<field>``."""
-
-    def __init__(self, file: FilePath, prefix: str, data: Any, allowed: set[str]) -> None:
-        self.file, self.prefix = file, prefix
-        if not isinstance(data, dict):
-            self.fail("", f"must be a mapping, got {type(data).__name__}", "write key: value pairs")
-        unknown = sorted(set(data) - allowed)
-        if unknown:
-            self.fail(unknown[0], "unknown key", f"use one of {sorted(allowed)}")
-        self.data = data
-
-    def fail(self, key: str, problem: str, fix: str) -> None:
-        """Raises the one-line SceneError for ``key``."""
-        where = f"{self.prefix}.{key}" if key else self.prefix
-        raise SceneError(f"{self.file}: {where}: {problem}; fix: {fix}")
-
-    def one_of(self, *keys: str) -> str | None:
-        """The one of ``keys`` that is present (an error if several are), or None."""
-        present = [k for k in keys if k in self.data]
-        if len(present) > 1:
-            self.fail(present[1], f"given together with '{present[0]}'", "keep one")
-        return present[0] if present else None
-
-    def number(self, key: str, *, minimum: float | None = None) -> float:
-        v = self.data[key]
-        if isinstance(v, bool) or not isinstance(v, numbers.Real) or not np.isfinite(v):
-            self.fail(key, f"must be a number, got {v!r}", "write a plain number")
-        if minimum is not None and v < minimum:
-            self.fail(key, f"must be >= {minimum:g}, got {v}", f"use a value >= {minimum:g}")
-        return float(v)
-
-    def vector(self, key: str, size: int) -> np.ndarray:
-        v = self.data[key]
-        ok = isinstance(v, (list, tuple)) and len(v) == size
-        ok = ok and all(
-            not isinstance(x, bool) and isinstance(x, numbers.Real) and np.isfinite(x) for x in v
-        )
-        if not ok:
-            self.fail(key, f"must be a list of {size} numbers, got {v!r}", f"give {size} numbers")
-        return np.array(v, dtype=float)
-
-    def interval(self, key: str) -> tuple[float, float]:
-        lo, hi = self.vector(key, 2)
-        if lo > hi:
-            self.fail(key, f"lower bound {lo:g} > upper bound {hi:g}", "write [lo, hi]")
-        return float(lo), float(hi)
-
-    def _angle_key(self, key: str) -> tuple[str | None, float]:
-        """The present spelling of ``key`` [rad] or ``key_deg`` [deg] and its scale to rad."""
-        k = self.one_of(key, key + "_deg")
-        return k, (np.pi / 180.0 if k and k.endswith("_deg") else 1.0)
-
-    def angle(self, key: str) -> float | None:
-        """An angle [rad] given as ``key`` [rad] or ``key_deg``, or None."""
-        k, scale = self._angle_key(key)
-        return None if k is None else self.number(k) * scale
-
-    def angles(self, key: str, size: int) -> np.ndarray | None:
-        """``size`` angles [rad] given as ``key`` [rad] or ``key_deg``, or None."""
-        k, scale = self._angle_key(key)
-        return None if k is None else self.vector(k, size) * scale
-
-    def angle_interval(self, key: str) -> tuple[float, float] | None:
-        """An interval [lo, hi] of angles [rad] given as ``key`` [rad] or ``key_deg``, or None."""
-        k, scale = self._angle_key(key)
-        if k is None:
-            return None
-        lo, hi = self.interval(k)
-        return lo * scale, hi * scale
+def section(file: FilePath, prefix: str, data: Any, allowed: set[str]) -> Fields:
+    """A reader of one mapping of the ``optimizer:`` section; errors name its fields."""
+    return Fields(file, prefix, data, allowed, error=SceneError)
 
 
 @dataclass(frozen=True)
@@ -168,7 +101,7 @@ def parse_constraints(file: FilePath, data: Any) -> FreeConstraints:
     """Reads ``optimizer.constraints`` (free mode)."""
     if data is None:
         return FreeConstraints()
-    sec = Section(file, "optimizer.constraints", data, {"base_z", "max_tilt", "max_tilt_deg"})
+    sec = section(file, "optimizer.constraints", data, {"base_z", "max_tilt", "max_tilt_deg"})
     base_z = sec.interval("base_z") if "base_z" in sec.data else None
     tilt = sec.angle("max_tilt")
     if tilt is not None and not 0.0 <= tilt <= np.pi:
@@ -184,7 +117,7 @@ def parse_floor(file: FilePath, data: Any) -> FloorSpec:
             "{height: 0.0, region: {box: {x: [lo, hi], y: [lo, hi]}}} [m]"
         )
     allowed = {"height", "mount", "mount_rpy", "mount_rpy_deg", "region", "yaw", "yaw_deg"}
-    sec = Section(file, "optimizer.floor", data, allowed)
+    sec = section(file, "optimizer.floor", data, allowed)
     height = sec.number("height") if "height" in sec.data else 0.0
     rpy_key = sec.one_of("mount_rpy", "mount_rpy_deg")
     if "mount" in sec.data and rpy_key:
@@ -200,12 +133,12 @@ def parse_floor(file: FilePath, data: Any) -> FloorSpec:
     yaw = sec.angle_interval("yaw") or (-np.pi, np.pi)
     if "region" not in sec.data:
         sec.fail("region", "missing", "give region: {box: {x: [lo, hi], y: [lo, hi]}} [m]")
-    reg = Section(file, "optimizer.floor.region", sec.data["region"], {"box", "polygon"})
+    reg = section(file, "optimizer.floor.region", sec.data["region"], {"box", "polygon"})
     if reg.one_of("box", "polygon") is None:
         reg.fail("box", "missing", "give box: {x: [lo, hi], y: [lo, hi]} or polygon: [[x, y], ...]")
     polygon = None
     if "box" in reg.data:
-        bx = Section(file, "optimizer.floor.region.box", reg.data["box"], {"x", "y"})
+        bx = section(file, "optimizer.floor.region.box", reg.data["box"], {"x", "y"})
         for k in ("x", "y"):
             if k not in bx.data:
                 bx.fail(k, "missing", f"give {k}: [lo, hi] [m]")
@@ -216,7 +149,7 @@ def parse_floor(file: FilePath, data: Any) -> FloorSpec:
     return FloorSpec(height, np.asarray(mount, dtype=float), name, box, polygon, yaw)
 
 
-def _polygon(reg: Section, v: Any) -> np.ndarray:
+def _polygon(reg: Fields, v: Any) -> np.ndarray:
     try:
         poly = np.asarray(v, dtype=float)
     except (TypeError, ValueError):

@@ -45,11 +45,11 @@ import numpy as np
 from placement.base_modes import (
     MODES,
     BaseMode,
-    Section,
     Stored,
     make_mode,
     parse_constraints,
     parse_floor,
+    section,
 )
 from placement.de import run_de
 from placement.evaluation import Evaluation
@@ -152,7 +152,7 @@ def config_from_scene(scene: Scene) -> OptimizerConfig:
     Raises:
         SceneError: One line naming ``optimizer.<field>`` and the fix.
     """
-    sec = Section(scene.file, "optimizer", scene.optimizer or {}, SECTION_KEYS)
+    sec = section(scene.file, "optimizer", scene.optimizer or {}, SECTION_KEYS)
     values = {}
     for key, v in sec.data.items():
         if key in ("constraints", "floor"):

@@ -37,6 +37,7 @@ import yaml
 
 from placement.approximation import ApproximationOptions, Tolerance
 from placement.collision import CollisionOptions
+from placement.fields import Fields
 from placement.ik import BRANCHES
 from placement.mvr import MvrWeights
 from placement.path import Path, path_from_dict
@@ -100,73 +101,8 @@ class Scene:
     collisions: CollisionOptions | None = None
 
 
-class _Fields:
-    """Reads fields of one mapping with error messages carrying the file and dotted key."""
-
-    def __init__(self, file: FilePath, prefix: str, data: Any, allowed: set[str]):
-        self.file, self.prefix = file, prefix
-        if not isinstance(data, dict):
-            self.fail("", f"must be a mapping, got {type(data).__name__}", "write key: value pairs")
-        unknown = sorted(set(data) - allowed)
-        if unknown:
-            self.fail(unknown[0], "unknown key", f"use one of {sorted(allowed)}")
-        self.data = data
-
-    def fail(self, key: str, problem: str, fix: str):
-        where = f"{self.prefix}.{key}" if self.prefix and key else (self.prefix or key)
-        raise SceneError(f"{self.file}: {where}: {problem}; fix: {fix}")
-
-    def number(
-        self,
-        key: str,
-        default: float | None = None,
-        *,
-        positive: bool = True,
-        scale: dict[str, float] | None = None,
-    ) -> float | None:
-        """A number under ``key`` or one of its unit-suffixed spellings (``key_mm`` ...)."""
-        spelled = [(key, 1.0)] + [(key + suffix, f) for suffix, f in (scale or {}).items()]
-        present = [(k, f) for k, f in spelled if k in self.data]
-        if len(present) > 1:
-            self.fail(present[1][0], f"given together with '{present[0][0]}'", "keep one")
-        if not present:
-            return default
-        k, f = present[0]
-        v = self.data[k]
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
-            self.fail(k, f"must be a number, got {v!r}", "write a plain number")
-        if positive and v <= 0:
-            self.fail(k, f"must be > 0, got {v}", "use a positive value")
-        return float(v) * f
-
-    def vector(self, key: str, size: int, *, scale: float = 1.0, positive: bool = False):
-        v = self.data[key]
-        try:
-            arr = np.asarray(v, dtype=float)
-        except (TypeError, ValueError):
-            arr = np.zeros(0)
-        if arr.shape != (size,) or not np.all(np.isfinite(arr)):
-            self.fail(key, f"must be a list of {size} numbers, got {v!r}", f"give {size} numbers")
-        if positive and np.any(arr <= 0):
-            self.fail(key, "entries must be > 0", "use positive weights")
-        return arr * scale
-
-    def integer(self, key: str, default: int) -> int:
-        v = self.data.get(key, default)
-        if isinstance(v, bool) or not isinstance(v, int) or v < 1:
-            self.fail(key, f"must be a positive integer, got {v!r}", "write e.g. 3")
-        return int(v)
-
-
-def _angles(f: _Fields, key: str, size: int) -> np.ndarray | None:
-    """A vector given as ``key`` [rad] or ``key_deg``."""
-    if key in f.data and key + "_deg" in f.data:
-        f.fail(key + "_deg", f"given together with '{key}'", "keep one")
-    if key in f.data:
-        return f.vector(key, size)
-    if key + "_deg" in f.data:
-        return f.vector(key + "_deg", size, scale=np.pi / 180.0)
-    return None
+def _fields(file: FilePath, prefix: str, data: Any, allowed: set[str]) -> Fields:
+    return Fields(file, prefix, data, allowed, error=SceneError)
 
 
 def load_scene(path: str | FilePath) -> Scene:
@@ -192,12 +128,12 @@ def load_scene(path: str | FilePath) -> Scene:
 
 def scene_from_dict(raw: Any, file: FilePath) -> Scene:
     """Builds a scene from its parsed YAML; ``file`` anchors relative paths and errors."""
-    top = _Fields(file, "", raw, TOP_KEYS)
+    top = _fields(file, "", raw, TOP_KEYS)
     for key in ("robot", "path", "speed", "tolerance"):
         if key not in raw:
             top.fail(key, "missing", f"add a '{key}:' section (see placement/scene.py)")
 
-    rf = _Fields(file, "robot", raw["robot"], {"model", "site", "base_body", "ik"})
+    rf = _fields(file, "robot", raw["robot"], {"model", "site", "base_body", "ik"})
     if "model" not in rf.data:
         rf.fail("model", "missing", "give the robot's MJCF file, relative to the scene file")
     model_path = (file.parent / str(rf.data["model"])).resolve()
@@ -228,14 +164,14 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
     except (ValueError, TypeError, KeyError) as exc:
         raise SceneError(f"{file}: {exc}") from None
 
-    tf = _Fields(
+    tf = _fields(
         file,
         "tolerance",
         raw["tolerance"],
         {"position", "position_mm", "orientation", "orientation_deg"},
     )
-    pos_tol = tf.number("position", scale={"_mm": 1e-3})
-    ori_tol = tf.number("orientation", scale={"_deg": np.pi / 180.0})
+    pos_tol = tf.number("position", positive=True, scale={"_mm": 1e-3})
+    ori_tol = tf.number("orientation", positive=True, scale={"_deg": np.pi / 180.0})
     if pos_tol is None or ori_tol is None:
         tf.fail(
             "position" if pos_tol is None else "orientation",
@@ -246,13 +182,13 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
 
     weights = MvrWeights.identity(robot.n)
     if "mvr" in raw:
-        mf = _Fields(file, "mvr", raw["mvr"], {"wx", "wq"})
+        mf = _fields(file, "mvr", raw["mvr"], {"wx", "wq"})
         weights = MvrWeights(
             mf.vector("wx", 6, positive=True) if "wx" in mf.data else weights.wx,
             mf.vector("wq", robot.n, positive=True) if "wq" in mf.data else weights.wq,
         )
 
-    cf = _Fields(
+    cf = _fields(
         file,
         "checks",
         raw.get("checks", {}) or {},
@@ -260,7 +196,7 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
     )
     options = ApproximationOptions(
         tolerance=tolerance,
-        sigma_min=cf.number("sigma_min", 1e-3),
+        sigma_min=cf.number("sigma_min", 1e-3, positive=True),
         max_nodes=cf.integer("max_nodes", 128),
         deviation_checks=cf.integer("deviation_checks", 3),
         march_samples=cf.integer("march_samples", 16),
@@ -268,13 +204,13 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
 
     placement = Placement()
     if raw.get("base") is not None:
-        bf = _Fields(
+        bf = _fields(
             file,
             "base",
             raw["base"],
             {"q_start", "q_start_deg", "pos", "quat", "branch", "ammvr", "date", "method", "seed"},
         )
-        q_start = _angles(bf, "q_start", robot.n)
+        q_start = bf.angles("q_start", robot.n)
         pos = bf.vector("pos", 3) if "pos" in bf.data else None
         quat = bf.vector("quat", 4) if "quat" in bf.data else None
         if (pos is None) != (quat is None):
@@ -299,7 +235,7 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
         top.fail("optimizer", "must be a mapping", "write key: value pairs")
     collisions = None
     if raw.get("collisions") is not None:
-        kf = _Fields(
+        kf = _fields(
             file,
             "collisions",
             raw["collisions"],
@@ -311,10 +247,8 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
         collisions = CollisionOptions(
             enabled=enabled,
             samples_per_segment=kf.integer("samples_per_segment", 8),
-            margin=kf.number("margin", 0.0, positive=False, scale={"_mm": 1e-3}),
+            margin=kf.number("margin", 0.0, minimum=0.0, scale={"_mm": 1e-3}),
         )
-        if collisions.margin < 0:
-            kf.fail("margin", "must be >= 0", "give a penetration depth to tolerate, e.g. 0")
 
     name = str(raw.get("name", file.stem))
     scene = Scene(
