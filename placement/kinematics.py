@@ -46,7 +46,33 @@ def _to_world(pose: Pose, jac: np.ndarray | None, base: Pose | None):
     return world, jac
 
 
-class MujocoKinematics:
+class _Batched:
+    """The shared interface: one configuration (n,) or a batch (N, n), optional base."""
+
+    def _run(self, q: np.ndarray, with_jac: bool) -> tuple[Pose, np.ndarray | None]:
+        """Base-frame pose (N,) and Jacobians (N, 6, n) of a batch q (N, n)."""
+        raise NotImplementedError
+
+    def _batch(self, q: np.ndarray, base: Pose | None, with_jac: bool):
+        q = np.asarray(q, dtype=float)
+        single = q.ndim == 1
+        pose, jac = self._run(q[None] if single else q, with_jac)
+        pose, jac = _to_world(pose, jac, base)
+        if single:
+            pose = pose[0]
+            jac = None if jac is None else jac[0]
+        return pose, jac
+
+    def forward(self, q: np.ndarray, base: Pose | None = None) -> Pose:
+        """TCP pose for q (n,) or (N, n) [rad]."""
+        return self._batch(q, base, with_jac=False)[0]
+
+    def forward_jacobian(self, q: np.ndarray, base: Pose | None = None) -> tuple[Pose, np.ndarray]:
+        """TCP pose and geometric Jacobian [v; omega] (6, n) or (N, 6, n)."""
+        return self._batch(q, base, with_jac=True)
+
+
+class MujocoKinematics(_Batched):
     """Reference kinematics: MuJoCo calls, one configuration at a time.
 
     Args:
@@ -72,26 +98,10 @@ class MujocoKinematics:
         jac = np.vstack([self._jacp[:, r.dof_adr], self._jacr[:, r.dof_adr]])
         return pos, rot, jac
 
-    def _batch(self, q: np.ndarray, base: Pose | None, with_jac: bool):
-        q = np.asarray(q, dtype=float)
-        single = q.ndim == 1
-        qb = q[None] if single else q
-        out = [self._one(qi, with_jac) for qi in qb]
+    def _run(self, q: np.ndarray, with_jac: bool) -> tuple[Pose, np.ndarray | None]:
+        out = [self._one(qi, with_jac) for qi in q]
         pose = Pose(np.array([o[0] for o in out]), np.array([o[1] for o in out]))
-        jac = np.array([o[2] for o in out]) if with_jac else None
-        pose, jac = _to_world(pose, jac, base)
-        if single:
-            pose = pose[0]
-            jac = None if jac is None else jac[0]
-        return pose, jac
-
-    def forward(self, q: np.ndarray, base: Pose | None = None) -> Pose:
-        """TCP pose for q (n,) or (N, n) [rad]."""
-        return self._batch(q, base, with_jac=False)[0]
-
-    def forward_jacobian(self, q: np.ndarray, base: Pose | None = None) -> tuple[Pose, np.ndarray]:
-        """TCP pose and geometric Jacobian (6, n) or (N, 6, n) from ``mj_jacSite``."""
-        return self._batch(q, base, with_jac=True)
+        return pose, (np.array([o[2] for o in out]) if with_jac else None)
 
 
 def _axis_angle_mats(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
@@ -101,7 +111,7 @@ def _axis_angle_mats(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
     return np.eye(3) + s * k + (1.0 - c) * (k @ k)
 
 
-class ChainKinematics:
+class ChainKinematics(_Batched):
     """Vectorized kinematics of the compiled model's serial chain (hinges only).
 
     Args:
@@ -178,21 +188,3 @@ class ChainKinematics:
         p = np.stack(anchors, axis=2)
         jv = np.cross(z, tcp[:, :, None] - p, axis=1)
         return Pose(tcp, tcp_rot), np.concatenate([jv, z], axis=1)
-
-    def _batch(self, q: np.ndarray, base: Pose | None, with_jac: bool):
-        q = np.asarray(q, dtype=float)
-        single = q.ndim == 1
-        pose, jac = self._run(q[None] if single else q, with_jac)
-        pose, jac = _to_world(pose, jac, base)
-        if single:
-            pose = pose[0]
-            jac = None if jac is None else jac[0]
-        return pose, jac
-
-    def forward(self, q: np.ndarray, base: Pose | None = None) -> Pose:
-        """TCP pose for q (n,) or (N, n) [rad]."""
-        return self._batch(q, base, with_jac=False)[0]
-
-    def forward_jacobian(self, q: np.ndarray, base: Pose | None = None) -> tuple[Pose, np.ndarray]:
-        """TCP pose and geometric Jacobian (6, n) or (N, 6, n)."""
-        return self._batch(q, base, with_jac=True)
