@@ -26,6 +26,7 @@ from placement.batched import BatchedEvaluator, MemoizedFitness, ParallelEvaluat
 from placement.fitness import population_fitness  # noqa: E402
 from placement.ga import GaSettings, run_ga  # noqa: E402
 from placement.kinematics import ChainKinematics  # noqa: E402
+from placement.optimize import config_from_scene  # noqa: E402
 from placement.scene import load_scene  # noqa: E402
 
 SCENE = ROOT / "scenes" / "paper_puma560.yaml"
@@ -64,11 +65,14 @@ def rate(fn, batches) -> tuple[float, float]:
     return n / dt, dt
 
 
-def ga_run(scene, fitness, population=200, generations=500, seed=1):
+def ga_run(scene, fitness, generations=500, mutation=None):
+    """A GA run with the scene's optimizer settings (Table 1, simulation 1), no stall stop."""
+    cfg = config_from_scene(scene)
+    settings = GaSettings(population=cfg.population, generations=generations,
+                          crossover=cfg.crossover, mutation=mutation or cfg.mutation,
+                          seed=cfg.seed, stall=10**6)
     t = time.perf_counter()
-    res = run_ga(fitness, scene.robot.lower, scene.robot.upper,
-                 GaSettings(population=population, generations=generations, seed=seed,
-                            mutation=0.1, stall=10**6))
+    res = run_ga(fitness, scene.robot.lower, scene.robot.upper, settings)
     return time.perf_counter() - t, res
 
 
@@ -128,7 +132,9 @@ def main() -> None:
     print(f"ratio batched / serial         {batched_rate / serial_rate:10.1f} x")
 
     # (b) a full 200 x 500 GA run, three ways, and the peak memory.
-    print(f"\n## (b) full GA run 200 x {gens} (seed 1), wall time")
+    cfg = config_from_scene(scene)
+    print(f"\n## (b) full GA run {cfg.population} x {gens}, the scene's settings (p_c "
+          f"{cfg.crossover}, p_m {cfg.mutation}, seed {cfg.seed}, no stall stop), wall time")
     ev = BatchedEvaluator(scene)
     t_plain, res = ga_run(scene, lambda x: ev.evaluate(x).fitness, generations=gens)
     print(f"batched                        {t_plain:8.2f} s   best AMMVR {res.best_fitness:.6f}")
@@ -143,7 +149,13 @@ def main() -> None:
     print(f"batched + memo, 2 processes    {t_par:8.2f} s   best AMMVR {res_p.best_fitness:.6f}")
     same = res.best_fitness == res_m.best_fitness == res_p.best_fitness
     print(f"same result all three ways     {same}")
-    print(f"peak RSS                       {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:8.0f} MiB")
+    ev = BatchedEvaluator(scene)
+    memo = MemoizedFitness(lambda q, b: ev.evaluate(q, b).fitness)
+    t_hi, res_hi = ga_run(scene, memo, generations=gens, mutation=0.1)
+    print(f"batched + memo, p_m 0.1        {t_hi:8.2f} s   best AMMVR {res_hi.best_fitness:.6f}"
+          "   (more feasible members: more nodes to place)")
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    print(f"peak RSS                       {rss:8.0f} MiB")
 
     # (c) cost vs tolerance, and vs population size.
     print("\n## (c1) cost vs tolerance (the populations of (a), batched)")
