@@ -97,9 +97,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="machine-readable output")
     p.set_defaults(func=cmd_evaluate)
     from placement.cli_optimize import register as register_optimize
+    from placement.cli_validate import register as register_validate
     from placement.cli_visual import register as register_visual
 
-    for register in (register_optimize, register_visual):
+    for register in (register_optimize, register_visual, register_validate):
         register(sub)
     return parser
 

@@ -84,7 +84,7 @@ def _plain(x: Any) -> Any:
     if isinstance(x, np.ndarray):
         return _plain(x.tolist())
     if isinstance(x, np.generic):
-        return x.item()
+        x = x.item()
     if isinstance(x, float) and not np.isfinite(x):
-        return None
+        return None  # JSON has no inf / nan
     return x

@@ -105,7 +105,8 @@ class Robot:
         try:
             model = mujoco.MjModel.from_xml_path(str(path))
         except ValueError as exc:
-            raise RobotModelError(f"{path}: MuJoCo cannot compile it: {exc}") from None
+            first = str(exc).strip().splitlines()[0] if str(exc).strip() else "unknown error"
+            raise RobotModelError(f"{path}: MuJoCo cannot compile it: {first}") from None
         site_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, site)
         if site_id < 0:
             raise RobotModelError(f"{path}: no site named '{site}'; set robot.site in the scene")

@@ -56,7 +56,6 @@ TOP_KEYS = {
     "optimizer",
     "history",
     "workcell",
-    "validation",
     "collisions",
 }
 

@@ -52,6 +52,10 @@
     <!-- Joint-speed limits [rad/s] = (100 95 100 150 130 110) deg/s: benchmark values often
          used for the PUMA 560 in the literature, not a manufacturer datasheet. -->
     <numeric name="joint_speed_limits" data="1.7453292519943295 1.6580627893946132 1.7453292519943295 2.6179938779914944 2.2689280275926285 1.9198621771937625"/>
+    <!-- Joint-acceleration limits [rad/s^2] = (45 40 75 70 90 80) deg/s^2: ASSUMED benchmark
+         values (Lin, Chang and Luh 1983, quoted with the speed limits above for the PUMA),
+         not a manufacturer datasheet; only `placement validate` reads them. -->
+    <numeric name="joint_accel_limits" data="0.7853981633974483 0.6981317007977318 1.3089969389957472 1.2217304763960306 1.5707963267948966 1.3962634015954636"/>
   </custom>
 
   <asset>
