@@ -9,7 +9,7 @@ must reproduce its nodes exactly.
 Departures from the paper's literal text (see docs/method.md):
 
 - the deviation of a segment is tested at ``deviation_checks`` interior points
-  (1/4, 1/2, 3/4 by default) rather than only at the midpoint, and the initial nodes
+  (5 by default, at 90% of the tolerance) rather than only at the midpoint, and the initial nodes
   include the path's breakpoints (segment joins, spline inflections), so a symmetric
   S-shaped segment cannot pass with a straight-line spline;
 - dO is the geodesic angle 2 acos(|<Q_d, Q_r>|), not the sign-sensitive acos(Q_d . Q_r);
@@ -26,6 +26,7 @@ import numpy as np
 
 from placement.ik import BranchSolver
 from placement.kinematics import Kinematics
+from placement.mvr import MvrWeights, mvr
 from placement.path import Path
 from placement.pose import Pose
 from placement.robot import Robot
@@ -56,15 +57,33 @@ class ApproximationOptions:
         max_nodes: Cap on the node count; a candidate that needs more is infeasible.
         deviation_checks: Interior points per segment where deviations are tested
             (1 = the paper's midpoint only).
+        deviation_margin: Fraction of the tolerances the check points must meet, so that
+            the deviation between them stays within the full tolerance (1 = the paper's).
+            Measured on 400 feasible candidates of the shipped scenes, the dense maximum
+            of a segment exceeded its sampled maximum by up to 22% with 3 check points
+            and 7% with 5; 5 points and 0.9 keep the dense deviation inside.
         march_samples: Samples of the coarse IK march that fixes wrist wraps and warm
             starts the Newton solver.
+        mvr_tolerance: When set, a segment within the deviation bounds is still split if
+            the MVR at its middle check point dips more than this fraction below the
+            smaller MVR of its two end nodes, so that the node minimum (the AMMVR) follows the
+            spline's true minimum; None is the paper's rule (deviations only).
+        weights: W_x, W_q of the MVR, used by ``mvr_tolerance``.
     """
 
     tolerance: Tolerance
     sigma_min: float = 1e-3
     max_nodes: int = 128
-    deviation_checks: int = 3
+    deviation_checks: int = 5
+    deviation_margin: float = 0.9
     march_samples: int = 16
+    mvr_tolerance: float | None = None
+    weights: MvrWeights | None = None
+
+    def mid_check(self) -> int:
+        """Index of the check point nearest the segment's middle, where MVR dips are tested
+        (testing every check point cost half again the run time for little gain)."""
+        return int(np.argmin(np.abs(self.check_points() - 0.5)))
 
     def check_points(self) -> np.ndarray:
         k = self.deviation_checks
@@ -158,6 +177,12 @@ def hermite(
     q = q0 + d0 * x + qc * x**2 + qd * x**3
     dqds = d0 + 2.0 * qc * x + 3.0 * qd * x**2
     return q, dqds
+
+
+def node_mvr(node: Node, weights: MvrWeights) -> float:
+    """Eq. (22) at a node. X_dot_r = J q_dot is taken as J dq/ds = dX_d/ds: the MVR
+    depends on the direction only, and this one is defined where s_dot = 0 too."""
+    return float(mvr(node.jac, node.jac @ node.dq_ds, weights))
 
 
 def free_base(path: Path, kinematics: Kinematics, q_start: np.ndarray) -> Pose:
@@ -270,6 +295,18 @@ class _Approximator:
             )
         return Node(float(s), q, dq_ds, qdot, jac, smin)
 
+    def mvr_dips(self, a: Node, b: Node, q: np.ndarray, dq: np.ndarray) -> bool:
+        """True when the MVR at the middle check point falls below ``mvr_tolerance`` of
+        the smaller end-node MVR."""
+        tol = self.opt.mvr_tolerance
+        if tol is None:
+            return False
+        mid = self.opt.mid_check()
+        _, jac = self.kin.forward_jacobian(q[mid], self.base)
+        inner = float(mvr(jac, jac @ dq[mid], self.opt.weights))
+        ends = min(node_mvr(a, self.opt.weights), node_mvr(b, self.opt.weights))
+        return inner < (1.0 - tol) * ends
+
     def solve(self, s: float, q_ref: np.ndarray) -> np.ndarray:
         q, ok = self.solver.solve(self.base_inv @ self.target(s), q_ref)
         if not bool(ok):
@@ -306,20 +343,24 @@ class _Approximator:
         ]
 
     def run(self, q_start: np.ndarray) -> list[Node]:
+        start = self.node(0.0, q_start)  # a bad q_s is named before the march runs
         first = self.march(q_start)
-        nodes = [self.node(s, q) for s, q in first]
-        tol, t = self.opt.tolerance, self.opt.check_points()
+        nodes = [start] + [self.node(s, q) for s, q in first[1:]]
+        tol, t, margin = self.opt.tolerance, self.opt.check_points(), self.opt.deviation_margin
         stack = [(nodes[i], nodes[i + 1]) for i in reversed(range(len(nodes) - 1))]
         done: list[Node] = [nodes[0]]
         count = len(nodes)
         while stack:
             a, b = stack.pop()
-            q, _ = hermite(a.s, b.s, a.q, b.q, a.dq_ds, b.dq_ds, t)
+            q, dq = hermite(a.s, b.s, a.q, b.q, a.dq_ds, b.dq_ds, t)
             actual = self.kin.forward(q, self.base)
             desired = self.target(a.s + t * (b.s - a.s))
             dp = np.linalg.norm(actual.pos - desired.pos, axis=-1)
             do = mat_angle(desired.rot, actual.rot)
-            if np.all(dp <= tol.position) and np.all(do <= tol.orientation):  # Step 5
+            within = np.all(dp <= tol.position * margin) and np.all(
+                do <= tol.orientation * margin
+            )  # Step 5, at the check points, with the sampling margin
+            if within and not self.mvr_dips(a, b, q, dq):
                 done.append(b)
                 continue
             if b.s - a.s < MIN_SEGMENT * self.path.length:

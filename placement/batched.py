@@ -79,7 +79,13 @@ def _hermite(h, q0, q1, d0, d1, t):
     qd = -2.0 * dq / hh**3 + (d1 + d0) / hh**2
     x = (t[None, :] * h[:, None])[:, :, None]
     q = q0[:, None] + d0[:, None] * x + qc[:, None] * x**2 + qd[:, None] * x**3
-    return q
+    dq_ds = d0[:, None] + 2.0 * qc[:, None] * x + 3.0 * qd[:, None] * x**2
+    return q, dq_ds
+
+
+def _take(seg: dict[str, np.ndarray], mask: np.ndarray) -> dict[str, np.ndarray]:
+    """The segments (a dict of per-segment arrays) where mask holds."""
+    return {k: v[mask] for k, v in seg.items()}
 
 
 class BatchedEvaluator:
@@ -126,6 +132,27 @@ class BatchedEvaluator:
             good[unsure] = np.linalg.svd(jac[unsure], compute_uv=False)[:, -1] > thr
         return good
 
+    def _within(self, q: np.ndarray, s: np.ndarray, base: Pose) -> np.ndarray:
+        """dP and dO within the tolerances times the margin (Eq. 20-21), per row."""
+        tol, margin = self.opt.tolerance, self.opt.deviation_margin
+        actual = self.kin.forward(q, base)
+        pos, rot, _, _ = self.cache.lookup(s)
+        dp = np.linalg.norm(actual.pos - pos, axis=1)
+        return (dp <= tol.position * margin) & (
+            mat_angle(rot, actual.rot) <= tol.orientation * margin
+        )
+
+    def _mvr_dips(self, accepted, q_mid, dq_mid, base: Pose, seg) -> np.ndarray:
+        """Per segment: accepted, yet the MVR at the middle check point falls more than
+        ``mvr_tolerance`` below its end nodes' (see ApproximationOptions)."""
+        rows = np.nonzero(accepted)[0]
+        _, jac = self.kin.forward_jacobian(q_mid[rows], base[rows])
+        inner = mvr(jac, np.einsum("kij,kj->ki", jac, dq_mid[rows]), self.scene.weights)
+        ends = (1.0 - self.opt.mvr_tolerance) * np.minimum(seg["ra"], seg["rb"])[rows]
+        dips = np.zeros(len(accepted), dtype=bool)
+        dips[rows] = inner < ends
+        return dips
+
     def _node_checks(self, q, s, base: Pose):
         """Eq. (14)-(16) for nodes (M,): ok (M,), MVR (M,) (0 where not ok), dq/ds."""
         r = self.robot
@@ -146,10 +173,8 @@ class BatchedEvaluator:
         rows, jac, d, qdot, dx = rows[fast], jac[fast], d[fast], qdot[fast], dx[fast]
         ok[rows] = True
         dq_ds[rows] = d
-        xdot = np.einsum("kij,kj->ki", jac, qdot)
-        # Where s_dot = 0 (ends of a trapezoidal law) the direction is dX/ds: same MVR.
-        xdot = np.where(np.linalg.norm(xdot, axis=1, keepdims=True) > 0, xdot, dx)
-        rv[rows] = mvr(jac, xdot, self.scene.weights)
+        # Eq. (22) along J dq/ds = dX_d/ds, as placement.approximation.node_mvr.
+        rv[rows] = mvr(jac, np.einsum("kij,kj->ki", jac, d), self.scene.weights)
         return ok, rv, dq_ds
 
     def evaluate(self, q_start: np.ndarray, base: Pose | None = None) -> BatchedResult:
@@ -195,41 +220,53 @@ class BatchedEvaluator:
         kept = [(cand, s_flat, q0.reshape(-1, q_start.shape[1]), dq)] if collide else []
         dq = dq.reshape(npop, n0, -1)
 
-        # Segment queue: candidate, s and (q, dq/ds) of both ends.
+        # Segment queue: candidate c, and s, q, dq/ds and MVR of both ends (a, b).
         c = np.repeat(np.arange(npop), n0 - 1)
-        sa, sb = np.tile(s0[:-1], npop), np.tile(s0[1:], npop)
-        qa, qb = q0[:, :-1].reshape(len(c), -1), q0[:, 1:].reshape(len(c), -1)
-        da, db = dq[:, :-1].reshape(len(c), -1), dq[:, 1:].reshape(len(c), -1)
-        keep = alive[c]
-        c, sa, sb, qa, qb, da, db = (x[keep] for x in (c, sa, sb, qa, qb, da, db))
-        tol = self.opt.tolerance
+        rv = rv.reshape(npop, n0)
+        seg = {
+            "c": c,
+            "sa": np.tile(s0[:-1], npop), "sb": np.tile(s0[1:], npop),
+            "qa": q0[:, :-1].reshape(len(c), -1), "qb": q0[:, 1:].reshape(len(c), -1),
+            "da": dq[:, :-1].reshape(len(c), -1), "db": dq[:, 1:].reshape(len(c), -1),
+            "ra": rv[:, :-1].reshape(-1), "rb": rv[:, 1:].reshape(-1),
+        }  # fmt: skip
+        seg = _take(seg, alive[c])
         t = self.t_check
-        m = len(t)
-        while len(c):
-            h = sb - sa
-            q = _hermite(h, qa, qb, da, db, t).reshape(len(c) * m, -1)
-            cc = np.repeat(c, m)
-            actual = self.kin.forward(q, base[cc])
-            s_chk = (sa[:, None] + t[None, :] * h[:, None]).reshape(-1)
-            pos, rot, _, _ = self.cache.lookup(s_chk)
-            dp = np.linalg.norm(actual.pos - pos, axis=1).reshape(-1, m)
-            do = mat_angle(rot, actual.rot).reshape(-1, m)
-            split = ~(np.all(dp <= tol.position, axis=1) & np.all(do <= tol.orientation, axis=1))
-            c, sa, sb, qa, qb, da, db, h = (x[split] for x in (c, sa, sb, qa, qb, da, db, h))
-            if not len(c):
+        m, mid = len(t), self.opt.mid_check()
+        while len(seg["c"]):
+            c, h = seg["c"], seg["sb"] - seg["sa"]
+            q, dq_chk = _hermite(h, seg["qa"], seg["qb"], seg["da"], seg["db"], t)
+            # Step 4-5, staged: the middle check point first, then the others only for
+            # the segments it passes (same verdict as testing all, far fewer FK rows).
+            split = ~self._within(q[:, mid], seg["sa"] + t[mid] * h, base[c])
+            rest = np.nonzero(~split)[0]
+            if len(rest) and m > 1:
+                others = np.delete(np.arange(m), mid)
+                s_o = seg["sa"][rest, None] + t[None, others] * h[rest, None]
+                ok = self._within(
+                    q[rest][:, others].reshape(len(rest) * (m - 1), -1),
+                    s_o.reshape(-1),
+                    base[np.repeat(c[rest], m - 1)],
+                )
+                split[rest] = ~ok.reshape(-1, m - 1).all(axis=1)
+            if self.opt.mvr_tolerance is not None and not split.all():
+                split |= self._mvr_dips(~split, q[:, mid], dq_chk[:, mid], base[c], seg)
+            seg = _take(seg, split)
+            if not len(seg["c"]):
                 break
             # Too fine a split means a jump; more nodes than the cap is infeasible.
+            c, h = seg["c"], seg["sb"] - seg["sa"]
             alive[c[h < MIN_SEGMENT * self.length]] = False
             count += np.bincount(c, minlength=npop)
             alive &= count <= self.opt.max_nodes
-            live = alive[c]
-            c, sa, sb, qa, qb, da, db, h = (x[live] for x in (c, sa, sb, qa, qb, da, db, h))
-            if not len(c):
+            seg = _take(seg, alive[c])
+            if not len(seg["c"]):
                 break
             # Step 3: a new node at the midpoint, IK warm-started from the spline.
-            sm = 0.5 * (sa + sb)
-            q_pred = _hermite(h, qa, qb, da, db, np.array([0.5]))[:, 0]
-            qm, ok = self.ik.solve(self._targets(inv[c], sm), branch[c], q_pred)
+            c, h = seg["c"], seg["sb"] - seg["sa"]
+            sm = 0.5 * (seg["sa"] + seg["sb"])
+            q_pred = _hermite(h, seg["qa"], seg["qb"], seg["da"], seg["db"], np.array([0.5]))
+            qm, ok = self.ik.solve(self._targets(inv[c], sm), branch[c], q_pred[0][:, 0])
             okn, rvm, dm = self._node_checks(qm, sm, base[c])
             ok &= okn
             alive[c[~ok]] = False
@@ -237,13 +274,10 @@ class BatchedEvaluator:
             if collide:
                 kept.append((c[ok], sm[ok], qm[ok], dm[ok]))
             live = alive[c]
-            c, sa, sb, qa, qb, da, db, sm, qm, dm = (
-                x[live] for x in (c, sa, sb, qa, qb, da, db, sm, qm, dm)
-            )
-            c = np.concatenate([c, c])
-            sa, sb = np.concatenate([sa, sm]), np.concatenate([sm, sb])
-            qa, qb = np.concatenate([qa, qm]), np.concatenate([qm, qb])
-            da, db = np.concatenate([da, dm]), np.concatenate([dm, db])
+            seg, sm, qm, dm, rvm = _take(seg, live), sm[live], qm[live], dm[live], rvm[live]
+            left = {**seg, "sb": sm, "qb": qm, "db": dm, "rb": rvm}
+            right = {**seg, "sa": sm, "qa": qm, "da": dm, "ra": rvm}
+            seg = {k: np.concatenate([left[k], right[k]]) for k in seg}
         if collide:
             self._reject_collisions(alive, base, kept)
         fitness = np.where(alive, ammvr, 0.0)

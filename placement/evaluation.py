@@ -19,6 +19,7 @@ from placement.approximation import (
     approximate,
     free_base,
     hermite,
+    node_mvr,
 )
 from placement.ik import BRANCHES, AnalyticBranch, BranchSolver, NewtonBranch, Puma560IK
 from placement.kinematics import Kinematics, MujocoKinematics
@@ -165,15 +166,23 @@ def make_solver(scene: Scene, kinematics: Kinematics, branch: int | None) -> Bra
 
 
 def node_reports(scene: Scene, nodes: list[Node]) -> list[NodeReport]:
-    """MVR (Eq. 22), manipulability and condition number at each node."""
+    """MVR (Eq. 22, see :func:`placement.approximation.node_mvr`), manipulability and
+    condition number at each node."""
     if not nodes:
         return []
     jac = np.array([n.jac for n in nodes])
-    xdot = np.einsum("kij,kj->ki", jac, np.array([n.qdot for n in nodes]))  # Xdot_r = J q_dot
-    r = mvr(jac, xdot, scene.weights)
     mm, cn = manipulability(jac), condition_number(jac)
     return [
-        NodeReport(n.s, n.q, n.dq_ds, n.qdot, float(r[i]), float(mm[i]), float(cn[i]), n.sigma_min)
+        NodeReport(
+            n.s,
+            n.q,
+            n.dq_ds,
+            n.qdot,
+            node_mvr(n, scene.weights),
+            float(mm[i]),
+            float(cn[i]),
+            n.sigma_min,
+        )
         for i, n in enumerate(nodes)
     ]
 

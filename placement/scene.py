@@ -13,7 +13,9 @@ A scene is a YAML file (keys below; lengths in m, angles in rad unless a key end
     speed: {type: constant, duration: 5.0}      # see placement.speed_law
     tolerance: {position_mm: 1.0, orientation_deg: 0.1}
     mvr: {wx: [1, 1, 1, 1, 1, 1], wq: [1, 1, 1, 1, 1, 1]}   # diagonal W_x, W_q
-    checks: {sigma_min: 0.001, max_nodes: 128, deviation_checks: 3, march_samples: 16}
+    checks: {sigma_min: 0.001, max_nodes: 128, deviation_checks: 5, deviation_margin: 0.9,
+             march_samples: 16,
+             mvr_tolerance: 0.01}               # split where the MVR dips between nodes
     base:                                   # the placement under study (optional)
       q_start_deg: [...]                    # start configuration q_s (free base, Fig. 2)
       pos: [x, y, z]                        # and/or a base pose; with a pose and no q_s,
@@ -191,14 +193,24 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
         file,
         "checks",
         raw.get("checks", {}) or {},
-        {"sigma_min", "max_nodes", "deviation_checks", "march_samples"},
+        {
+            "sigma_min",
+            "max_nodes",
+            "deviation_checks",
+            "deviation_margin",
+            "march_samples",
+            "mvr_tolerance",
+        },
     )
     options = ApproximationOptions(
         tolerance=tolerance,
         sigma_min=cf.number("sigma_min", 1e-3, positive=True),
         max_nodes=cf.integer("max_nodes", 128),
-        deviation_checks=cf.integer("deviation_checks", 3),
+        deviation_checks=cf.integer("deviation_checks", 5),
+        deviation_margin=cf.number("deviation_margin", 0.9, positive=True),
         march_samples=cf.integer("march_samples", 16),
+        mvr_tolerance=cf.number("mvr_tolerance", None, positive=True),
+        weights=weights,
     )
 
     placement = Placement()

@@ -171,3 +171,33 @@ def test_node_cap_makes_a_candidate_infeasible():
 def test_options_check_points():
     opts = ApproximationOptions(Tolerance(1e-3, 1e-3), deviation_checks=3)
     np.testing.assert_allclose(opts.check_points(), [0.25, 0.5, 0.75])
+
+
+def test_dense_deviations_stay_within_tolerance_for_many_candidates():
+    """Not just the shipped placements: 60 feasible random starts of the paper scene."""
+    from placement.batched import BatchedEvaluator
+    from placement.kinematics import ChainKinematics
+
+    scene = load_scene(ROOT / "scenes" / "paper_puma560.yaml")
+    kin = ChainKinematics(scene.robot)
+    q = np.random.default_rng(5).uniform(scene.robot.lower, scene.robot.upper, (12000, 6))
+    feasible = q[BatchedEvaluator(scene).evaluate(q).feasible][:60]
+    assert len(feasible) >= 40
+    # With checks.mvr_tolerance the node minimum also follows the spline's MVR minimum
+    # (without it, the paper's rule, we measured up to 2.8% on these candidates).
+    refined = dataclasses.replace(
+        scene, options=dataclasses.replace(scene.options, mvr_tolerance=0.01)
+    )
+    checked = 0
+    for qi in feasible:
+        base = free_base(scene.path, kin, qi)
+        ev = evaluate_at(scene, qi, base, kinematics=kin)
+        assert ev.max_position_deviation <= scene.tolerance.position
+        assert ev.max_orientation_deviation <= scene.tolerance.orientation
+        ev = evaluate_at(refined, qi, base, kinematics=kin)
+        if not ev.feasible:  # a node added at an MVR dip may break a node check
+            continue
+        checked += 1
+        assert ev.max_position_deviation <= scene.tolerance.position
+        assert abs(ev.ammvr - ev.dense_min_mvr) <= 0.02 * ev.dense_min_mvr
+    assert checked >= 30

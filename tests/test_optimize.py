@@ -148,9 +148,15 @@ def test_write_back_keeps_comments_and_other_bytes(written):
     scene_path, _ = written
     old_lines = PAPER.read_text().splitlines()
     new_lines = scene_path.read_text().splitlines()
-    comments = [ln for ln in old_lines if ln.lstrip().startswith("#")]
+    start = next(i for i, ln in enumerate(old_lines) if ln.startswith("base:"))
+    end = next(
+        (i for i in range(start + 1, len(old_lines)) if old_lines[i][:1] not in ("", " ", "#")),
+        len(old_lines),
+    )
+    # Comments outside the rewritten base: block all survive, in order.
+    outside = old_lines[:start] + old_lines[end:]
+    comments = [ln for ln in outside if ln.lstrip().startswith("#")]
     assert [ln for ln in new_lines if ln in comments] == comments
-    start = old_lines.index("base:")
     # Everything before the base block is byte-identical except the rewritten model path.
     for a, b in zip(old_lines[:start], new_lines[:start], strict=True):
         assert a == b or a.strip().startswith("model:")
@@ -162,10 +168,12 @@ def test_in_place_write_appends_history(tmp_path, capsys):
     scene.write_text(text)
     argv = ["optimize", scene, "--result", tmp_path / "r.json", "--quiet", *SMALL]
     assert run(argv, capsys)[0] == 0
+    before = len(yaml.safe_load(text).get("history") or [])
     first = yaml.safe_load(scene.read_text())
+    assert len(first["history"]) == before + 1
     assert run([*argv, "--seed", "1"], capsys)[0] == 0
     second = yaml.safe_load(scene.read_text())
-    assert len(second["history"]) == 2
+    assert len(second["history"]) == before + 2
     assert second["history"][-1]["base"] == first["base"]
     assert (tmp_path / "cell.placed.xml").is_file()
     assert text.splitlines()[:5] == scene.read_text().splitlines()[:5]

@@ -55,7 +55,7 @@ CASES = [
     (lambda r: r["robot"].update(model="nope.xml"), "robot.model: file"),
     (lambda r: r["robot"].update(site="flange2"), "no site named 'flange2'"),
     (lambda r: r["robot"].update(ik="magic"), "robot.ik: unknown solver"),
-    (lambda r: r["base"].update(q_start_deg=[1, 2, 3]), "base.q_start_deg: must be a list of 6"),
+    (lambda r: r.update(base={"q_start_deg": [1, 2, 3]}), "base.q_start_deg: must be a list of 6"),
     (lambda r: r["base"].update(branch="up-up-up"), "base.branch: unknown branch"),
     (lambda r: r["mvr"].update(wx=[1, 1, 1, 1, 1, 0]), "mvr.wx: entries must be > 0"),
     (lambda r: r["checks"].update(max_nodes=0), "checks.max_nodes: must be an integer"),
@@ -83,3 +83,27 @@ def test_invalid_yaml_and_missing_file(tmp_path):
         load_scene(p)
     with pytest.raises(SceneError, match="scene file not found"):
         load_scene(tmp_path / "missing.yaml")
+
+
+@pytest.mark.parametrize("path", SCENES, ids=[p.stem for p in SCENES])
+def test_shipped_placed_mjcf_matches_the_scene_placement(path):
+    """`placement optimize` wrote <scene>.placed.xml beside each shipped scene."""
+    import mujoco
+
+    from placement import evaluate
+
+    placed = path.with_name(path.stem + ".placed.xml")
+    assert placed.is_file()
+    scene = load_scene(path)
+    ev = evaluate(scene)
+    model = mujoco.MjModel.from_xml_path(str(placed))
+    data = mujoco.MjData(model)
+    data.qpos[scene.robot.qpos_adr] = ev.q_start
+    mujoco.mj_kinematics(model, data)
+    site = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, scene.robot.site)
+    pos, quat = scene.path.pose(0.0)
+    np.testing.assert_allclose(data.site_xpos[site], pos, atol=1e-9)
+    rot = data.site_xmat[site].reshape(3, 3)
+    from placement.rotations import quat_to_mat
+
+    np.testing.assert_allclose(rot, quat_to_mat(quat), atol=1e-9)

@@ -80,10 +80,11 @@ def test_pipe_cell_geometry_and_mount():
     # Visual and collision classes as in the robot.
     assert m.geom("wall").contype == 0 and m.geom("wall").conaffinity == 0
     assert m.geom("wall_collision").contype == 1 and m.geom("wall_collision").group == 3
-    # The shipped placement coincides with the cell's robot mount.
+    # The robot hangs from the cell's mount, its base body at the placement's base pose.
     assert cell.mount == "robot_mount"
-    np.testing.assert_allclose(cell.mount_offset.pos, 0.0, atol=1e-12)
-    np.testing.assert_allclose(cell.mount_offset.rot, np.eye(3), atol=1e-12)
+    bid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, cell.base_body)
+    np.testing.assert_allclose(data.xpos[bid], base.pos, atol=1e-12)
+    np.testing.assert_allclose(data.xmat[bid].reshape(3, 3), base.rot, atol=1e-12)
 
 
 def test_path_is_visual_only_and_nodes_are_marked():
