@@ -49,7 +49,7 @@ def save_result(path: str | Path, result: dict[str, Any]) -> None:
     missing = [k for k in REQUIRED if k not in result]
     if missing:
         raise ValueError(f"result lacks fields {missing}")
-    write_text_atomic(path, json.dumps(_plain(result), indent=2) + "\n")
+    write_text_atomic(path, json.dumps(json_ready(result), indent=2) + "\n")
 
 
 def load_result(path: str | Path) -> dict[str, Any]:
@@ -75,14 +75,14 @@ def load_result(path: str | Path) -> dict[str, Any]:
     return data
 
 
-def _plain(x: Any) -> Any:
-    """numpy values to JSON-ready Python values."""
+def json_ready(x: Any) -> Any:
+    """numpy values to JSON-ready Python values; NaN and inf become None."""
     if isinstance(x, dict):
-        return {str(k): _plain(v) for k, v in x.items()}
+        return {str(k): json_ready(v) for k, v in x.items()}
     if isinstance(x, (list, tuple)):
-        return [_plain(v) for v in x]
+        return [json_ready(v) for v in x]
     if isinstance(x, np.ndarray):
-        return _plain(x.tolist())
+        return json_ready(x.tolist())
     if isinstance(x, np.generic):
         x = x.item()
     if isinstance(x, float) and not np.isfinite(x):

@@ -54,6 +54,7 @@ from placement.evaluation import NodeReport, evaluate
 from placement.kinematics import MujocoKinematics
 from placement.pose import Pose
 from placement.render import Placed, nodes_from_dicts
+from placement.result import json_ready
 from placement.robot import Robot
 from placement.rotations import mat_angle
 from placement.scene import Scene
@@ -115,7 +116,7 @@ class CheckResult:
             "name": self.name,
             "passed": self.passed,
             "message": self.message,
-            "figures": _plain(self.figures),
+            "figures": json_ready(self.figures),
         }
 
 
@@ -181,21 +182,6 @@ class ValidationReport:
             },
             "checks": {c.name: c.to_dict() for c in self.checks},
         }
-
-
-def _plain(x: Any) -> Any:
-    """numpy values to JSON-ready Python values; NaN and inf become None."""
-    if isinstance(x, dict):
-        return {str(k): _plain(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_plain(v) for v in x]
-    if isinstance(x, np.ndarray):
-        return _plain(x.tolist())
-    if isinstance(x, np.generic):
-        x = x.item()
-    if isinstance(x, float) and not math.isfinite(x):
-        return None
-    return x
 
 
 # ------------------------------------------------------------------------------ inputs
