@@ -96,11 +96,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--radians", action="store_true", help="--q-start is in radians")
     p.add_argument("--json", action="store_true", help="machine-readable output")
     p.set_defaults(func=cmd_evaluate)
+    from placement.cli_batch import register as register_batch
     from placement.cli_optimize import register as register_optimize
     from placement.cli_validate import register as register_validate
     from placement.cli_visual import register as register_visual
 
-    for register in (register_optimize, register_visual, register_validate):
+    for register in (register_optimize, register_visual, register_validate, register_batch):
         register(sub)
     return parser
 
@@ -119,4 +120,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # Run the imported module's main: under `python -m` this file is also `__main__`, whose
+    # UsageError would not be the class the subcommand modules raise.
+    from placement.cli import main as _main
+
+    sys.exit(_main())
