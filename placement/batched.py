@@ -113,24 +113,28 @@ class BatchedEvaluator:
         pos, rot, _, _ = self.cache.lookup(s)
         return inv @ Pose(pos, rot)
 
-    def _above_singularity(self, jac: np.ndarray) -> np.ndarray:
+    def _above_singularity(self, jac: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """sigma_min(J) > threshold (Eq. 14), an SVD only where bounds cannot decide.
 
         With F = |J^-1|_Frobenius, 1/F <= sigma_min <= sqrt(n)/F: most nodes are far from
         the threshold, and one batched LU inverse decides them.
+
+        Returns:
+            The verdict (M,) and J^-1 (M, n, 6) (NaN where J is singular).
         """
         thr = self.opt.sigma_min
         with np.errstate(all="ignore"):
             try:
-                frob = np.linalg.norm(np.linalg.inv(jac), axis=(1, 2))
-            except np.linalg.LinAlgError:
-                frob = np.full(len(jac), np.nan)
+                jinv = np.linalg.inv(jac)
+            except np.linalg.LinAlgError:  # an exactly singular J in the batch
+                jinv = np.linalg.pinv(jac)
+            frob = np.linalg.norm(jinv, axis=(1, 2))
         lower, upper = 1.0 / frob, np.sqrt(jac.shape[-1]) / frob
         good = lower > thr
         unsure = ~good & ~(upper <= thr)
         if np.any(unsure):
             good[unsure] = np.linalg.svd(jac[unsure], compute_uv=False)[:, -1] > thr
-        return good
+        return good, jinv
 
     def _within(self, q: np.ndarray, s: np.ndarray, base: Pose) -> np.ndarray:
         """dP and dO within the tolerances times the margin (Eq. 20-21), per row."""
@@ -163,18 +167,23 @@ class BatchedEvaluator:
         if not len(rows):
             return ok, rv, dq_ds
         _, jac = self.kin.forward_jacobian(q[rows], base[rows])
-        good = self._above_singularity(jac)
-        rows, jac = rows[good], jac[good]
+        good, jinv = self._above_singularity(jac)
+        rows, jinv = rows[good], jinv[good]
         ok[:] = False
         _, _, dx, speed = self.cache.lookup(s[rows])
-        d = np.linalg.solve(jac, dx[..., None])[..., 0]
+        d = np.einsum("kij,kj->ki", jinv, dx)  # dq/ds = J^-1 dX_d/ds, with the inverse at hand
         qdot = d * speed[:, None]
         fast = np.all(np.abs(qdot) <= r.speed_limits, axis=1)
-        rows, jac, d, qdot, dx = rows[fast], jac[fast], d[fast], qdot[fast], dx[fast]
+        rows, jinv, d, dx = rows[fast], jinv[fast], d[fast], dx[fast]
         ok[rows] = True
         dq_ds[rows] = d
-        # Eq. (22) along J dq/ds = dX_d/ds, as placement.approximation.node_mvr.
-        rv[rows] = mvr(jac, np.einsum("kij,kj->ki", jac, d), self.scene.weights)
+        # Eq. (22) along J dq/ds = dX_d/ds (as placement.approximation.node_mvr):
+        # r = 1 / |W_q^1/2 J^-1 W_x^-1/2 u|, u = unit(W_x^1/2 dX_d/ds).
+        w = self.scene.weights
+        u = np.sqrt(w.wx) * dx
+        u /= np.linalg.norm(u, axis=1, keepdims=True)
+        y = np.sqrt(w.wq) * np.einsum("kij,kj->ki", jinv, u / np.sqrt(w.wx))
+        rv[rows] = 1.0 / np.linalg.norm(y, axis=1)
         return ok, rv, dq_ds
 
     def evaluate(self, q_start: np.ndarray, base: Pose | None = None) -> BatchedResult:
