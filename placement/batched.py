@@ -83,6 +83,13 @@ def _hermite(h, q0, q1, d0, d1, t):
     return q, dq_ds
 
 
+def _inv_or_nan(jac: np.ndarray) -> np.ndarray:
+    try:
+        return np.linalg.inv(jac)
+    except np.linalg.LinAlgError:
+        return np.full(jac.shape, np.nan)
+
+
 def _take(seg: dict[str, np.ndarray], mask: np.ndarray) -> dict[str, np.ndarray]:
     """The segments (a dict of per-segment arrays) where mask holds."""
     return {k: v[mask] for k, v in seg.items()}
@@ -126,8 +133,8 @@ class BatchedEvaluator:
         with np.errstate(all="ignore"):
             try:
                 jinv = np.linalg.inv(jac)
-            except np.linalg.LinAlgError:  # an exactly singular J in the batch
-                jinv = np.linalg.pinv(jac)
+            except np.linalg.LinAlgError:  # an exactly singular J in the batch: row by row,
+                jinv = np.stack([_inv_or_nan(j) for j in jac])  # so no row depends on others
             frob = np.linalg.norm(jinv, axis=(1, 2))
         lower, upper = 1.0 / frob, np.sqrt(jac.shape[-1]) / frob
         good = lower > thr

@@ -89,3 +89,16 @@ def test_a_ga_run_gives_the_same_result_with_either_evaluator():
     assert abs(serial["ammvr"] - batched["ammvr"]) <= 1e-9
     np.testing.assert_allclose(serial["history"]["best"], batched["history"]["best"], atol=1e-9)
     assert serial["evaluations"] == batched["evaluations"]
+
+
+def test_a_candidates_fitness_does_not_depend_on_its_batch():
+    """Bit for bit: the memo and the process pool rely on it."""
+    scene = load_scene(SCENES[0])
+    ev = BatchedEvaluator(scene)
+    q, _ = _candidates(scene, 1500, seed=3)
+    whole = ev.evaluate(q).fitness
+    split = np.concatenate([ev.evaluate(q[i : i + 137]).fitness for i in range(0, 1500, 137)])
+    alone = np.array([ev.evaluate(q[i : i + 1]).fitness[0] for i in range(0, 1500, 25)])
+    assert (whole > 0).sum() >= 20
+    np.testing.assert_array_equal(whole, split)
+    np.testing.assert_array_equal(whole[::25], alone)
