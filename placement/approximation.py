@@ -68,7 +68,6 @@ class ApproximationOptions:
             the MVR at its middle check point dips more than this fraction below the
             smaller MVR of its two end nodes, so that the node minimum (the AMMVR) follows the
             spline's true minimum; None is the paper's rule (deviations only).
-        weights: W_x, W_q of the MVR, used by ``mvr_tolerance``.
     """
 
     tolerance: Tolerance
@@ -78,7 +77,6 @@ class ApproximationOptions:
     deviation_margin: float = 0.9
     march_samples: int = 16
     mvr_tolerance: float | None = None
-    weights: MvrWeights | None = None
 
     def mid_check(self) -> int:
         """Index of the check point nearest the segment's middle, where MVR dips are tested
@@ -234,9 +232,11 @@ class _Approximator:
         speed_law: SpeedLaw,
         base: Pose,
         options: ApproximationOptions,
+        weights: MvrWeights,
     ):
         self.robot, self.kin, self.solver = robot, kinematics, solver
         self.path, self.law, self.base, self.opt = path, speed_law, base, options
+        self.weights = weights
         self.base_inv = base.inverse()
 
     def target(self, s: np.ndarray) -> Pose:
@@ -246,9 +246,10 @@ class _Approximator:
     def node(self, s: float, q: np.ndarray) -> Node:
         """Step 2: the node checks (Eq. 14-16); raises InfeasibleError."""
         r = self.robot
-        below, above = q < r.lower, q > r.upper
-        if np.any(below | above):
-            j = int(np.argmax(below | above))
+        below = q < r.lower
+        outside = ~((q >= r.lower) & (q <= r.upper))  # NaN is outside too
+        if np.any(outside):
+            j = int(np.argmax(outside))
             lim = r.lower[j] if below[j] else r.upper[j]
             raise InfeasibleError(
                 Infeasibility(
@@ -303,8 +304,8 @@ class _Approximator:
             return False
         mid = self.opt.mid_check()
         _, jac = self.kin.forward_jacobian(q[mid], self.base)
-        inner = float(mvr(jac, jac @ dq[mid], self.opt.weights))
-        ends = min(node_mvr(a, self.opt.weights), node_mvr(b, self.opt.weights))
+        inner = float(mvr(jac, jac @ dq[mid], self.weights))
+        ends = min(node_mvr(a, self.weights), node_mvr(b, self.weights))
         return inner < (1.0 - tol) * ends
 
     def solve(self, s: float, q_ref: np.ndarray) -> np.ndarray:
@@ -345,6 +346,11 @@ class _Approximator:
     def run(self, q_start: np.ndarray) -> list[Node]:
         start = self.node(0.0, q_start)  # a bad q_s is named before the march runs
         first = self.march(q_start)
+        if len(first) > self.opt.max_nodes:
+            raise InfeasibleError(Infeasibility(
+                "max_nodes", 0.0, -1, float(len(first)), float(self.opt.max_nodes),
+                f"the path's {len(first)} breakpoints exceed the cap of "
+                f"{self.opt.max_nodes} nodes; raise checks.max_nodes"))  # fmt: skip
         nodes = [start] + [self.node(s, q) for s, q in first[1:]]
         tol, t, margin = self.opt.tolerance, self.opt.check_points(), self.opt.deviation_margin
         stack = [(nodes[i], nodes[i + 1]) for i in reversed(range(len(nodes) - 1))]
@@ -405,6 +411,7 @@ def approximate(
     base: Pose,
     q_start: np.ndarray,
     options: ApproximationOptions,
+    weights: MvrWeights | None = None,
 ) -> Approximation:
     """Runs the trajectory approximation algorithm (Fig. 4) for one candidate.
 
@@ -417,11 +424,13 @@ def approximate(
         base: Base pose in the world.
         q_start: Start configuration q_s [rad], with FK(q_s) = X_d(0) in the world.
         options: Tolerances and checks.
+        weights: W_x, W_q of the MVR (for ``options.mvr_tolerance``); default identity.
 
     Returns:
         The nodes, sorted by s, or the first failed check.
     """
-    run = _Approximator(robot, kinematics, solver, path, speed_law, base, options)
+    weights = weights or MvrWeights.identity(robot.n)
+    run = _Approximator(robot, kinematics, solver, path, speed_law, base, options, weights)
     try:
         return Approximation(run.run(np.asarray(q_start, dtype=float)), None)
     except InfeasibleError as exc:

@@ -228,7 +228,7 @@ class BatchedEvaluator:
         cand = np.repeat(np.arange(npop), n0)
         s_flat = np.tile(s0, npop)
         ok, rv, dq = self._node_checks(q0.reshape(-1, q_start.shape[1]), s_flat, base[cand])
-        alive &= ok.reshape(npop, n0).all(axis=1)
+        alive &= ok.reshape(npop, n0).all(axis=1) & (n0 <= self.opt.max_nodes)
         ammvr = rv.reshape(npop, n0).min(axis=1)
         count = np.full(npop, n0)
         # Every node created belongs to the final set: keep them for the collision check.

@@ -28,6 +28,8 @@ def _q_start(text: str | None, scene: Scene, degrees: bool) -> np.ndarray | None
             f"--q-start: {text!r} is not a list of numbers; fix: e.g. "
             "--q-start '10 -20 30 0 45 0' (degrees)"
         ) from None
+    if not np.all(np.isfinite(q)):
+        raise UsageError(f"--q-start: {text!r} holds a non-finite value; fix: give 6 numbers")
     if q.shape != (scene.robot.n,):
         raise UsageError(f"--q-start: {len(q)} values given, the arm has {scene.robot.n} joints")
     return np.radians(q) if degrees else q

@@ -21,7 +21,14 @@ from placement.approximation import (
     hermite,
     node_mvr,
 )
-from placement.ik import BRANCHES, AnalyticBranch, BranchSolver, NewtonBranch, Puma560IK
+from placement.ik import (
+    BRANCHES,
+    AnalyticBranch,
+    BranchSolver,
+    NewtonBranch,
+    Puma560IK,
+    wrap_into,
+)
 from placement.kinematics import Kinematics, MujocoKinematics
 from placement.mvr import condition_number, manipulability, mvr
 from placement.pose import Pose
@@ -233,8 +240,9 @@ def evaluate_at(
         branch = int(Puma560IK.from_robot(scene.robot).branch_of(q_start))
     solver = make_solver(scene, kin, branch)
     approx: Approximation = approximate(
-        scene.robot, kin, solver, scene.path, scene.speed_law, base, q_start, scene.options
-    )
+        scene.robot, kin, solver, scene.path, scene.speed_law, base, q_start, scene.options,
+        scene.weights,
+    )  # fmt: skip
     name = BRANCHES[branch] if branch is not None and scene.ik == "analytic" else None
     if not approx.feasible:
         f = approx.failure
@@ -305,8 +313,11 @@ def start_configurations(
         qs, ok = ik.solve_all(target)
         ids = range(8) if branch is None else [BRANCHES.index(branch)]
         return [(i, qs[i]) for i in ids if ok[i]]
-    res = NewtonBranch(kinematics).solve(target, scene.robot.keyframe("home"))
-    return [(None, res[0])] if bool(res[1]) else []
+    home = scene.robot.keyframe("home")
+    q, ok = NewtonBranch(kinematics).solve(target, home)
+    # A start: the in-range wrap nearest home (Newton's own may be a turn off).
+    q = wrap_into(q, home, scene.robot.lower, scene.robot.upper)
+    return [(None, q)] if bool(ok) else []
 
 
 def evaluate_with_base(

@@ -18,6 +18,7 @@ Branches (the configuration the arm keeps along a path) are named
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 from dataclasses import dataclass
 from typing import Protocol
@@ -46,13 +47,19 @@ def _wrap(angle: np.ndarray) -> np.ndarray:
     return np.pi - np.mod(np.pi - angle, 2.0 * np.pi)
 
 
-def _nearest_wrap(angle: np.ndarray, ref: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """The wrap angle + 2 pi k nearest ref, moved one turn inward if it leaves [lo, hi].
+def wrap_nearest(angle: np.ndarray, ref: np.ndarray) -> np.ndarray:
+    """The wrap angle + 2 pi k nearest ref (continuity: the joint does not jump a turn)."""
+    two_pi = 2.0 * np.pi
+    return angle + two_pi * np.round((ref - angle) / two_pi)
+
+
+def wrap_into(angle: np.ndarray, ref: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """The wrap nearest ref, moved one turn inward if it leaves [lo, hi] (for a start).
 
     Falls back to ``angle`` when no wrap fits (the caller's limit check then fails).
     """
     two_pi = 2.0 * np.pi
-    cand = angle + two_pi * np.round((ref - angle) / two_pi)
+    cand = wrap_nearest(angle, ref)
     cand = np.where(cand > hi + 1e-12, cand - two_pi, cand)
     cand = np.where(cand < lo - 1e-12, cand + two_pi, cand)
     inside = (cand >= lo - 1e-12) & (cand <= hi + 1e-12)
@@ -119,9 +126,9 @@ class Puma560IK:
         Args:
             pose: TCP pose(s) in the base frame, pos (..., 3), rot (..., 3, 3).
             branch: Branch index (scalar or per pose), see :data:`BRANCHES`.
-            q_ref: Reference configuration(s) (..., 6) [rad] that picks among the 2 pi
-                wraps of each joint (inside its range) and the wrist split at q5 = 0;
-                default zeros.
+            q_ref: Reference configuration(s) (..., 6) [rad]: each joint takes the 2 pi wrap
+                nearest it (continuity), and the wrist split at q5 = 0 keeps its q4. None
+                (a start configuration): the in-range wrap nearest zero.
             wrapped_only: Return the angles wrapped to (-pi, pi] without choosing wraps.
 
         Returns:
@@ -132,6 +139,7 @@ class Puma560IK:
         shape = pos.shape[:-1]
         signs = _SIGNS[np.broadcast_to(np.asarray(branch), shape)]
         s_arm, s_elbow, s_wrist = signs[..., 0], signs[..., 1], signs[..., 2]
+        q_given = q_ref
         q_ref = np.zeros((*shape, 6)) if q_ref is None else np.broadcast_to(q_ref, (*shape, 6))
         # Wrist centre: back off the tool offset along the TCP frame.
         w = pos - np.einsum("...ij,j->...i", rot, self.tool)
@@ -169,12 +177,11 @@ class Puma560IK:
         raw = _wrap(np.stack([q1, q2, q3, a, -b, c], axis=-1))
         if wrapped_only:
             return raw, ok
-        # Ranges may exceed +-pi (q2, q3, q4, q6): pick the in-range wrap nearest q_ref.
-        return self.nearest(raw, q_ref), ok
-
-    def nearest(self, q: np.ndarray, q_ref: np.ndarray) -> np.ndarray:
-        """The 2 pi wraps of q (..., 6) nearest q_ref inside the joint ranges."""
-        return _nearest_wrap(q, q_ref, self.lower, self.upper)
+        if q_given is None:  # a start: the in-range wrap nearest zero
+            return wrap_into(raw, q_ref, self.lower, self.upper), ok
+        # Continuing from q_ref: the wrap nearest it, in range or not; a joint that runs
+        # out of its range is then named by the limit check (Eq. 15), not hidden by a jump.
+        return wrap_nearest(raw, q_ref), ok
 
     def march(
         self, poses: Pose, branch: int | np.ndarray, q_start: np.ndarray
@@ -195,7 +202,7 @@ class Puma560IK:
         q = np.empty_like(raw)
         prev = np.asarray(q_start, dtype=float)
         for i in range(k):
-            prev = q[..., i, :] = self.nearest(raw[..., i, :], prev)
+            prev = q[..., i, :] = wrap_nearest(raw[..., i, :], prev)
         return q, ok
 
     def solve_all(self, pose: Pose, q_ref: np.ndarray | None = None):
@@ -272,7 +279,7 @@ def solve_newton(
         if not improved:
             break
     ok = np.linalg.norm(err[:3]) <= tol_pos and np.linalg.norm(err[3:]) <= tol_rot
-    return NewtonResult(q, bool(ok), max_iter, float(np.linalg.norm(err)))
+    return NewtonResult(q, bool(ok), it + 1, float(np.linalg.norm(err)))
 
 
 class BranchSolver(Protocol):
@@ -309,18 +316,20 @@ class NewtonBranch:
         pos = np.asarray(pose.pos)
         if pos.ndim == 1:
             res = solve_newton(self.kinematics, pose, q_ref)
-            return res.q, np.bool_(res.success)
+            return wrap_nearest(res.q, q_ref), np.bool_(res.success)
         q_ref = np.broadcast_to(
             q_ref, (*pos.shape[:-1], len(q_ref[-1]) if np.ndim(q_ref) > 1 else len(q_ref))
         )
         out = [solve_newton(self.kinematics, pose[i], q_ref[i]) for i in range(pos.shape[0])]
-        return np.array([r.q for r in out]), np.array([r.success for r in out])
+        q = np.array([r.q for r in out])
+        return wrap_nearest(q, q_ref), np.array([r.success for r in out])
 
     def march(self, poses: Pose, q_start: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         qs, oks = [], []
         prev = np.asarray(q_start, dtype=float)
         for i in range(len(poses.pos)):
             res = solve_newton(self.kinematics, poses[i], prev)
+            res = dataclasses.replace(res, q=wrap_nearest(res.q, prev))
             if not res.success:  # later samples would start from a failed solve
                 n = len(poses.pos) - i
                 return (

@@ -210,8 +210,19 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
         deviation_margin=cf.number("deviation_margin", 0.9, positive=True),
         march_samples=cf.integer("march_samples", 16),
         mvr_tolerance=cf.number("mvr_tolerance", None, positive=True),
-        weights=weights,
     )
+    if not 0.0 < options.deviation_margin <= 1.0:
+        cf.fail(
+            "deviation_margin",
+            f"must be in (0, 1], got {options.deviation_margin:g}",
+            "use e.g. 0.9: the share of the tolerance the check points must meet",
+        )
+    if options.march_samples > 10_000:
+        cf.fail(
+            "march_samples",
+            f"{options.march_samples} is far more than needed",
+            "use e.g. 16 (at most 10000)",
+        )
 
     placement = Placement()
     if raw.get("base") is not None:
