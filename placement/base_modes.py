@@ -127,7 +127,7 @@ def parse_floor(file: FilePath, data: Any) -> FloorSpec:
         mount, name = euler_to_mat(rpy, "xyz"), "rpy"
     else:
         name = sec.data.get("mount", "floor")
-        if name not in MOUNTS:
+        if not isinstance(name, str) or name not in MOUNTS:
             sec.fail("mount", f"unknown mount {name!r}", f"use one of {sorted(MOUNTS)}")
         mount = MOUNTS[name]
     yaw = sec.angle_interval("yaw") or (-np.pi, np.pi)

@@ -77,6 +77,16 @@ def make_jobs(
         raise BatchError("scenes: two scene files share a name; fix: rename one")
     out = Path(out_dir)
     extra = tuple(sorted((overrides or {}).items()))
+    # Check every scene and option here, where an error is one line, not in a worker.
+    from placement.optimize import OptionError, check_options
+    from placement.scene import SceneError, load_scene
+
+    for p in paths:
+        for m in methods:
+            try:
+                check_options(load_scene(p), method=m, **dict(extra))
+            except (OptionError, SceneError) as exc:
+                raise BatchError(str(exc)) from None
     return [
         Job(p, m, s, out / f"{p.stem}.{m}.seed{s}.json", extra)
         for p, m, s in itertools.product(paths, methods, seeds)

@@ -51,9 +51,7 @@ def cmd_batch(args: argparse.Namespace) -> int:
     for key in ("population", "generations"):
         v = getattr(args, key)
         if v is not None:
-            if v < 1:
-                raise UsageError(f"--{key}: must be >= 1, got {v}; fix: e.g. --{key} 50")
-            overrides[key] = v
+            overrides[key] = v  # checked with the scene's settings by make_jobs
     try:
         jobs = make_jobs(
             args.scenes,

@@ -29,6 +29,7 @@ import json
 import os
 import re
 import sys
+from contextlib import ExitStack
 from pathlib import Path
 from typing import Any
 
@@ -36,7 +37,7 @@ import mujoco
 import numpy as np
 import yaml
 
-from placement.atomic import atomic_path, write_text_atomic
+from placement.atomic import atomic_path
 from placement.base_modes import MODES, Stored, stored_pose
 from placement.cli import UsageError
 from placement.evaluation import evaluate
@@ -44,7 +45,7 @@ from placement.fitness import EVALUATORS
 from placement.ga import GenerationStats
 from placement.kinematics import MujocoKinematics
 from placement.optimize import METHODS, OptimizationResult, OptionError, config_from_scene, optimize
-from placement.result import save_result
+from placement.result import json_ready
 from placement.rotations import mat_angle
 from placement.scene import Scene, SceneError, load_scene, scene_from_dict
 
@@ -216,6 +217,12 @@ def updated_scene_text(scene: Scene, res: OptimizationResult, out: Path) -> str:
     old = scene.raw.get("base")
     block = top_level_block(lines, "base")
     new_base = _base_lines(res, nl)
+    for key in ("base", "history"):
+        if key in (scene.raw or {}) and top_level_block(lines, key) is None:
+            raise SceneError(
+                f"{file}: {key}: present but not as a plain `{key}:` line at column 0 (a "
+                f"quoted key?); fix: write it as {key}: so that it can be rewritten in place"
+            )
     if block is None:
         if lines and not lines[-1].endswith("\n"):
             lines[-1] += nl
@@ -341,16 +348,30 @@ def write_outputs(scene: Scene, res: OptimizationResult, out: Path, result: Path
     round_trip_check(scene, res, text, out)
     mjcf = out.parent / f"{out.stem}.placed.xml"
     xml = placed_mjcf(scene, res.best.stored, out.parent)
+    for p in (mjcf, result, out):
+        if p.is_dir():
+            raise UsageError(f"{p}: is a folder; fix: give a file path to --output / --result")
+    payload = json.dumps(json_ready(res.to_result_dict()), indent=2) + "\n"
+    # All three temporary files first; the renames only once every write succeeded, so a
+    # failure leaves the old scene, MJCF and result as they were.
     try:
-        with atomic_path(mjcf) as tmp:
-            tmp.write_text(xml, encoding="utf-8")
-            check_placed_mjcf(tmp, scene, res)
-            write_text_atomic(out, text)
-            save_result(result, res.to_result_dict())
-    except OSError as exc:
-        where = exc.filename or out
+        with ExitStack() as stack:
+            tmps = [stack.enter_context(atomic_path(p)) for p in (mjcf, result, out)]
+            tmps[0].write_text(xml, encoding="utf-8")
+            check_placed_mjcf(tmps[0], scene, res)
+            tmps[1].write_text(payload, encoding="utf-8")
+            tmps[2].write_text(text, encoding="utf-8")
+    except (OSError, IsADirectoryError) as exc:
+        target = next(
+            (
+                p
+                for p in (mjcf, result, out)
+                if exc.filename and Path(exc.filename).parent == p.parent and p.name in exc.filename
+            ),
+            out,
+        )
         raise UsageError(
-            f"{where}: cannot write: {exc.strerror}; fix: choose a writable --output / --result"
+            f"{target}: cannot write: {exc.strerror}; fix: choose a writable --output / --result"
         ) from None
     return [out, mjcf, result]
 

@@ -125,6 +125,21 @@ class CollisionChecker:
         self.names = [
             mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or f"geom{g}" for g in range(m.ngeom)
         ]
+        # MuJoCo never tests geoms welded to the same body (the fixed base and the static
+        # cell are both welded to the world), so the base is tested against the cell here,
+        # pair by pair, once per candidate (it does not move along the path).
+        collides = (m.geom_contype > 0) | (m.geom_conaffinity > 0)
+        base_geoms = np.nonzero((m.geom_bodyid == self.base_id) & collides)[0]
+        not_plane = m.geom_type != mujoco.mjtGeom.mjGEOM_PLANE
+        cell_geoms = np.nonzero(~self.robot_geom & collides & not_plane)[0]
+        self.base_pairs = [
+            (int(a), int(b))
+            for a in base_geoms
+            for b in cell_geoms
+            if (m.geom_contype[a] & m.geom_conaffinity[b])
+            or (m.geom_contype[b] & m.geom_conaffinity[a])
+        ]
+        self._fromto = np.zeros(6)
 
     def _place(self, base: Pose) -> None:
         rel = self.parent.inverse() @ base
@@ -143,6 +158,16 @@ class CollisionChecker:
         self._place(base)
         adr = self.cell.qpos_adr
         law, length = self.scene.speed_law, self.scene.path.length
+        if self.base_pairs and len(q):
+            d.qpos[adr] = q[0]
+            mujoco.mj_kinematics(m, d)
+            for g1, g2 in self.base_pairs:
+                dist = mujoco.mj_geomDistance(
+                    m, d, g1, g2, self.options.margin + 1e-3, self._fromto
+                )
+                if -dist > self.options.margin:
+                    t = float(law.time(float(s[0]), length))
+                    return Contact(float(s[0]), t, self.names[g1], self.names[g2], float(-dist))
         for i in range(len(q)):
             d.qpos[adr] = q[i]
             mujoco.mj_kinematics(m, d)

@@ -77,6 +77,9 @@ class OptionError(ValueError):
         super().__init__(f"{option}: {problem}; fix: {fix}")
         self.option, self.problem, self.fix = option, problem, fix
 
+    def __reduce__(self):  # picklable, so that it crosses a process pool
+        return (OptionError, (self.option, self.problem, self.fix))
+
 
 @dataclass(frozen=True)
 class OptimizerConfig:
@@ -311,6 +314,21 @@ def _merge(scene: Scene, overrides: dict[str, Any]) -> OptimizerConfig:
     if "min_distance" in given:
         given["min_distance"] = float(given["min_distance"])
     return dataclasses.replace(cfg, **given)
+
+
+def check_options(scene: Scene, *, evaluator: str = "batched", **options: Any) -> OptimizerConfig:
+    """The settings :func:`optimize` would run with; raises what it would raise.
+
+    Raises:
+        SceneError: The scene's optimizer section is wrong.
+        OptionError: A keyword option is wrong.
+    """
+    if evaluator not in EVALUATORS:
+        raise OptionError("evaluator", f"unknown {evaluator!r}", f"use one of {list(EVALUATORS)}")
+    unknown = sorted(set(options) - {f.name for f in dataclasses.fields(OptimizerConfig)})
+    if unknown:
+        raise OptionError(unknown[0], "not an option of optimize", "drop it")
+    return _merge(scene, options)
 
 
 def _search(

@@ -252,6 +252,12 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
             bf.fail("q_start_deg", "missing", "give q_start_deg or pos and quat")
         placement = Placement(q_start, pos, quat, branch)
 
+    if raw.get("history") is not None and not isinstance(raw["history"], list):
+        top.fail(
+            "history",
+            "must be a list of earlier base: sections",
+            "leave it to `placement optimize`, or write - {base: {...}} entries",
+        )
     optimizer = raw.get("optimizer") or {}
     if not isinstance(optimizer, dict):
         top.fail("optimizer", "must be a mapping", "write key: value pairs")

@@ -100,3 +100,18 @@ def test_collision_free_optimum_differs_from_the_blind_one(pipe):
     blind_base = Pose.from_quat(blind.base_pos, blind.base_quat)
     rechecked = evaluate_with_base(pipe, blind_base, branch=blind.branch)
     assert not rechecked.feasible and rechecked.failure.check == "collision"
+
+
+def test_the_fixed_base_is_checked_against_the_cell(pipe):
+    """MuJoCo skips geoms welded to one body: the pedestal vs the static cell is tested apart."""
+    from placement.collision import CollisionChecker
+
+    checker = CollisionChecker(pipe)
+    q = np.radians([[180.0, 60.0, -120.0, 0.0, 30.0, 0.0]])
+    inside_plate = Pose(np.array([0.47, 0.0, 0.0]), np.eye(3))
+    contact = checker.first_contact(inside_plate, q, np.zeros(1))
+    assert contact is not None
+    assert (contact.geom1, contact.geom2) == ("robot/pedestal_collision", "plate_collision")
+    assert (
+        checker.first_contact(Pose(np.array([0.0, -0.6, 0.0]), np.eye(3)), q, np.zeros(1)) is None
+    )

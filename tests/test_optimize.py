@@ -428,3 +428,36 @@ def test_mounts_put_the_base_z_axis_along_the_plane_normal(tmp_path, mount, norm
     rot = quat_to_mat(q[0] / np.linalg.norm(q[0]))
     assert np.allclose(rot[:, 2], normal, atol=1e-12)
     assert np.allclose(p[0], pos, atol=1e-12)
+
+
+def _copy_of_paper(tmp_path: Path, text: str | None = None) -> Path:
+    scene = tmp_path / "copy.yaml"
+    scene.write_text((text or PAPER.read_text()).replace("../models/", f"{ROOT}/models/"))
+    return scene
+
+
+def test_a_failed_write_leaves_the_scene_untouched(tmp_path, capsys):
+    scene = _copy_of_paper(tmp_path)
+    before = scene.read_bytes()
+    (tmp_path / "out.json").mkdir()
+    code, _, err = run(["optimize", scene, "--result", tmp_path / "out.json", *SMALL], capsys)
+    assert code == 2 and "is a folder" in err
+    assert scene.read_bytes() == before
+    assert not (tmp_path / "copy.placed.xml").exists()
+
+
+def test_unusual_scene_text_is_refused_not_corrupted(tmp_path, capsys):
+    text = PAPER.read_text()
+    quoted = _copy_of_paper(tmp_path, text.replace("\nbase:", '\n"base":', 1))
+    before = quoted.read_bytes()
+    code, _, err = run(["optimize", quoted, "--result", tmp_path / "r.json", *SMALL], capsys)
+    assert code == 2 and "plain `base:` line" in err and quoted.read_bytes() == before
+    bad_history = _copy_of_paper(tmp_path, text + "history: keep this note\n")
+    code, _, err = run(["evaluate", bad_history], capsys)
+    assert code == 2 and "history: must be a list" in err
+
+
+def test_batch_checks_options_before_running(tmp_path, capsys):
+    code, _, err = run(["batch", PAPER, "--population", "1", "--out", tmp_path], capsys)
+    assert code == 2 and "population: must be an integer >= 2" in err
+    assert len(err.strip().splitlines()) == 1
