@@ -103,6 +103,8 @@ def run_job(job: Job) -> dict[str, Any]:
     result = {**res.to_result_dict(), "scene": str(job.scene)}
     if res.feasible:
         save_result(job.out, result)
+    else:
+        job.out.unlink(missing_ok=True)  # no stale result of an earlier run at this path
     return {
         "scene": job.scene.stem,
         "method": job.method,

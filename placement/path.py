@@ -815,6 +815,10 @@ class SlerpOrientation(OrientationLaw):
 
     def _segment(self, s: np.ndarray, L: float) -> tuple[np.ndarray, np.ndarray]:
         x = s / L
+        # s at a key (a node, from breakpoints()) must use the later segment: snap x onto
+        # a key fraction it misses by rounding (e.g. 3.0 * 0.7 / 3.0 < 0.7).
+        near = np.abs(x[..., None] - self.fractions) <= 8 * np.finfo(float).eps
+        x = np.where(near.any(axis=-1), self.fractions[np.argmax(near, axis=-1)], x)
         k = np.clip(np.searchsorted(self.fractions, x, side="right") - 1, 0, len(self._w) - 1)
         return k, (x - self.fractions[k]) / (self.fractions[k + 1] - self.fractions[k])
 
