@@ -149,6 +149,39 @@ class InfeasibleError(Exception):
         self.failure = failure
 
 
+def hermite_segments(
+    h: np.ndarray,
+    q0: np.ndarray,
+    q1: np.ndarray,
+    d0: np.ndarray,
+    d1: np.ndarray,
+    t: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Cubic Hermite in joint space, Eq. (8)-(9), for S segments at local fractions t.
+
+    q(s) = q_A + q_B s' + q_C s'^2 + q_D s'^3 with s' = s - s0, h = s1 - s0,
+    q_A = q0, q_B = dq/ds(s0), q_C = 3 (q1 - q0) / h^2 - (dq/ds(s1) + 2 dq/ds(s0)) / h,
+    q_D = -2 (q1 - q0) / h^3 + (dq/ds(s1) + dq/ds(s0)) / h^2 (the paper writes s_f for h).
+
+    Args:
+        h: Segment lengths (S,) [m].
+        q0, q1: Joint values at both ends (S, n) [rad].
+        d0, d1: dq/ds at both ends (S, n) [rad/m].
+        t: Fractions (m,) in [0, 1].
+
+    Returns:
+        q (S, m, n) [rad] and dq/ds (S, m, n) [rad/m].
+    """
+    hh = h[:, None]
+    dq = q1 - q0
+    qc = 3.0 * dq / hh**2 - (d1 + 2.0 * d0) / hh
+    qd = -2.0 * dq / hh**3 + (d1 + d0) / hh**2
+    x = (np.asarray(t)[None, :] * hh)[:, :, None]
+    q = q0[:, None] + d0[:, None] * x + qc[:, None] * x**2 + qd[:, None] * x**3
+    dqds = d0[:, None] + 2.0 * qc[:, None] * x + 3.0 * qd[:, None] * x**2
+    return q, dqds
+
+
 def hermite(
     s0: float,
     s1: float,
@@ -158,23 +191,9 @@ def hermite(
     d1: np.ndarray,
     t: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Cubic Hermite in joint space, Eq. (8)-(9), at local fractions t in [0, 1].
-
-    q(s) = q_A + q_B s' + q_C s'^2 + q_D s'^3 with s' = s - s0, h = s1 - s0,
-    q_A = q0, q_B = dq/ds(s0), q_C = 3 (q1 - q0) / h^2 - (dq/ds(s1) + 2 dq/ds(s0)) / h,
-    q_D = -2 (q1 - q0) / h^3 + (dq/ds(s1) + dq/ds(s0)) / h^2 (the paper writes s_f for h).
-
-    Returns:
-        q (M, n) [rad] and dq/ds (M, n) [rad/m] at s0 + t h.
-    """
-    h = s1 - s0
-    dq = q1 - q0
-    qc = 3.0 * dq / h**2 - (d1 + 2.0 * d0) / h
-    qd = -2.0 * dq / h**3 + (d1 + d0) / h**2
-    x = (np.asarray(t) * h)[:, None]
-    q = q0 + d0 * x + qc * x**2 + qd * x**3
-    dqds = d0 + 2.0 * qc * x + 3.0 * qd * x**2
-    return q, dqds
+    """One segment of :func:`hermite_segments`: q (M, n) [rad] and dq/ds (M, n) at s0 + t h."""
+    q, dqds = hermite_segments(np.array([s1 - s0]), q0[None], q1[None], d0[None], d1[None], t)
+    return q[0], dqds[0]
 
 
 def node_mvr(node: Node, weights: MvrWeights) -> float:

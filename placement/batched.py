@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from placement.approximation import MIN_SEGMENT, march_schedule
+from placement.approximation import MIN_SEGMENT, hermite_segments, march_schedule
 from placement.ik import Puma560IK
 from placement.kinematics import ChainKinematics
 from placement.mvr import mvr
@@ -69,18 +69,6 @@ class BatchedResult:
     fitness: np.ndarray
     feasible: np.ndarray
     nodes: np.ndarray
-
-
-def _hermite(h, q0, q1, d0, d1, t):
-    """Eq. (8)-(9) per segment (S, n) at fractions t (m,): q, dq/ds (S, m, n)."""
-    dq = q1 - q0
-    hh = h[:, None]
-    qc = 3.0 * dq / hh**2 - (d1 + 2.0 * d0) / hh
-    qd = -2.0 * dq / hh**3 + (d1 + d0) / hh**2
-    x = (t[None, :] * h[:, None])[:, :, None]
-    q = q0[:, None] + d0[:, None] * x + qc[:, None] * x**2 + qd[:, None] * x**3
-    dq_ds = d0[:, None] + 2.0 * qc[:, None] * x + 3.0 * qd[:, None] * x**2
-    return q, dq_ds
 
 
 def _inv_or_nan(jac: np.ndarray) -> np.ndarray:
@@ -251,7 +239,7 @@ class BatchedEvaluator:
         m, mid = len(t), self.opt.mid_check()
         while len(seg["c"]):
             c, h = seg["c"], seg["sb"] - seg["sa"]
-            q, dq_chk = _hermite(h, seg["qa"], seg["qb"], seg["da"], seg["db"], t)
+            q, dq_chk = hermite_segments(h, seg["qa"], seg["qb"], seg["da"], seg["db"], t)
             # Step 4-5, staged: the middle check point first, then the others only for
             # the segments it passes (same verdict as testing all, far fewer FK rows).
             split = ~self._within(q[:, mid], seg["sa"] + t[mid] * h, base[c])
@@ -281,7 +269,9 @@ class BatchedEvaluator:
             # Step 3: a new node at the midpoint, IK warm-started from the spline.
             c, h = seg["c"], seg["sb"] - seg["sa"]
             sm = 0.5 * (seg["sa"] + seg["sb"])
-            q_pred = _hermite(h, seg["qa"], seg["qb"], seg["da"], seg["db"], np.array([0.5]))
+            q_pred = hermite_segments(
+                h, seg["qa"], seg["qb"], seg["da"], seg["db"], np.array([0.5])
+            )
             qm, ok = self.ik.solve(self._targets(inv[c], sm), branch[c], q_pred[0][:, 0])
             okn, rvm, dm = self._node_checks(qm, sm, base[c])
             ok &= okn
