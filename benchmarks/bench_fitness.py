@@ -21,13 +21,13 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from placement.approximation import Tolerance  # noqa: E402
-from placement.batched import BatchedEvaluator, MemoizedFitness, ParallelEvaluator  # noqa: E402
-from placement.fitness import population_fitness  # noqa: E402
-from placement.ga import GaSettings, run_ga  # noqa: E402
-from placement.kinematics import ChainKinematics  # noqa: E402
-from placement.optimize import config_from_scene  # noqa: E402
-from placement.scene import load_scene  # noqa: E402
+from placement.fitness.approximation import Tolerance  # noqa: E402
+from placement.fitness.batched import BatchedEvaluator, MemoizedFitness, ParallelEvaluator  # noqa: E402
+from placement.fitness.evaluators import population_fitness  # noqa: E402
+from placement.search.ga import GaSettings, run_ga  # noqa: E402
+from placement.robot.kinematics import ChainKinematics  # noqa: E402
+from placement.search.optimize import config_from_scene  # noqa: E402
+from placement.scene.scene import load_scene  # noqa: E402
 
 SCENE = ROOT / "scenes" / "paper_puma560.yaml"
 

@@ -18,8 +18,8 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from placement.optimize import OptimizationResult, optimize
-from placement.scene import load_scene
+from placement.search.optimize import OptimizationResult, optimize
+from placement.scene.scene import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -12,22 +12,22 @@ from typing import TYPE_CHECKING, Any
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 if TYPE_CHECKING:
-    from placement.evaluation import Evaluation, evaluate
-    from placement.scene import Scene, SceneError, load_scene
+    from placement.fitness.evaluation import Evaluation, evaluate
+    from placement.scene.scene import Scene, SceneError, load_scene
 
 __all__ = ["Evaluation", "Scene", "SceneError", "evaluate", "load_scene"]
 
 _HOME = {
-    "Evaluation": "placement.evaluation",
-    "evaluate": "placement.evaluation",
-    "Scene": "placement.scene",
-    "SceneError": "placement.scene",
-    "load_scene": "placement.scene",
+    "Evaluation": "placement.fitness.evaluation",
+    "evaluate": "placement.fitness.evaluation",
+    "Scene": "placement.scene.scene",
+    "SceneError": "placement.scene.scene",
+    "load_scene": "placement.scene.scene",
 }
 
 
 def __getattr__(name: str) -> Any:
-    # Lazy, so that `import placement.rotations` does not load MuJoCo and every module.
+    # Lazy, so that `import placement.geometry.rotations` does not load MuJoCo and every module.
     if name in _HOME:
         import importlib
 

@@ -16,6 +16,6 @@ SCENES = sorted((ROOT / "scenes").glob("*.yaml"))
 
 @pytest.fixture(params=sorted(MODELS), scope="session")
 def robot(request):
-    from placement.robot import Robot
+    from placement.robot.model import Robot
 
     return Robot.load(MODELS[request.param])

@@ -7,11 +7,11 @@ import dataclasses
 import numpy as np
 import pytest
 
-from placement.approximation import ApproximationOptions, Tolerance, free_base, hermite
-from placement.evaluation import evaluate, evaluate_at
-from placement.kinematics import MujocoKinematics
-from placement.pose import Pose
-from placement.scene import load_scene, scene_from_dict
+from placement.fitness.approximation import ApproximationOptions, Tolerance, free_base, hermite
+from placement.fitness.evaluation import evaluate, evaluate_at
+from placement.robot.kinematics import MujocoKinematics
+from placement.geometry.pose import Pose
+from placement.scene.scene import load_scene, scene_from_dict
 
 from conftest import ROOT, SCENES
 
@@ -154,7 +154,7 @@ def test_infeasible_candidates_name_the_check_and_the_joint():
 
 def test_unreachable_from_a_far_base():
     scene = load_scene(ROOT / "scenes" / "pipe_weld_puma560.yaml")
-    from placement.evaluation import evaluate_with_base
+    from placement.fitness.evaluation import evaluate_with_base
 
     far = Pose(np.array([10.0, 0.0, 0.0]), np.eye(3))
     ev = evaluate_with_base(scene, far)
@@ -175,8 +175,8 @@ def test_options_check_points():
 
 def test_dense_deviations_stay_within_tolerance_for_many_candidates():
     """Not just the shipped placements: 60 feasible random starts of the paper scene."""
-    from placement.batched import BatchedEvaluator
-    from placement.kinematics import ChainKinematics
+    from placement.fitness.batched import BatchedEvaluator
+    from placement.robot.kinematics import ChainKinematics
 
     scene = load_scene(ROOT / "scenes" / "paper_puma560.yaml")
     kin = ChainKinematics(scene.robot)

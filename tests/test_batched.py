@@ -5,14 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from placement.approximation import free_base
-from placement.batched import BatchedEvaluator
-from placement.evaluation import evaluate_at
-from placement.ik import Puma560IK
-from placement.kinematics import MujocoKinematics
-from placement.pose import Pose
-from placement.rotations import rot_z
-from placement.scene import load_scene
+from placement.fitness.approximation import free_base
+from placement.fitness.batched import BatchedEvaluator
+from placement.fitness.evaluation import evaluate_at
+from placement.robot.ik import Puma560IK
+from placement.robot.kinematics import MujocoKinematics
+from placement.geometry.pose import Pose
+from placement.geometry.rotations import rot_z
+from placement.scene.scene import load_scene
 
 from conftest import SCENES
 
@@ -76,7 +76,7 @@ def test_free_base_default_matches_explicit_base():
 
 
 def test_a_ga_run_gives_the_same_result_with_either_evaluator():
-    from placement.optimize import optimize
+    from placement.search.optimize import optimize
 
     scene = load_scene(SCENES[0])
     runs = [

@@ -7,11 +7,11 @@ import dataclasses
 import numpy as np
 import pytest
 
-from placement.batched import BatchedEvaluator
-from placement.evaluation import evaluate, evaluate_with_base
-from placement.optimize import optimize
-from placement.pose import Pose
-from placement.scene import SceneError, load_scene, scene_from_dict
+from placement.fitness.batched import BatchedEvaluator
+from placement.fitness.evaluation import evaluate, evaluate_with_base
+from placement.search.optimize import optimize
+from placement.geometry.pose import Pose
+from placement.scene.scene import SceneError, load_scene, scene_from_dict
 
 from conftest import ROOT
 
@@ -54,7 +54,7 @@ def test_self_collision_is_detected_and_adjacent_links_are_not(pipe):
     """Random configurations far from the cell: some fold the arm onto itself."""
     import mujoco
 
-    from placement.collision import CollisionChecker
+    from placement.fitness.collision import CollisionChecker
 
     checker = CollisionChecker(pipe)
     m = checker.model
@@ -104,7 +104,7 @@ def test_collision_free_optimum_differs_from_the_blind_one(pipe):
 
 def test_the_fixed_base_is_checked_against_the_cell(pipe):
     """MuJoCo skips geoms welded to one body: the pedestal vs the static cell is tested apart."""
-    from placement.collision import CollisionChecker
+    from placement.fitness.collision import CollisionChecker
 
     checker = CollisionChecker(pipe)
     q = np.radians([[180.0, 60.0, -120.0, 0.0, 30.0, 0.0]])

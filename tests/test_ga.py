@@ -1,4 +1,4 @@
-"""The search engines: the simple GA (placement.ga) and the DE wrapper (placement.de)."""
+"""The search engines: the simple GA (placement.search.ga) and the DE wrapper (placement.search.de)."""
 
 from __future__ import annotations
 
@@ -9,8 +9,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from placement.de import de_population_size, run_de
-from placement.ga import (
+from placement.search.de import de_population_size, run_de
+from placement.search.ga import (
     Archive,
     GaHistory,
     GaResult,

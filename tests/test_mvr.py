@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from placement.mvr import MvrWeights, condition_number, manipulability, mvr
+from placement.fitness.mvr import MvrWeights, condition_number, manipulability, mvr
 
 
 def test_mvr_along_a_left_singular_vector_equals_that_singular_value():

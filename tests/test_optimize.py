@@ -15,11 +15,11 @@ import numpy as np
 import pytest
 import yaml
 
-from placement.base_modes import FloorBase, FreeBase, inside_polygon, parse_constraints
-from placement.cli import main
-from placement.optimize import OptionError, optimize, resolve_evaluator
-from placement.rotations import mat_angle, quat_to_mat
-from placement.scene import SceneError, load_scene
+from placement.search.base_modes import FloorBase, FreeBase, inside_polygon, parse_constraints
+from placement.cli.main import main
+from placement.search.optimize import OptionError, optimize, resolve_evaluator
+from placement.geometry.rotations import mat_angle, quat_to_mat
+from placement.scene.scene import SceneError, load_scene
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "scenes" / "paper_puma560.yaml"
@@ -227,7 +227,7 @@ def test_top_k_gives_distinct_bases_apart(tmp_path, capsys):
 def test_polygon_region_scores_outside_points_zero(tmp_path):
     floor = {"region": {"polygon": [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]}}
     scene = load_scene(write_scene(tmp_path, {"mode": "floor", "floor": floor}))
-    from placement.base_modes import make_mode
+    from placement.search.base_modes import make_mode
 
     mode = make_mode(scene, "floor")
     assert isinstance(mode, FloorBase)
@@ -318,15 +318,15 @@ def test_bad_flags_give_one_line(capsys, flags, flag):
 
 
 def test_batched_falls_back_only_when_missing(monkeypatch):
-    monkeypatch.setitem(sys.modules, "placement.batched", None)
+    monkeypatch.setitem(sys.modules, "placement.fitness.batched", None)
     used, note = resolve_evaluator("batched")
-    assert used == "serial" and "placement.batched" in note
-    monkeypatch.delitem(sys.modules, "placement.batched")
+    assert used == "serial" and "placement.fitness.batched" in note
+    monkeypatch.delitem(sys.modules, "placement.fitness.batched")
 
     def broken(name: str):
         raise ModuleNotFoundError("No module named 'numba'", name="numba")
 
-    monkeypatch.setattr("placement.optimize.importlib.import_module", broken)
+    monkeypatch.setattr("placement.search.optimize.importlib.import_module", broken)
     with pytest.raises(ModuleNotFoundError):
         resolve_evaluator("batched")
     assert resolve_evaluator("serial") == ("serial", None)
@@ -390,7 +390,7 @@ def small_result(paper):
     ids=["flow-base", "no-base", "base-last", "flow-history", "block-history", "crlf"],
 )
 def test_scene_text_edits(tmp_path, small_result, text, entries):
-    from placement.cli_optimize import updated_scene_text
+    from placement.cli.optimize import updated_scene_text
 
     src = tmp_path / "s.yaml"
     src.write_bytes(text.encode())
@@ -422,7 +422,7 @@ def test_scene_text_edits(tmp_path, small_result, text, entries):
 def test_mounts_put_the_base_z_axis_along_the_plane_normal(tmp_path, mount, normal, pos):
     floor = {"height": 1.0, "region": FLOOR["region"], **mount}
     scene = load_scene(write_scene(tmp_path, {"mode": "floor", "floor": floor}))
-    from placement.base_modes import make_mode
+    from placement.search.base_modes import make_mode
 
     p, q = make_mode(scene, "floor").poses(np.array([[0.3, 0.2, 0.7]]))
     rot = quat_to_mat(q[0] / np.linalg.norm(q[0]))

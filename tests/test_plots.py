@@ -8,11 +8,11 @@ import matplotlib.image as mpimg
 import numpy as np
 import pytest
 
-from placement.cli import main
-from placement.evaluation import evaluate
-from placement.plots import plot_placements, plot_result, slug
-from placement.result import save_result
-from placement.scene import load_scene
+from placement.cli.main import main
+from placement.fitness.evaluation import evaluate
+from placement.sim.plots import plot_placements, plot_result, slug
+from placement.scene.result import save_result
+from placement.scene.scene import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]
 PIPE = ROOT / "scenes" / "pipe_weld_puma560.yaml"

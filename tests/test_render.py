@@ -10,10 +10,10 @@ import matplotlib.image as mpimg
 import numpy as np
 import pytest
 
-from placement.cli import main
-from placement.evaluation import evaluate
-from placement.pose import Pose
-from placement.render import (
+from placement.cli.main import main
+from placement.fitness.evaluation import evaluate
+from placement.geometry.pose import Pose
+from placement.sim.render import (
     Placed,
     RenderError,
     make_renderer,
@@ -21,8 +21,8 @@ from placement.render import (
     render_poster,
     render_video,
 )
-from placement.result import save_result
-from placement.scene import load_scene
+from placement.scene.result import save_result
+from placement.scene.scene import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]
 PIPE = ROOT / "scenes" / "pipe_weld_puma560.yaml"

@@ -1,4 +1,4 @@
-"""Tests of placement.rotations against scipy.spatial.transform (ground truth)."""
+"""Tests of placement.geometry.rotations against scipy.spatial.transform (ground truth)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation, Slerp
 
-from placement.rotations import (
+from placement.geometry.rotations import (
     axis_angle_to_quat,
     euler_sequence,
     euler_to_mat,

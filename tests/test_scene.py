@@ -7,7 +7,7 @@ import pytest
 import yaml
 
 from placement import load_scene
-from placement.scene import SceneError
+from placement.scene.scene import SceneError
 
 from conftest import ROOT, SCENES
 
@@ -104,6 +104,6 @@ def test_shipped_placed_mjcf_matches_the_scene_placement(path):
     pos, quat = scene.path.pose(0.0)
     np.testing.assert_allclose(data.site_xpos[site], pos, atol=1e-9)
     rot = data.site_xmat[site].reshape(3, 3)
-    from placement.rotations import quat_to_mat
+    from placement.geometry.rotations import quat_to_mat
 
     np.testing.assert_allclose(rot, quat_to_mat(quat), atol=1e-9)

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from placement.cli import main
-from placement.scene import load_scene
-from placement.table1 import COLUMNS, PAPER_ROWS, PAPER_SCENE, budget, row_scene
+from placement.cli.main import main
+from placement.scene.scene import load_scene
+from placement.runs.paper import COLUMNS, PAPER_ROWS, PAPER_SCENE, budget, row_scene
 
 
 def test_rows_follow_the_paper():

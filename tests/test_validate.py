@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 import yaml
 
-from placement.approximation import Tolerance
-from placement.cli import main
-from placement.result import save_result
-from placement.scene import load_scene
-from placement.validate import CHECKS, format_report, scene_placement, validate
+from placement.fitness.approximation import Tolerance
+from placement.cli.main import main
+from placement.scene.result import save_result
+from placement.scene.scene import load_scene
+from placement.sim.validate import CHECKS, format_report, scene_placement, validate
 
 ROOT = Path(__file__).resolve().parents[1]
 PIPE = ROOT / "scenes" / "pipe_weld_puma560.yaml"

@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 import yaml
 
-from placement.evaluation import evaluate
-from placement.pose import Pose
-from placement.rotations import quat_to_mat
-from placement.scene import SceneError, load_scene, scene_from_dict
-from placement.workcell import PATH_GROUP, assemble, workcell_config
+from placement.fitness.evaluation import evaluate
+from placement.geometry.pose import Pose
+from placement.geometry.rotations import quat_to_mat
+from placement.scene.scene import SceneError, load_scene, scene_from_dict
+from placement.sim.workcell import PATH_GROUP, assemble, workcell_config
 
 ROOT = Path(__file__).resolve().parents[1]
 SHIPPED = ["pipe_weld_puma560.yaml", "paper_puma560.yaml"]

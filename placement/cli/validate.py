@@ -1,0 +1,133 @@
+"""The ``placement validate`` subcommand.
+
+::
+
+    placement validate SCENE.yaml|RESULT.json [--json] [--dt 0.001] [--tracking-tolerance MM]
+
+Replays the placement's spline trajectory (a scene's own placement, or a result file's
+``q_start``, ``base`` and ``nodes``, its ``scene`` field naming the scene) and prints one
+line per check with pass/fail and figures (:func:`placement.sim.validate.format_report`), or
+with ``--json`` the report in SI units. Exit code 0 when every check passes, 1 when one
+fails (or the placement has no trajectory at all), 2 on a usage mistake.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+
+def _usage(message: str) -> Exception:
+    from placement.cli.main import UsageError
+
+    return UsageError(message)
+
+
+def _check_options(args: argparse.Namespace) -> None:
+    from placement.sim.validate import MAX_DT
+
+    if not math.isfinite(args.dt) or not 0.0 < args.dt <= MAX_DT:
+        raise _usage(f"--dt: {args.dt:g}; fix: give a time step in (0, {MAX_DT:g}] s, e.g. 0.001")
+    tol = args.tracking_tolerance
+    if tol is not None and (not math.isfinite(tol) or tol <= 0.0):
+        raise _usage(f"--tracking-tolerance: {tol:g}; fix: give a positive TCP error in mm, e.g. 1")
+
+
+def _load(path_text: str) -> tuple[Any, Any, str | None]:
+    """The scene, the placement (Placed) and a note, from a scene or a result file.
+
+    Returns None for the placement when the scene's placement has no trajectory; the note
+    then says why.
+    """
+    from placement.cli.visual import SCENE_SUFFIXES, _load_source
+    from placement.geometry.pose import Pose
+    from placement.sim.render import Placed, nodes_from_dicts
+    from placement.scene.scene import load_scene
+    from placement.sim.validate import NoTrajectoryError, scene_placement
+
+    path = Path(path_text)
+    if path.suffix.lower() in SCENE_SUFFIXES:
+        scene = load_scene(path)
+        try:
+            placed, note = scene_placement(scene)
+        except NoTrajectoryError as exc:
+            return scene, None, str(exc)
+        except ValueError as exc:
+            raise _usage(str(exc)) from None
+        return scene, placed, note
+    source, scene = _load_source(path_text, "validate")  # the result file, as render reads it
+    try:
+        nodes = nodes_from_dicts(source.nodes or [], where=f"{path}: nodes")
+    except ValueError as exc:
+        raise _usage(f"{exc}; fix: re-run `placement optimize`") from None
+    base = Pose.from_quat(source.base_pos, source.base_quat)
+    return scene, Placed(source.q_start, base, nodes), None
+
+
+def cmd_validate(args: argparse.Namespace) -> int:
+    """``placement validate``: replay and check one placement; exit 1 when a check fails."""
+    from placement.sim.validate import format_report, validate
+
+    _check_options(args)
+    scene, placed, note = _load(args.source)
+    if placed is None:
+        if args.json:
+            print(json.dumps({"source": args.source, "passed": False, "error": note}, indent=2))
+        else:
+            print(f"FAIL: {note}")
+        return 1
+    tracking = None if args.tracking_tolerance is None else args.tracking_tolerance * 1e-3
+    try:
+        report = validate(
+            scene, placed.q_start, placed.base, placed.nodes, dt=args.dt,
+            tracking_tolerance=tracking,
+        )  # fmt: skip
+    except (TypeError, ValueError) as exc:
+        raise _usage(f"{args.source}: {exc}") from None
+    if args.json:
+        out = {
+            "source": args.source,
+            "note": note,
+            "placement": {
+                "q_start": np.asarray(placed.q_start).tolist(),
+                "base": {"pos": placed.base.pos.tolist(), "quat": placed.base.quat.tolist()},
+                "node_count": len(placed.nodes),
+            },
+            **report.to_dict(),
+        }
+        print(json.dumps(out, indent=2, allow_nan=False))
+    else:
+        print(format_report(report))
+        if note:
+            print(f"note: {note}")
+    return 0 if report.passed else 1
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Adds ``validate`` to the ``placement`` command line."""
+    p = sub.add_parser(
+        "validate",
+        help="replay a placement in MuJoCo: deviation, limits, collisions, torques, servos",
+        description="Replays the spline trajectory of a scene's placement (or a result file) "
+        "at a fine time step and checks it: TCP deviation, joint limits, speeds and "
+        "accelerations, collisions with the workcell, inverse-dynamics torques, and "
+        "closed-loop tracking by the model's position servos under mj_step. Exit code 1 "
+        "when a check fails. See docs/validation.md.",
+    )
+    p.add_argument("source", metavar="SCENE|RESULT", help="scene YAML or result JSON")
+    p.add_argument("--json", action="store_true", help="machine-readable report (SI units)")
+    p.add_argument(
+        "--dt", type=float, default=0.001, help="replay time step [s] (default 0.001, max 0.01)"
+    )
+    p.add_argument(
+        "--tracking-tolerance",
+        type=float,
+        metavar="MM",
+        help="closed-loop TCP position tolerance [mm] (default 10x the scene's, at least 1 mm)",
+    )
+    p.set_defaults(func=cmd_validate)

@@ -1,0 +1,427 @@
+"""The batched fitness evaluator: all candidates of a population advance together.
+
+Same algorithm and same verdicts as the serial reference (:mod:`placement.fitness.approximation`,
+run by :func:`placement.fitness.evaluation.evaluate_at`), reorganized for throughput:
+
+- kinematics of every candidate's configurations in one vectorized call
+  (:class:`placement.robot.kinematics.ChainKinematics`, held to ``mj_jacSite`` by the tests);
+- the closed-form IK (:class:`placement.robot.ik.Puma560IK`) vectorized over candidates;
+- the bisection runs level by level over a queue of segments of all candidates, instead
+  of depth first per candidate. The final node set of a feasible candidate does not
+  depend on the order (a segment's split depends only on its two end nodes), and every
+  node created belongs to the final set, so the AMMVR is the minimum MVR over the nodes
+  created. A candidate is infeasible iff some check fails or its final node count would
+  exceed the cap, the serial rule too;
+- the path is evaluated once per distinct arc length (all candidates share the dyadic
+  grid of s values bisection produces) and cached across generations.
+
+Scenes with ``ik: newton`` fall back to the serial reference per candidate.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from placement.fitness.approximation import MIN_SEGMENT, hermite_segments, march_schedule
+from placement.robot.ik import Puma560IK
+from placement.robot.kinematics import ChainKinematics
+from placement.fitness.mvr import mvr
+from placement.geometry.pose import Pose
+from placement.geometry.rotations import mat_angle, quat_to_mat
+from placement.scene.scene import Scene
+
+
+class PathCache:
+    """Poses and dX/ds of the path at arc lengths seen before (world frame)."""
+
+    def __init__(self, path, speed_law):
+        self.path, self.law = path, speed_law
+        self._index: dict[float, int] = {}
+        self._pos = np.zeros((0, 3))
+        self._rot = np.zeros((0, 3, 3))
+        self._dx = np.zeros((0, 6))
+        self._speed = np.zeros(0)
+
+    def lookup(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """pos (M, 3), rot (M, 3, 3), dX/ds (M, 6), s_dot (M,) at s (M,)."""
+        uniq, inverse = np.unique(s, return_inverse=True)
+        missing = [u for u in uniq.tolist() if u not in self._index]
+        if missing:
+            m = np.array(missing)
+            pos, quat = self.path.pose(m)
+            start = len(self._index)
+            self._pos = np.concatenate([self._pos, pos])
+            self._rot = np.concatenate([self._rot, quat_to_mat(quat)])
+            self._dx = np.concatenate([self._dx, self.path.dpose_ds(m)])
+            self._speed = np.concatenate([self._speed, self.law.speed(m, self.path.length)])
+            for k, u in enumerate(missing):
+                self._index[u] = start + k
+        rows = np.array([self._index[u] for u in uniq.tolist()], dtype=int)[inverse]
+        return self._pos[rows], self._rot[rows], self._dx[rows], self._speed[rows]
+
+
+@dataclass
+class BatchedResult:
+    """Per-candidate outcome: fitness (Eq. 25), feasibility and node count."""
+
+    fitness: np.ndarray
+    feasible: np.ndarray
+    nodes: np.ndarray
+
+
+def _inv_or_nan(jac: np.ndarray) -> np.ndarray:
+    try:
+        return np.linalg.inv(jac)
+    except np.linalg.LinAlgError:
+        return np.full(jac.shape, np.nan)
+
+
+def _take(seg: dict[str, np.ndarray], mask: np.ndarray) -> dict[str, np.ndarray]:
+    """The segments (a dict of per-segment arrays) where mask holds."""
+    return {k: v[mask] for k, v in seg.items()}
+
+
+class BatchedEvaluator:
+    """Fitness of many candidates per call, for one scene (reuse it across generations).
+
+    Args:
+        scene: The scene (analytic IK); its path cache grows with use.
+    """
+
+    def __init__(self, scene: Scene):
+        if scene.ik != "analytic":
+            raise ValueError("the batched evaluator needs the closed-form IK (ik: analytic)")
+        self.scene = scene
+        self.robot = scene.robot
+        self.kin = ChainKinematics(scene.robot)
+        self.ik = Puma560IK.from_robot(scene.robot)
+        self.opt = scene.options
+        self.cache = PathCache(scene.path, scene.speed_law)
+        self.is_node, self.s_march = march_schedule(scene.path, self.opt.march_samples)
+        self.t_check = self.opt.check_points()
+        self.length = scene.path.length
+
+    def _targets(self, inv: Pose, s: np.ndarray) -> Pose:
+        """Path poses X_d(s) in each candidate's base frame (inv: world -> base, (M,))."""
+        pos, rot, _, _ = self.cache.lookup(s)
+        return inv @ Pose(pos, rot)
+
+    def _above_singularity(self, jac: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """sigma_min(J) > threshold (Eq. 14), an SVD only where bounds cannot decide.
+
+        With F = |J^-1|_Frobenius, 1/F <= sigma_min <= sqrt(n)/F: most nodes are far from
+        the threshold, and one batched LU inverse decides them.
+
+        Returns:
+            The verdict (M,) and J^-1 (M, n, 6) (NaN where J is singular).
+        """
+        thr = self.opt.sigma_min
+        with np.errstate(all="ignore"):
+            try:
+                jinv = np.linalg.inv(jac)
+            except np.linalg.LinAlgError:  # an exactly singular J in the batch: row by row,
+                jinv = np.stack([_inv_or_nan(j) for j in jac])  # so no row depends on others
+            frob = np.linalg.norm(jinv, axis=(1, 2))
+        lower, upper = 1.0 / frob, np.sqrt(jac.shape[-1]) / frob
+        good = lower > thr
+        unsure = ~good & ~(upper <= thr)
+        if np.any(unsure):
+            good[unsure] = np.linalg.svd(jac[unsure], compute_uv=False)[:, -1] > thr
+        return good, jinv
+
+    def _within(self, q: np.ndarray, s: np.ndarray, base: Pose) -> np.ndarray:
+        """dP and dO within the tolerances times the margin (Eq. 20-21), per row."""
+        tol, margin = self.opt.tolerance, self.opt.deviation_margin
+        actual = self.kin.forward(q, base)
+        pos, rot, _, _ = self.cache.lookup(s)
+        dp = np.linalg.norm(actual.pos - pos, axis=1)
+        return (dp <= tol.position * margin) & (
+            mat_angle(rot, actual.rot) <= tol.orientation * margin
+        )
+
+    def _mvr_dips(self, accepted, q_mid, dq_mid, base: Pose, seg) -> np.ndarray:
+        """Per segment: accepted, yet the MVR at the middle check point falls more than
+        ``mvr_tolerance`` below its end nodes' (see ApproximationOptions)."""
+        rows = np.nonzero(accepted)[0]
+        _, jac = self.kin.forward_jacobian(q_mid[rows], base[rows])
+        inner = mvr(jac, np.einsum("kij,kj->ki", jac, dq_mid[rows]), self.scene.weights)
+        ends = (1.0 - self.opt.mvr_tolerance) * np.minimum(seg["ra"], seg["rb"])[rows]
+        dips = np.zeros(len(accepted), dtype=bool)
+        dips[rows] = inner < ends
+        return dips
+
+    def _node_checks(self, q, s, base: Pose):
+        """Eq. (14)-(16) for nodes (M,): ok (M,), MVR (M,) (0 where not ok), dq/ds."""
+        r = self.robot
+        ok = np.all((q >= r.lower) & (q <= r.upper), axis=1)
+        rv = np.zeros(len(q))
+        dq_ds = np.zeros_like(q)
+        rows = np.nonzero(ok)[0]
+        if not len(rows):
+            return ok, rv, dq_ds
+        _, jac = self.kin.forward_jacobian(q[rows], base[rows])
+        good, jinv = self._above_singularity(jac)
+        rows, jinv = rows[good], jinv[good]
+        ok[:] = False
+        _, _, dx, speed = self.cache.lookup(s[rows])
+        d = np.einsum("kij,kj->ki", jinv, dx)  # dq/ds = J^-1 dX_d/ds, with the inverse at hand
+        qdot = d * speed[:, None]
+        fast = np.all(np.abs(qdot) <= r.speed_limits, axis=1)
+        rows, jinv, d, dx = rows[fast], jinv[fast], d[fast], dx[fast]
+        ok[rows] = True
+        dq_ds[rows] = d
+        # Eq. (22) along J dq/ds = dX_d/ds (as placement.fitness.approximation.node_mvr):
+        # r = 1 / |W_q^1/2 J^-1 W_x^-1/2 u|, u = unit(W_x^1/2 dX_d/ds).
+        w = self.scene.weights
+        u = np.sqrt(w.wx) * dx
+        u /= np.linalg.norm(u, axis=1, keepdims=True)
+        y = np.sqrt(w.wq) * np.einsum("kij,kj->ki", jinv, u / np.sqrt(w.wx))
+        rv[rows] = 1.0 / np.linalg.norm(y, axis=1)
+        return ok, rv, dq_ds
+
+    def evaluate(self, q_start: np.ndarray, base: Pose | None = None) -> BatchedResult:
+        """Runs the approximation for every candidate.
+
+        Args:
+            q_start: Start configurations (P, n) [rad].
+            base: Base poses (P,), or None for the free base of Fig. 2.
+        """
+        q_start = np.atleast_2d(np.asarray(q_start, dtype=float))
+        npop = len(q_start)
+        if base is None:
+            pos0, rot0, _, _ = self.cache.lookup(np.zeros(1))
+            start = Pose(
+                np.broadcast_to(pos0[0], (npop, 3)), np.broadcast_to(rot0[0], (npop, 3, 3))
+            )
+            base = start @ self.kin.forward(q_start).inverse()
+        inv = base.inverse()
+        branch = self.ik.branch_of(q_start)
+        alive = np.ones(npop, dtype=bool)
+
+        # Step 1: IK along the march by continuity, all candidates and samples at once.
+        k = len(self.s_march) - 1
+        pos, rot, _, _ = self.cache.lookup(self.s_march[1:])
+        targets = inv[:, None] @ Pose(pos[None], rot[None])  # (P, K)
+        qm, ok = self.ik.march(targets, branch, q_start)
+        alive &= ok.all(axis=1)
+        node_q = [q_start] + [qm[:, i] for i in range(k)]
+        idx = np.nonzero(self.is_node)[0]
+        s0 = self.s_march[idx]
+        n0 = len(idx)
+        q0 = np.stack([node_q[i] for i in idx], axis=1)  # (P, n0, n)
+
+        # Step 2 at the initial nodes.
+        cand = np.repeat(np.arange(npop), n0)
+        s_flat = np.tile(s0, npop)
+        ok, rv, dq = self._node_checks(q0.reshape(-1, q_start.shape[1]), s_flat, base[cand])
+        alive &= ok.reshape(npop, n0).all(axis=1) & (n0 <= self.opt.max_nodes)
+        ammvr = rv.reshape(npop, n0).min(axis=1)
+        count = np.full(npop, n0)
+        # Every node created belongs to the final set: keep them for the collision check.
+        collide = self.scene.collisions is not None and self.scene.collisions.enabled
+        kept = [(cand, s_flat, q0.reshape(-1, q_start.shape[1]), dq)] if collide else []
+        dq = dq.reshape(npop, n0, -1)
+
+        # Segment queue: candidate c, and s, q, dq/ds and MVR of both ends (a, b).
+        c = np.repeat(np.arange(npop), n0 - 1)
+        rv = rv.reshape(npop, n0)
+        seg = {
+            "c": c,
+            "sa": np.tile(s0[:-1], npop), "sb": np.tile(s0[1:], npop),
+            "qa": q0[:, :-1].reshape(len(c), -1), "qb": q0[:, 1:].reshape(len(c), -1),
+            "da": dq[:, :-1].reshape(len(c), -1), "db": dq[:, 1:].reshape(len(c), -1),
+            "ra": rv[:, :-1].reshape(-1), "rb": rv[:, 1:].reshape(-1),
+        }  # fmt: skip
+        seg = _take(seg, alive[c])
+        t = self.t_check
+        m, mid = len(t), self.opt.mid_check()
+        while len(seg["c"]):
+            c, h = seg["c"], seg["sb"] - seg["sa"]
+            q, dq_chk = hermite_segments(h, seg["qa"], seg["qb"], seg["da"], seg["db"], t)
+            # Step 4-5, staged: the middle check point first, then the others only for
+            # the segments it passes (same verdict as testing all, far fewer FK rows).
+            split = ~self._within(q[:, mid], seg["sa"] + t[mid] * h, base[c])
+            rest = np.nonzero(~split)[0]
+            if len(rest) and m > 1:
+                others = np.delete(np.arange(m), mid)
+                s_o = seg["sa"][rest, None] + t[None, others] * h[rest, None]
+                ok = self._within(
+                    q[rest][:, others].reshape(len(rest) * (m - 1), -1),
+                    s_o.reshape(-1),
+                    base[np.repeat(c[rest], m - 1)],
+                )
+                split[rest] = ~ok.reshape(-1, m - 1).all(axis=1)
+            if self.opt.mvr_tolerance is not None and not split.all():
+                split |= self._mvr_dips(~split, q[:, mid], dq_chk[:, mid], base[c], seg)
+            seg = _take(seg, split)
+            if not len(seg["c"]):
+                break
+            # Too fine a split means a jump; more nodes than the cap is infeasible.
+            c, h = seg["c"], seg["sb"] - seg["sa"]
+            alive[c[h < MIN_SEGMENT * self.length]] = False
+            count += np.bincount(c, minlength=npop)
+            alive &= count <= self.opt.max_nodes
+            seg = _take(seg, alive[c])
+            if not len(seg["c"]):
+                break
+            # Step 3: a new node at the midpoint, IK warm-started from the spline.
+            c, h = seg["c"], seg["sb"] - seg["sa"]
+            sm = 0.5 * (seg["sa"] + seg["sb"])
+            q_pred = hermite_segments(
+                h, seg["qa"], seg["qb"], seg["da"], seg["db"], np.array([0.5])
+            )
+            qm, ok = self.ik.solve(self._targets(inv[c], sm), branch[c], q_pred[0][:, 0])
+            okn, rvm, dm = self._node_checks(qm, sm, base[c])
+            ok &= okn
+            alive[c[~ok]] = False
+            np.minimum.at(ammvr, c, np.where(ok, rvm, np.inf))
+            if collide:
+                kept.append((c[ok], sm[ok], qm[ok], dm[ok]))
+            live = alive[c]
+            seg, sm, qm, dm, rvm = _take(seg, live), sm[live], qm[live], dm[live], rvm[live]
+            left = {**seg, "sb": sm, "qb": qm, "db": dm, "rb": rvm}
+            right = {**seg, "sa": sm, "qa": qm, "da": dm, "ra": rvm}
+            seg = {k: np.concatenate([left[k], right[k]]) for k in seg}
+        if collide:
+            self._reject_collisions(alive, base, kept)
+        fitness = np.where(alive, ammvr, 0.0)
+        return BatchedResult(fitness, alive, np.where(alive, count, 0))
+
+    def _reject_collisions(self, alive: np.ndarray, base: Pose, kept: list) -> None:
+        """Marks dead the feasible candidates whose spline touches the cell or itself."""
+        from placement.fitness.collision import checker_for, spline_samples
+
+        checker = checker_for(self.scene)
+        c = np.concatenate([k[0] for k in kept])
+        s = np.concatenate([k[1] for k in kept])
+        q = np.concatenate([k[2] for k in kept])
+        dq = np.concatenate([k[3] for k in kept])
+        per = self.scene.collisions.samples_per_segment
+        for i in np.nonzero(alive)[0]:
+            rows = np.nonzero(c == i)[0]
+            rows = rows[np.argsort(s[rows], kind="stable")]
+            ss, qq = spline_samples(s[rows], q[rows], dq[rows], per)
+            if checker.first_contact(base[i], qq, ss) is not None:
+                alive[i] = False
+
+
+class MemoizedFitness:
+    """Remembers the fitness of candidates already scored (exact byte match of q_s, base).
+
+    A GA re-submits many unchanged chromosomes (pairs not crossed, genes not mutated, the
+    elite); those are looked up instead of re-run. Bounded: the oldest entries go first.
+
+    Args:
+        evaluate: Batch fitness callable (q_start (P, n), base | None) -> (P,).
+        capacity: Entries kept.
+    """
+
+    def __init__(self, evaluate, capacity: int = 200_000):
+        self.evaluate = evaluate
+        self.capacity = capacity
+        self._memo: dict[bytes, float] = {}
+        self.hits = 0
+
+    def __call__(self, q_start: np.ndarray, base: Pose | None = None) -> np.ndarray:
+        q_start = np.ascontiguousarray(np.atleast_2d(q_start), dtype=float)
+        keys = [
+            q_start[i].tobytes()
+            if base is None
+            else q_start[i].tobytes() + base.pos[i].tobytes() + base.rot[i].tobytes()
+            for i in range(len(q_start))
+        ]
+        out = np.empty(len(q_start))
+        todo = []
+        for i, k in enumerate(keys):
+            v = self._memo.get(k)
+            if v is None:
+                todo.append(i)
+            else:
+                out[i] = v
+        self.hits += len(q_start) - len(todo)
+        if todo:
+            idx = np.array(todo)
+            out[idx] = self.evaluate(q_start[idx], None if base is None else base[idx])
+            for i in todo:
+                self._memo[keys[i]] = float(out[i])
+            while len(self._memo) > self.capacity:
+                self._memo.pop(next(iter(self._memo)))
+        return out
+
+
+_EVALUATORS: dict[int, tuple[Scene, MemoizedFitness]] = {}
+
+
+def batched_fitness(scene: Scene, q_start: np.ndarray, base: Pose | None = None) -> np.ndarray:
+    """Fitness (P,) of a population; one memoized evaluator (and path cache) per scene."""
+    if scene.ik != "analytic":
+        from placement.fitness.evaluators import population_fitness
+
+        return population_fitness(scene, q_start, base, evaluator="serial")
+    entry = _EVALUATORS.get(id(scene))
+    if entry is None or entry[0] is not scene:
+        ev = BatchedEvaluator(scene)
+        entry = _EVALUATORS[id(scene)] = (
+            scene,
+            MemoizedFitness(lambda q, b: ev.evaluate(q, b).fitness),
+        )
+    return entry[1](q_start, base)
+
+
+_WORKER: BatchedEvaluator | None = None
+
+
+def _worker_init(scene: Scene) -> None:
+    global _WORKER
+    _WORKER = BatchedEvaluator(scene)
+
+
+def _worker_eval(args: tuple[np.ndarray, np.ndarray | None, np.ndarray | None]) -> np.ndarray:
+    q, pos, rot = args
+    return _WORKER.evaluate(q, None if pos is None else Pose(pos, rot)).fitness
+
+
+class ParallelEvaluator:
+    """The batched evaluator over a pool of worker processes, one chunk of the population each.
+
+    Each worker keeps its own evaluator and path cache for the life of the pool. Results
+    are those of :class:`BatchedEvaluator` exactly (the chunks are independent).
+
+    Args:
+        scene: The scene.
+        workers: Worker processes (>= 2; use :class:`BatchedEvaluator` for one).
+    """
+
+    def __init__(self, scene: Scene, workers: int = 2):
+        import multiprocessing as mp
+
+        if workers < 2:
+            raise ValueError(f"workers: must be >= 2, got {workers}; fix: use BatchedEvaluator")
+        self.workers = workers
+        # fork: the scene (compiled model, path) is inherited, not pickled.
+        self._pool = mp.get_context("fork").Pool(workers, _worker_init, (scene,))
+
+    def fitness(self, q_start: np.ndarray, base: Pose | None = None) -> np.ndarray:
+        q_start = np.atleast_2d(q_start)
+        chunks = np.array_split(np.arange(len(q_start)), self.workers)
+        args = [
+            (
+                q_start[c],
+                None if base is None else base.pos[c],
+                None if base is None else base.rot[c],
+            )
+            for c in chunks
+        ]
+        return np.concatenate(self._pool.map(_worker_eval, args))
+
+    def close(self) -> None:
+        self._pool.close()
+        self._pool.join()
+
+    def __enter__(self) -> ParallelEvaluator:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

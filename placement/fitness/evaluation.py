@@ -1,0 +1,344 @@
+"""Scoring one placement: the AMMVR (Eq. 7, 23) under the checks of Eq. (25).
+
+``evaluate(scene, q_start)`` is the serial reference of the fitness function; the
+genetic algorithm calls :func:`fitness` on whole populations.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from placement.fitness.approximation import (
+    Approximation,
+    Infeasibility,
+    Node,
+    approximate,
+    free_base,
+    hermite,
+    node_mvr,
+)
+from placement.robot.ik import (
+    BRANCHES,
+    AnalyticBranch,
+    BranchSolver,
+    NewtonBranch,
+    Puma560IK,
+    wrap_into,
+)
+from placement.robot.kinematics import Kinematics, MujocoKinematics
+from placement.fitness.mvr import condition_number, manipulability, mvr
+from placement.geometry.pose import Pose
+from placement.geometry.rotations import mat_angle
+from placement.scene.scene import Scene
+
+
+@dataclass(frozen=True)
+class NodeReport:
+    """A node with its indices, as reported and written to JSON.
+
+    Attributes:
+        s: Arc length [m].
+        q: Joint values [rad].
+        dq_ds: dq/ds [rad/m].
+        qdot: Joint speeds [rad/s].
+        mvr: Manipulator velocity ratio, Eq. (22).
+        manipulability: Yoshikawa's sqrt(det(J J^T)).
+        condition: Condition number of J.
+        sigma_min: Smallest singular value of J.
+    """
+
+    s: float
+    q: np.ndarray
+    dq_ds: np.ndarray
+    qdot: np.ndarray
+    mvr: float
+    manipulability: float
+    condition: float
+    sigma_min: float
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "s": self.s,
+            "q": self.q.tolist(),
+            "dq_ds": self.dq_ds.tolist(),
+            "qdot": self.qdot.tolist(),
+            "mvr": self.mvr,
+            "manipulability": self.manipulability,
+            "condition": self.condition,
+            "sigma_min": self.sigma_min,
+        }
+
+
+@dataclass(frozen=True)
+class DenseProfile:
+    """The approximated trajectory sampled densely along the whole spline.
+
+    Attributes:
+        s: Arc lengths [m] (M,).
+        q: Joint values (M, n) [rad].
+        qdot: Joint speeds (M, n) [rad/s].
+        position_deviation: Delta P (M,) [m], Eq. (10).
+        orientation_deviation: Delta O (M,) [rad], geodesic.
+        mvr: MVR along the spline (M,), with Xdot_r = J(q(s)) q_dot(s).
+        twist: Actual TCP twist J q_dot (M, 6) [m/s, rad/s].
+    """
+
+    s: np.ndarray
+    q: np.ndarray
+    qdot: np.ndarray
+    position_deviation: np.ndarray
+    orientation_deviation: np.ndarray
+    mvr: np.ndarray
+    twist: np.ndarray
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """The score of one placement.
+
+    Attributes:
+        feasible: All node checks passed and the tolerances were met.
+        ammvr: min of the node MVRs (Eq. 23); 0 when infeasible (Eq. 25).
+        reason: One-line reason when infeasible, else None.
+        failure: The structured failure, else None.
+        base_pos: Base position [m].
+        base_quat: Base orientation (w, x, y, z).
+        q_start: Start configuration [rad].
+        branch: IK branch name (analytic IK), else None.
+        nodes: The nodes with their indices.
+        dense: Dense profile of the spline (when asked for and feasible).
+    """
+
+    feasible: bool
+    ammvr: float
+    reason: str | None
+    failure: Infeasibility | None
+    base_pos: np.ndarray
+    base_quat: np.ndarray
+    q_start: np.ndarray
+    branch: str | None
+    nodes: list[NodeReport]
+    dense: DenseProfile | None = field(default=None, repr=False)
+
+    @property
+    def fitness(self) -> float:
+        """Eq. (25): the AMMVR, or 0 when any check fails."""
+        return self.ammvr if self.feasible else 0.0
+
+    @property
+    def max_position_deviation(self) -> float:
+        return float(self.dense.position_deviation.max()) if self.dense else float("nan")
+
+    @property
+    def max_orientation_deviation(self) -> float:
+        return float(self.dense.orientation_deviation.max()) if self.dense else float("nan")
+
+    @property
+    def dense_min_mvr(self) -> float:
+        return float(self.dense.mvr.min()) if self.dense else float("nan")
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready fields (angles in rad, lengths in m)."""
+        return {
+            "feasible": self.feasible,
+            "ammvr": self.ammvr,
+            "reason": self.reason,
+            "failed_check": self.failure.check if self.failure else None,
+            "base": {"pos": self.base_pos.tolist(), "quat": self.base_quat.tolist()},
+            "base_pos": self.base_pos.tolist(),
+            "base_quat": self.base_quat.tolist(),
+            "q_start": self.q_start.tolist(),
+            "branch": self.branch,
+            "node_count": len(self.nodes),
+            "nodes": [n.to_dict() for n in self.nodes],
+            "max_position_deviation": _finite_or_none(self.max_position_deviation),
+            "max_orientation_deviation": _finite_or_none(self.max_orientation_deviation),
+            "dense_min_mvr": _finite_or_none(self.dense_min_mvr),
+        }
+
+
+def _finite_or_none(x: float) -> float | None:
+    return x if np.isfinite(x) else None
+
+
+def make_solver(scene: Scene, kinematics: Kinematics, branch: int | None) -> BranchSolver:
+    """The IK the scene asks for, on ``branch`` (analytic) or by continuity (Newton)."""
+    if scene.ik == "analytic":
+        return AnalyticBranch(Puma560IK.from_robot(scene.robot), int(branch or 0))
+    return NewtonBranch(kinematics)
+
+
+def node_reports(scene: Scene, nodes: list[Node]) -> list[NodeReport]:
+    """MVR (Eq. 22, see :func:`placement.fitness.approximation.node_mvr`), manipulability and
+    condition number at each node."""
+    if not nodes:
+        return []
+    jac = np.array([n.jac for n in nodes])
+    mm, cn = manipulability(jac), condition_number(jac)
+    return [
+        NodeReport(
+            n.s,
+            n.q,
+            n.dq_ds,
+            n.qdot,
+            node_mvr(n, scene.weights),
+            float(mm[i]),
+            float(cn[i]),
+            n.sigma_min,
+        )
+        for i, n in enumerate(nodes)
+    ]
+
+
+def dense_profile(
+    scene: Scene,
+    kinematics: Kinematics,
+    base: Pose,
+    nodes: list[Node] | list[NodeReport],
+    samples_per_segment: int = 50,
+) -> DenseProfile:
+    """Samples the joint-space spline densely (both ends of each segment included)."""
+    t = np.linspace(0.0, 1.0, samples_per_segment + 1)
+    s_all, q_all, dq_all = [], [], []
+    for i, (a, b) in enumerate(itertools.pairwise(nodes)):
+        tt = t if i == 0 else t[1:]
+        q, dq = hermite(a.s, b.s, a.q, b.q, a.dq_ds, b.dq_ds, tt)
+        s_all.append(a.s + tt * (b.s - a.s))
+        q_all.append(q)
+        dq_all.append(dq)
+    s = np.concatenate(s_all)
+    q, dq = np.vstack(q_all), np.vstack(dq_all)
+    qdot = dq * scene.speed_law.speed(s, scene.path.length)[:, None]
+    actual, jac = kinematics.forward_jacobian(q, base)
+    pos, quat = scene.path.pose(s)
+    desired = Pose.from_quat(pos, quat)
+    dp = np.linalg.norm(actual.pos - desired.pos, axis=-1)
+    do = mat_angle(desired.rot, actual.rot)
+    twist = np.einsum("kij,kj->ki", jac, qdot)
+    # The MVR depends on the direction only; use dX/ds where s_dot vanishes (speed-law ends).
+    direction = np.einsum("kij,kj->ki", jac, dq)
+    return DenseProfile(s, q, qdot, dp, do, mvr(jac, direction, scene.weights), twist)
+
+
+def evaluate_at(
+    scene: Scene,
+    q_start: np.ndarray,
+    base: Pose,
+    *,
+    kinematics: Kinematics | None = None,
+    branch: int | None = None,
+    dense: bool = True,
+) -> Evaluation:
+    """Evaluates one candidate given its start configuration and base pose."""
+    kin = kinematics or MujocoKinematics(scene.robot)
+    q_start = np.asarray(q_start, dtype=float)
+    if scene.ik == "analytic" and branch is None:
+        branch = int(Puma560IK.from_robot(scene.robot).branch_of(q_start))
+    solver = make_solver(scene, kin, branch)
+    approx: Approximation = approximate(
+        scene.robot, kin, solver, scene.path, scene.speed_law, base, q_start, scene.options,
+        scene.weights,
+    )  # fmt: skip
+    name = BRANCHES[branch] if branch is not None and scene.ik == "analytic" else None
+    if not approx.feasible:
+        f = approx.failure
+        return Evaluation(False, 0.0, f.message, f, base.pos, base.quat, q_start, name, [])
+    if scene.collisions is not None and scene.collisions.enabled:
+        from placement.fitness.collision import checker_for
+
+        contact = checker_for(scene).check_nodes(base, approx.nodes)
+        if contact is not None:
+            f = Infeasibility(
+                "collision", contact.s, -1, contact.depth, scene.collisions.margin,
+                f"collision at {contact.message}",
+            )  # fmt: skip
+            return Evaluation(False, 0.0, f.message, f, base.pos, base.quat, q_start, name, [])
+    reports = node_reports(scene, approx.nodes)
+    profile = dense_profile(scene, kin, base, approx.nodes) if dense else None
+    ammvr = min(r.mvr for r in reports)  # Eq. (23)
+    return Evaluation(
+        True, float(ammvr), None, None, base.pos, base.quat, q_start, name, reports, profile
+    )
+
+
+def evaluate(
+    scene: Scene,
+    q_start: np.ndarray | None = None,
+    *,
+    kinematics: Kinematics | None = None,
+    dense: bool = True,
+) -> Evaluation:
+    """Evaluates the scene's placement, or the free-base placement of ``q_start``.
+
+    With ``q_start`` (or the scene's ``base.q_start``) the base follows from Fig. 2. With
+    only a base pose in the scene, q_s is IK at X_d(0) on the scene's branch, or on every
+    branch with the best feasible one kept.
+
+    Args:
+        scene: The scene.
+        q_start: Start configuration q_s [rad]; overrides the scene's placement.
+        kinematics: Kinematics to use (default: the MuJoCo reference).
+        dense: Also sample the spline densely (max deviations, dense MVR).
+
+    Returns:
+        The evaluation. A scene with no placement raises ValueError.
+    """
+    kin = kinematics or MujocoKinematics(scene.robot)
+    p = scene.placement
+    if q_start is None and p.q_start is not None:
+        q_start = p.q_start
+    if q_start is not None:
+        q_start = np.asarray(q_start, dtype=float)
+        return evaluate_at(
+            scene, q_start, free_base(scene.path, kin, q_start), kinematics=kin, dense=dense
+        )
+    if p.pos is None:
+        raise ValueError(f"{scene.file}: base: no placement; give base.q_start_deg or --q-start")
+    base = Pose.from_quat(p.pos, p.quat)
+    return evaluate_with_base(scene, base, kinematics=kin, branch=p.branch, dense=dense)
+
+
+def start_configurations(
+    scene: Scene, base: Pose, kinematics: Kinematics, branch: str | None = None
+) -> list[tuple[int | None, np.ndarray]]:
+    """q_s candidates for a fixed base: IK at X_d(0) on one or all branches."""
+    pos, quat = scene.path.pose(0.0)
+    target = base.inverse() @ Pose.from_quat(pos, quat)
+    if scene.ik == "analytic":
+        ik = Puma560IK.from_robot(scene.robot)
+        qs, ok = ik.solve_all(target)
+        ids = range(8) if branch is None else [BRANCHES.index(branch)]
+        return [(i, qs[i]) for i in ids if ok[i]]
+    home = scene.robot.keyframe("home")
+    q, ok = NewtonBranch(kinematics).solve(target, home)
+    # A start: the in-range wrap nearest home (Newton's own may be a turn off).
+    q = wrap_into(q, home, scene.robot.lower, scene.robot.upper)
+    return [(None, q)] if bool(ok) else []
+
+
+def evaluate_with_base(
+    scene: Scene,
+    base: Pose,
+    *,
+    kinematics: Kinematics | None = None,
+    branch: str | None = None,
+    dense: bool = True,
+) -> Evaluation:
+    """Evaluates a fixed base pose: the best feasible IK branch at the path start."""
+    kin = kinematics or MujocoKinematics(scene.robot)
+    best: Evaluation | None = None
+    for b, q in start_configurations(scene, base, kin, branch):
+        ev = evaluate_at(scene, q, base, kinematics=kin, branch=b, dense=dense)
+        if best is None or ev.fitness > best.fitness or (not best.feasible and ev.feasible):
+            best = ev
+    if best is None:
+        msg = "the path start X_d(0) is out of reach from this base on every branch"
+        f = Infeasibility("unreachable", 0.0, -1, float("nan"), float("nan"), msg)
+        return Evaluation(
+            False, 0.0, msg, f, base.pos, base.quat, np.zeros(scene.robot.n), branch, []
+        )
+    return best

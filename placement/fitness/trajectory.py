@@ -1,0 +1,77 @@
+"""The approximated trajectory as a function of time: the node splines under s(t)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from placement.fitness.approximation import hermite
+from placement.fitness.evaluation import NodeReport
+from placement.path.speed_law import SpeedLaw
+
+
+class SplineTrajectory:
+    """Joint-space cubic Hermite spline through the nodes (Eq. 8-9), timed by a speed law.
+
+    Args:
+        nodes: Nodes sorted by s, each with ``s`` [m], ``q`` [rad] and ``dq_ds`` [rad/m].
+        length: Path length L [m].
+        speed_law: s(t) of the scene.
+    """
+
+    def __init__(self, nodes: Sequence[NodeReport], length: float, speed_law: SpeedLaw):
+        if len(nodes) < 2:
+            raise ValueError("a trajectory needs at least two nodes")
+        self.s_nodes = np.array([n.s for n in nodes])
+        self.q_nodes = np.array([n.q for n in nodes])
+        self.dq_nodes = np.array([n.dq_ds for n in nodes])
+        self.length = float(length)
+        self.speed_law = speed_law
+
+    @property
+    def duration(self) -> float:
+        """Traversal time [s]."""
+        return float(self.speed_law.duration(self.length))
+
+    def at_s(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """q (M, n) [rad] and dq/ds (M, n) [rad/m] at arc lengths s (M,)."""
+        s = np.clip(np.atleast_1d(np.asarray(s, dtype=float)), 0.0, self.length)
+        seg = np.clip(np.searchsorted(self.s_nodes, s, side="right") - 1, 0, len(self.s_nodes) - 2)
+        q = np.empty((len(s), self.q_nodes.shape[1]))
+        dq = np.empty_like(q)
+        for k in np.unique(seg):
+            idx = np.nonzero(seg == k)[0]
+            s0, s1 = self.s_nodes[k], self.s_nodes[k + 1]
+            q[idx], dq[idx] = hermite(
+                s0,
+                s1,
+                self.q_nodes[k],
+                self.q_nodes[k + 1],
+                self.dq_nodes[k],
+                self.dq_nodes[k + 1],
+                (s[idx] - s0) / (s1 - s0),
+            )
+        return q, dq
+
+    def at_time(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """q [rad], q_dot [rad/s] and q_ddot [rad/s^2] (M, n) at times t (M,) [s].
+
+        q_ddot = d2q/ds2 s_dot^2 + dq/ds s_ddot, both terms by central differences of the
+        spline in s and of the speed law in t (the spline is C1 at nodes: the acceleration
+        jumps there, as the paper notes for cubic splines).
+        """
+        t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
+        s = self.speed_law.arc_length(t, self.length)
+        q, dq = self.at_s(s)
+        sdot = np.asarray(self.speed_law.speed(s, self.length), dtype=float)
+        h = 1e-6 * self.duration
+        tp, tm = np.minimum(t + h, self.duration), np.maximum(t - h, 0.0)
+        sp = self.speed_law.arc_length(tp, self.length)
+        sm = self.speed_law.arc_length(tm, self.length)
+        _, dqp = self.at_s(sp)
+        _, dqm = self.at_s(sm)
+        vp = dqp * np.asarray(self.speed_law.speed(sp, self.length))[:, None]
+        vm = dqm * np.asarray(self.speed_law.speed(sm, self.length))[:, None]
+        qddot = (vp - vm) / (tp - tm)[:, None]
+        return q, dq * sdot[:, None], qddot

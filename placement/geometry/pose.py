@@ -1,0 +1,54 @@
+"""Rigid poses: a position and a rotation, composed and inverted in batches."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from placement.geometry.rotations import mat_to_quat, quat_to_mat
+
+
+@dataclass(frozen=True)
+class Pose:
+    """A rigid transform from a child frame to a parent frame.
+
+    Attributes:
+        pos: Origin of the child frame in the parent frame [m], shape (..., 3).
+        rot: Rotation matrix of the child frame in the parent frame, shape (..., 3, 3).
+    """
+
+    pos: np.ndarray
+    rot: np.ndarray
+
+    @classmethod
+    def identity(cls) -> Pose:
+        return cls(np.zeros(3), np.eye(3))
+
+    @classmethod
+    def from_quat(cls, pos: np.ndarray, quat: np.ndarray) -> Pose:
+        """From a position [m] and a unit quaternion (w, x, y, z)."""
+        return cls(np.asarray(pos, dtype=float), quat_to_mat(np.asarray(quat, dtype=float)))
+
+    @property
+    def quat(self) -> np.ndarray:
+        """Unit quaternion (w, x, y, z) with w >= 0."""
+        return mat_to_quat(self.rot)
+
+    def __matmul__(self, other: Pose) -> Pose:
+        """Composition self * other (other expressed in self's child frame)."""
+        return Pose(
+            self.pos + np.einsum("...ij,...j->...i", self.rot, other.pos),
+            self.rot @ other.rot,
+        )
+
+    def inverse(self) -> Pose:
+        rt = np.swapaxes(self.rot, -1, -2)
+        return Pose(-np.einsum("...ij,...j->...i", rt, self.pos), rt)
+
+    def apply(self, points: np.ndarray) -> np.ndarray:
+        """Maps points (..., 3) from the child frame to the parent frame."""
+        return self.pos + np.einsum("...ij,...j->...i", self.rot, points)
+
+    def __getitem__(self, index: int | slice | np.ndarray) -> Pose:
+        return Pose(self.pos[index], self.rot[index])

@@ -1,0 +1,290 @@
+"""Scene files: the robot, the path, the speed law, tolerances, weights, a placement.
+
+A scene is a YAML file (keys below; lengths in m, angles in rad unless a key ends in
+``_mm`` or ``_deg``, which the loader converts here and nowhere else)::
+
+    name: paper_puma560                     # optional, default: the file stem
+    robot:
+      model: ../models/puma560_paper/puma560.xml   # relative to the scene file
+      site: tcp                             # TCP site (default tcp)
+      base_body: base                       # body whose pose is the base (default base)
+      ik: analytic                          # analytic (PUMA 560) | newton (any 6-joint arm)
+    path: {curve: {...}, orientation: {...}}    # see placement.path.path
+    speed: {type: constant, duration: 5.0}      # see placement.path.speed_law
+    tolerance: {position_mm: 1.0, orientation_deg: 0.1}
+    mvr: {wx: [1, 1, 1, 1, 1, 1], wq: [1, 1, 1, 1, 1, 1]}   # diagonal W_x, W_q
+    checks: {sigma_min: 0.001, max_nodes: 128, deviation_checks: 5, deviation_margin: 0.9,
+             march_samples: 16,
+             mvr_tolerance: 0.01}               # split where the MVR dips between nodes
+    base:                                   # the placement under study (optional)
+      q_start_deg: [...]                    # start configuration q_s (free base, Fig. 2)
+      pos: [x, y, z]                        # and/or a base pose; with a pose and no q_s,
+      quat: [w, x, y, z]                    # q_s is IK at X_d(0) on `branch` (or the best)
+      branch: right-up-noflip
+    optimizer: {...}                        # read by `placement optimize`
+    workcell: {model: ../models/cells/x.xml, frame: robot_mount}   # see placement.sim.workcell
+    collisions: {enabled: true, samples_per_segment: 8, margin: 0.0}  # see placement.fitness.collision
+
+Errors are :class:`SceneError` with one line naming the file, the dotted field and the fix.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path as FilePath
+from typing import Any
+
+import numpy as np
+import yaml
+
+from placement.fitness.approximation import ApproximationOptions, Tolerance
+from placement.fitness.collision import CollisionOptions
+from placement.scene.fields import Fields
+from placement.robot.ik import BRANCHES
+from placement.fitness.mvr import MvrWeights
+from placement.path.path import Path, path_from_dict
+from placement.robot.model import Robot, RobotModelError
+from placement.path.speed_law import SpeedLaw, speed_law_from_dict
+
+TOP_KEYS = {
+    "name",
+    "robot",
+    "path",
+    "speed",
+    "tolerance",
+    "mvr",
+    "checks",
+    "base",
+    "optimizer",
+    "history",
+    "workcell",
+    "collisions",
+}
+
+
+class SceneError(ValueError):
+    """A scene file is wrong; the message names the file, the field and the fix."""
+
+
+@dataclass(frozen=True)
+class Placement:
+    """A base placement given in the scene.
+
+    Attributes:
+        q_start: Start configuration q_s [rad], or None.
+        pos: Base position [m], or None.
+        quat: Base orientation (w, x, y, z), or None.
+        branch: IK branch name used with a pose and no q_s, or None for the best.
+    """
+
+    q_start: np.ndarray | None = None
+    pos: np.ndarray | None = None
+    quat: np.ndarray | None = None
+    branch: str | None = None
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A loaded, validated scene."""
+
+    name: str
+    file: FilePath
+    robot: Robot
+    ik: str
+    path: Path
+    speed_law: SpeedLaw
+    tolerance: Tolerance
+    weights: MvrWeights
+    options: ApproximationOptions
+    placement: Placement
+    optimizer: dict[str, Any] = field(default_factory=dict)
+    raw: dict[str, Any] = field(default_factory=dict, repr=False)
+    collisions: CollisionOptions | None = None
+
+
+def _fields(file: FilePath, prefix: str, data: Any, allowed: set[str]) -> Fields:
+    return Fields(file, prefix, data, allowed, error=SceneError)
+
+
+def load_scene(path: str | FilePath) -> Scene:
+    """Loads and validates a scene file.
+
+    Args:
+        path: The YAML file.
+
+    Raises:
+        SceneError: One line naming the file, the field and the fix.
+    """
+    file = FilePath(path)
+    if not file.is_file():
+        raise SceneError(f"{file}: scene file not found; fix: check the path")
+    try:
+        raw = yaml.safe_load(file.read_text())
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"line {mark.line + 1}" if mark is not None else "?"
+        raise SceneError(f"{file}: {where}: not valid YAML; fix: check the indentation") from None
+    return scene_from_dict(raw, file)
+
+
+def scene_from_dict(raw: Any, file: FilePath) -> Scene:
+    """Builds a scene from its parsed YAML; ``file`` anchors relative paths and errors."""
+    top = _fields(file, "", raw, TOP_KEYS)
+    for key in ("robot", "path", "speed", "tolerance"):
+        if key not in raw:
+            top.fail(key, "missing", f"add a '{key}:' section (see placement/scene/scene.py)")
+
+    rf = _fields(file, "robot", raw["robot"], {"model", "site", "base_body", "ik"})
+    if "model" not in rf.data:
+        rf.fail("model", "missing", "give the robot's MJCF file, relative to the scene file")
+    model_path = (file.parent / str(rf.data["model"])).resolve()
+    if not model_path.is_file():
+        rf.fail("model", f"file {model_path} not found", "give the path relative to the scene")
+    try:
+        robot = Robot.load(
+            model_path,
+            site=str(rf.data.get("site", "tcp")),
+            base_body=str(rf.data.get("base_body", "base")),
+        )
+    except RobotModelError as exc:
+        rf.fail("model", str(exc), "fix the model or the robot.site / robot.base_body keys")
+    ik = str(rf.data.get("ik", "analytic" if robot.numeric("puma_dh") is not None else "newton"))
+    if ik not in ("analytic", "newton"):
+        rf.fail("ik", f"unknown solver {ik!r}", "use analytic or newton")
+    if ik == "analytic" and robot.numeric("puma_dh") is None:
+        rf.fail("ik", "analytic IK needs the model's 'puma_dh' numeric", "use ik: newton")
+    if robot.n != 6:
+        rf.fail("model", f"the arm has {robot.n} joints", "use a non-redundant 6-joint arm")
+
+    try:
+        speed_law = speed_law_from_dict(raw["speed"], where="speed")
+    except (ValueError, TypeError, KeyError) as exc:
+        raise SceneError(f"{file}: {exc}") from None
+    try:
+        path = path_from_dict(raw["path"], speed_law=speed_law)
+    except (ValueError, TypeError, KeyError) as exc:
+        raise SceneError(f"{file}: {exc}") from None
+
+    tf = _fields(
+        file,
+        "tolerance",
+        raw["tolerance"],
+        {"position", "position_mm", "orientation", "orientation_deg"},
+    )
+    pos_tol = tf.number("position", positive=True, scale={"_mm": 1e-3})
+    ori_tol = tf.number("orientation", positive=True, scale={"_deg": np.pi / 180.0})
+    if pos_tol is None or ori_tol is None:
+        tf.fail(
+            "position" if pos_tol is None else "orientation",
+            "missing",
+            "give position_mm and orientation_deg",
+        )
+    tolerance = Tolerance(pos_tol, ori_tol)
+
+    weights = MvrWeights.identity(robot.n)
+    if "mvr" in raw:
+        mf = _fields(file, "mvr", raw["mvr"], {"wx", "wq"})
+        weights = MvrWeights(
+            mf.vector("wx", 6, positive=True) if "wx" in mf.data else weights.wx,
+            mf.vector("wq", robot.n, positive=True) if "wq" in mf.data else weights.wq,
+        )
+
+    cf = _fields(
+        file,
+        "checks",
+        raw.get("checks", {}) or {},
+        {
+            "sigma_min",
+            "max_nodes",
+            "deviation_checks",
+            "deviation_margin",
+            "march_samples",
+            "mvr_tolerance",
+        },
+    )
+    options = ApproximationOptions(
+        tolerance=tolerance,
+        sigma_min=cf.number("sigma_min", 1e-3, positive=True),
+        max_nodes=cf.integer("max_nodes", 128),
+        deviation_checks=cf.integer("deviation_checks", 5),
+        deviation_margin=cf.number("deviation_margin", 0.9, positive=True),
+        march_samples=cf.integer("march_samples", 16),
+        mvr_tolerance=cf.number("mvr_tolerance", None, positive=True),
+    )
+    if not 0.0 < options.deviation_margin <= 1.0:
+        cf.fail(
+            "deviation_margin",
+            f"must be in (0, 1], got {options.deviation_margin:g}",
+            "use e.g. 0.9: the share of the tolerance the check points must meet",
+        )
+    if options.march_samples > 10_000:
+        cf.fail(
+            "march_samples",
+            f"{options.march_samples} is far more than needed",
+            "use e.g. 16 (at most 10000)",
+        )
+
+    placement = Placement()
+    if raw.get("base") is not None:
+        bf = _fields(
+            file,
+            "base",
+            raw["base"],
+            {"q_start", "q_start_deg", "pos", "quat", "branch", "ammvr", "date", "method", "seed"},
+        )
+        q_start = bf.angles("q_start", robot.n)
+        pos = bf.vector("pos", 3) if "pos" in bf.data else None
+        quat = bf.vector("quat", 4) if "quat" in bf.data else None
+        if (pos is None) != (quat is None):
+            bf.fail("quat" if quat is None else "pos", "missing", "give both pos and quat")
+        if quat is not None:
+            if abs(np.linalg.norm(quat) - 1.0) > 1e-6:
+                bf.fail(
+                    "quat",
+                    f"not a unit quaternion (norm {np.linalg.norm(quat):.6g})",
+                    "normalize it (w, x, y, z)",
+                )
+            quat = quat / np.linalg.norm(quat)
+        branch = bf.data.get("branch")
+        if branch is not None and branch not in BRANCHES:
+            bf.fail("branch", f"unknown branch {branch!r}", f"use one of {list(BRANCHES)}")
+        if q_start is None and pos is None:
+            bf.fail("q_start_deg", "missing", "give q_start_deg or pos and quat")
+        placement = Placement(q_start, pos, quat, branch)
+
+    if raw.get("history") is not None and not isinstance(raw["history"], list):
+        top.fail(
+            "history",
+            "must be a list of earlier base: sections",
+            "leave it to `placement optimize`, or write - {base: {...}} entries",
+        )
+    optimizer = raw.get("optimizer") or {}
+    if not isinstance(optimizer, dict):
+        top.fail("optimizer", "must be a mapping", "write key: value pairs")
+    collisions = None
+    if raw.get("collisions") is not None:
+        kf = _fields(
+            file,
+            "collisions",
+            raw["collisions"],
+            {"enabled", "samples_per_segment", "margin", "margin_mm"},
+        )
+        enabled = kf.data.get("enabled", True)
+        if not isinstance(enabled, bool):
+            kf.fail("enabled", f"must be true or false, got {enabled!r}", "write true or false")
+        collisions = CollisionOptions(
+            enabled=enabled,
+            samples_per_segment=kf.integer("samples_per_segment", 8),
+            margin=kf.number("margin", 0.0, minimum=0.0, scale={"_mm": 1e-3}),
+        )
+
+    name = str(raw.get("name", file.stem))
+    scene = Scene(
+        name, file, robot, ik, path, speed_law, tolerance, weights, options, placement,
+        optimizer, raw, collisions,
+    )  # fmt: skip
+    if raw.get("workcell") is not None:
+        from placement.sim.workcell import workcell_config  # it imports this module
+
+        workcell_config(scene)  # a typo under workcell: fails at load, not at render time
+    return scene

@@ -1,0 +1,451 @@
+"""Base modes: how a decision vector x of the search becomes base poses and start configurations.
+
+Each mode maps a population x (P, d) to candidates (q_start (M, 6), base Pose (M,)),
+scores all of them in ONE :func:`placement.fitness.evaluators.population_fitness` call, and folds the
+scores back to one fitness per x (Eq. 25: 0 when infeasible).
+
+- :class:`FreeBase` (the paper's, Fig. 2): x = q_s within the joint limits; the base follows,
+  T_base = T_d(0) FK(q_s)^-1. Optional constraints from the scene's ``optimizer:`` section,
+  ``constraints: {base_z: [lo, hi] [m], max_tilt_deg: 20}`` (tilt = angle between the base
+  z axis and the world z axis); a violating candidate gets fitness 0 (check 'base').
+- :class:`FloorBase` (a workcell designer's): the base stands upright on a mounting plane,
+  x = (u, v, yaw) [m, m, rad]. The plane frame has its origin at (0, 0, height) in the world
+  and the rotation R_m of ``mount`` (floor: identity; ceiling: Rx(180 deg), so u = world x,
+  v = -world y; wall: Rx(90 deg), the plane y = 0 with u = world x, v = world z - height and
+  the base z axis along -y) or of ``mount_rpy_deg`` (roll-pitch-yaw, R = Rz Ry Rx). The base
+  pose is T_base = [R_m, (0, 0, height)] Trans(u, v, 0) Rz(yaw). The position lies in
+  ``region`` (a box, or a polygon whose bounding box is the search box; points outside get
+  fitness 0, check 'base'); yaw is free or bounded by ``yaw_deg``. q_s is IK at X_d(0) on
+  every branch (analytic IK) or by Newton from the home keyframe, all branches are scored
+  in the same call and the best feasible one is kept.
+
+  For a PUMA-type arm, joint 1 turns about the base z axis, so yaw is nearly redundant with
+  q1: a yaw change is undone by q1 unless the q1 range (+-160 deg) or the speed of joint 1
+  binds. Yaw stays a gene anyway (it matters near the q1 limits and for other arms).
+
+Every mode also gives the *serial reference* evaluation of one x (:meth:`BaseMode.reference`),
+computed exactly as ``placement evaluate`` will compute it from the values written back into
+the scene (:attr:`Stored`), so the round trip reproduces the AMMVR bit for bit.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+from pathlib import Path as FilePath
+from typing import Any, ClassVar
+
+import numpy as np
+
+from placement.fitness.approximation import Infeasibility, free_base
+from placement.fitness.evaluation import Evaluation, evaluate_at, evaluate_with_base, start_configurations
+from placement.scene.fields import Fields
+from placement.fitness.evaluators import population_fitness
+from placement.robot.ik import BRANCHES, Puma560IK
+from placement.robot.kinematics import ChainKinematics, MujocoKinematics
+from placement.geometry.pose import Pose
+from placement.geometry.rotations import euler_to_mat, mat_to_quat, quat_mul, quat_to_mat
+from placement.scene.scene import Scene, SceneError
+
+MODES = ("free", "floor")
+MOUNTS = {
+    "floor": np.eye(3),
+    "ceiling": np.diag([1.0, -1.0, -1.0]),
+    "wall": np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]]),
+}
+
+
+# --- reading the optimizer section -------------------------------------------------------
+
+
+def section(file: FilePath, prefix: str, data: Any, allowed: set[str]) -> Fields:
+    """A reader of one mapping of the ``optimizer:`` section; errors name its fields."""
+    return Fields(file, prefix, data, allowed, error=SceneError)
+
+
+@dataclass(frozen=True)
+class FreeConstraints:
+    """Base constraints of the free mode.
+
+    Attributes:
+        base_z: Allowed base height [lo, hi] [m], or None.
+        max_tilt: Largest angle between the base z axis and the world z axis [rad], or None.
+    """
+
+    base_z: tuple[float, float] | None = None
+    max_tilt: float | None = None
+
+
+@dataclass(frozen=True)
+class FloorSpec:
+    """The mounting plane and region of the floor mode.
+
+    Attributes:
+        height: World z of the plane frame's origin [m].
+        mount: Rotation R_m of the plane frame in the world (3, 3).
+        mount_name: 'floor', 'wall', 'ceiling' or 'rpy'.
+        box: Search box ((u_lo, u_hi), (v_lo, v_hi)) [m] in plane coordinates.
+        polygon: Region polygon (K, 2) [m] in plane coordinates, or None for the box.
+        yaw: Yaw bounds (lo, hi) [rad] about the plane normal.
+    """
+
+    height: float
+    mount: np.ndarray
+    mount_name: str
+    box: tuple[tuple[float, float], tuple[float, float]]
+    polygon: np.ndarray | None
+    yaw: tuple[float, float]
+
+
+def parse_constraints(file: FilePath, data: Any) -> FreeConstraints:
+    """Reads ``optimizer.constraints`` (free mode)."""
+    if data is None:
+        return FreeConstraints()
+    sec = section(file, "optimizer.constraints", data, {"base_z", "max_tilt", "max_tilt_deg"})
+    base_z = sec.interval("base_z") if "base_z" in sec.data else None
+    tilt = sec.angle("max_tilt")
+    if tilt is not None and not 0.0 <= tilt <= np.pi:
+        sec.fail(sec.one_of("max_tilt", "max_tilt_deg"), "must be in [0, 180] deg", "e.g. 20")
+    return FreeConstraints(base_z, tilt)
+
+
+def parse_floor(file: FilePath, data: Any) -> FloorSpec:
+    """Reads ``optimizer.floor`` (floor mode)."""
+    if data is None:
+        raise SceneError(
+            f"{file}: optimizer.floor: missing for mode floor; fix: add floor: "
+            "{height: 0.0, region: {box: {x: [lo, hi], y: [lo, hi]}}} [m]"
+        )
+    allowed = {"height", "mount", "mount_rpy", "mount_rpy_deg", "region", "yaw", "yaw_deg"}
+    sec = section(file, "optimizer.floor", data, allowed)
+    height = sec.number("height") if "height" in sec.data else 0.0
+    rpy_key = sec.one_of("mount_rpy", "mount_rpy_deg")
+    if "mount" in sec.data and rpy_key:
+        sec.fail(rpy_key, "given together with 'mount'", "keep one")
+    rpy = sec.angles("mount_rpy", 3)
+    if rpy is not None:
+        mount, name = euler_to_mat(rpy, "xyz"), "rpy"
+    else:
+        name = sec.data.get("mount", "floor")
+        if not isinstance(name, str) or name not in MOUNTS:
+            sec.fail("mount", f"unknown mount {name!r}", f"use one of {sorted(MOUNTS)}")
+        mount = MOUNTS[name]
+    yaw = sec.angle_interval("yaw") or (-np.pi, np.pi)
+    if "region" not in sec.data:
+        sec.fail("region", "missing", "give region: {box: {x: [lo, hi], y: [lo, hi]}} [m]")
+    reg = section(file, "optimizer.floor.region", sec.data["region"], {"box", "polygon"})
+    if reg.one_of("box", "polygon") is None:
+        reg.fail("box", "missing", "give box: {x: [lo, hi], y: [lo, hi]} or polygon: [[x, y], ...]")
+    polygon = None
+    if "box" in reg.data:
+        bx = section(file, "optimizer.floor.region.box", reg.data["box"], {"x", "y"})
+        for k in ("x", "y"):
+            if k not in bx.data:
+                bx.fail(k, "missing", f"give {k}: [lo, hi] [m]")
+        box = (bx.interval("x"), bx.interval("y"))
+    else:
+        polygon = _polygon(reg, reg.data["polygon"])
+        box = tuple((float(polygon[:, i].min()), float(polygon[:, i].max())) for i in (0, 1))
+    return FloorSpec(height, np.asarray(mount, dtype=float), name, box, polygon, yaw)
+
+
+def _polygon(reg: Fields, v: Any) -> np.ndarray:
+    try:
+        poly = np.asarray(v, dtype=float)
+    except (TypeError, ValueError):
+        poly = np.zeros(0)
+    if poly.ndim != 2 or poly.shape[1] != 2 or len(poly) < 3 or not np.all(np.isfinite(poly)):
+        reg.fail(
+            "polygon",
+            f"must be a list of >= 3 [x, y] points, got {v!r}",
+            "e.g. [[0, 0], [1, 0], [0, 1]] [m]",
+        )
+    x, y = poly[:, 0], poly[:, 1]
+    if abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))) < 1e-12:
+        reg.fail("polygon", "has zero area", "give at least 3 points not on one line")
+    return poly
+
+
+def inside_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
+    """Even-odd rule: True where points (P, 2) lie inside ``polygon`` (K, 2)."""
+    x, y = points[:, 0:1], points[:, 1:2]
+    x0, y0 = polygon[:, 0], polygon[:, 1]
+    x1, y1 = np.roll(x0, -1), np.roll(y0, -1)
+    crosses = (y0 > y) != (y1 > y)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        xc = x0 + (y - y0) * (x1 - x0) / (y1 - y0)
+    return np.count_nonzero(crosses & (x < xc), axis=1) % 2 == 1
+
+
+# --- the modes ---------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Candidates:
+    """Start configurations and base poses to score, each owned by one row of x.
+
+    Attributes:
+        q_start: (M, n) [rad].
+        base: Base poses (M,).
+        owner: Row of x each candidate belongs to (M,).
+    """
+
+    q_start: np.ndarray
+    base: Pose
+    owner: np.ndarray
+
+
+@dataclass(frozen=True)
+class Stored:
+    """What ``placement optimize`` writes into the scene's ``base:`` section.
+
+    Attributes:
+        pos: Base position [m].
+        quat: Base orientation (w, x, y, z), exactly as written.
+        q_start: Start configuration [rad]; written (the free mode's decision) or None
+            (floor mode: the pose is the truth and q_s follows by IK on ``branch``).
+        branch: IK branch name, or None.
+    """
+
+    pos: np.ndarray
+    quat: np.ndarray
+    q_start: np.ndarray | None
+    branch: str | None
+
+
+def stored_pose(pos: np.ndarray, quat: np.ndarray) -> Pose:
+    """The base pose the scene loader builds from written pos/quat (it normalizes quat)."""
+    quat = np.asarray(quat, dtype=float)
+    return Pose.from_quat(np.asarray(pos, dtype=float), quat / np.linalg.norm(quat))
+
+
+def _empty(n: int) -> Candidates:
+    return Candidates(
+        np.zeros((0, n)), Pose(np.zeros((0, 3)), np.zeros((0, 3, 3))), np.zeros(0, int)
+    )
+
+
+def _base_failure(message: str, value: float, limit: float) -> Infeasibility:
+    return Infeasibility("base", float("nan"), -1, float(value), float(limit), message)
+
+
+def _infeasible(fail: Infeasibility, base: Pose, q_start: np.ndarray) -> Evaluation:
+    return Evaluation(False, 0.0, fail.message, fail, base.pos, base.quat, q_start, None, [])
+
+
+class BaseMode(ABC):
+    """A decision space for the search: a box, candidates, a reference evaluation."""
+
+    name: ClassVar[str]
+    genes: tuple[str, ...]
+    lower: np.ndarray
+    upper: np.ndarray
+
+    def __init__(self, scene: Scene) -> None:
+        self.scene = scene
+        self.candidate_evaluations = 0
+
+    @abstractmethod
+    def base_positions(self, x: np.ndarray) -> np.ndarray:
+        """Base positions (P, 3) [m] of x (P, d), for the distinct top-K placements."""
+
+    @abstractmethod
+    def candidates(self, x: np.ndarray) -> Candidates:
+        """The candidates worth scoring (base checks passed, IK reached X_d(0))."""
+
+    @abstractmethod
+    def base_reason(self, x: np.ndarray) -> Infeasibility | None:
+        """The base check (check 'base') of one x (d,), or None when it passes."""
+
+    @abstractmethod
+    def reference(self, x: np.ndarray, *, dense: bool = True) -> tuple[Evaluation, Stored]:
+        """Serial reference evaluation of one x (d,) and the values to write back."""
+
+    def fitness(self, x: np.ndarray, *, evaluator: str) -> np.ndarray:
+        """Eq. (25) per row of x (P, d): the best candidate's AMMVR, 0 if none is feasible."""
+        x = np.atleast_2d(np.asarray(x, dtype=float))
+        out = np.zeros(len(x))
+        c = self.candidates(x)
+        if len(c.owner):
+            f = population_fitness(self.scene, c.q_start, c.base, evaluator=evaluator)
+            self.candidate_evaluations += len(c.owner)
+            np.maximum.at(out, c.owner, f)
+        return out
+
+
+class FreeBase(BaseMode):
+    """The paper's mode: x = q_s, base = T_d(0) FK(q_s)^-1 (Fig. 2)."""
+
+    name = "free"
+
+    def __init__(self, scene: Scene, constraints: FreeConstraints | None = None) -> None:
+        super().__init__(scene)
+        self.constraints = constraints or FreeConstraints()
+        self.genes = tuple(f"q{i + 1} [rad]" for i in range(scene.robot.n))
+        self.lower, self.upper = scene.robot.lower.copy(), scene.robot.upper.copy()
+        self._chain = ChainKinematics(scene.robot)
+        pos, quat = scene.path.pose(0.0)
+        self._start = Pose.from_quat(pos, quat)
+
+    def bases(self, x: np.ndarray) -> Pose:
+        """Free bases (P,) of q_s rows x (P, n), vectorized (ChainKinematics)."""
+        fk = self._chain.forward(np.atleast_2d(x))
+        inv = fk.inverse()
+        return Pose(
+            self._start.pos + np.einsum("ij,pj->pi", self._start.rot, inv.pos),
+            np.einsum("ij,pjk->pik", self._start.rot, inv.rot),
+        )
+
+    def base_positions(self, x: np.ndarray) -> np.ndarray:
+        return self.bases(x).pos
+
+    def _tilt(self, base: Pose) -> np.ndarray:
+        """Angle between the base z axis and the world z axis (P,) [rad]."""
+        return np.arccos(np.clip(base.rot.reshape(-1, 3, 3)[:, 2, 2], -1.0, 1.0))
+
+    def _allowed(self, base: Pose) -> np.ndarray:
+        c, z = self.constraints, np.atleast_2d(base.pos)[:, 2]
+        ok = np.ones(len(z), bool)
+        if c.base_z is not None:
+            ok &= (z >= c.base_z[0]) & (z <= c.base_z[1])
+        if c.max_tilt is not None:
+            ok &= self._tilt(base) <= c.max_tilt
+        return ok
+
+    def candidates(self, x: np.ndarray) -> Candidates:
+        x = np.atleast_2d(x)
+        base = self.bases(x)
+        idx = np.flatnonzero(self._allowed(base))
+        return Candidates(x[idx], base[idx], idx)
+
+    def base_reason(self, x: np.ndarray, base: Pose | None = None) -> Infeasibility | None:
+        if base is None:
+            base = self.bases(np.atleast_2d(x))[0]
+        c, z = self.constraints, float(np.ravel(base.pos)[2])
+        if c.base_z is not None and not c.base_z[0] <= z <= c.base_z[1]:
+            lo, hi = c.base_z
+            msg = f"base z {z:.4f} m is outside optimizer.constraints.base_z [{lo:g}, {hi:g}] m"
+            return _base_failure(msg, z, lo if z < lo else hi)
+        tilt = float(self._tilt(base)[0])
+        if c.max_tilt is not None and tilt > c.max_tilt:
+            msg = (
+                f"base tilt {np.degrees(tilt):.2f} deg exceeds optimizer.constraints.max_tilt "
+                f"{np.degrees(c.max_tilt):g} deg"
+            )
+            return _base_failure(msg, tilt, c.max_tilt)
+        return None
+
+    def reference(self, x: np.ndarray, *, dense: bool = True) -> tuple[Evaluation, Stored]:
+        q = np.array(x, dtype=float)
+        kin = MujocoKinematics(self.scene.robot)
+        # Same base as `placement evaluate` derives from a stored q_start.
+        base = free_base(self.scene.path, kin, q)
+        fail = self.base_reason(q, base)
+        if fail is not None:
+            ev = _infeasible(fail, base, q)
+        else:
+            ev = evaluate_at(self.scene, q, base, kinematics=kin, dense=dense)
+        branch = ev.branch
+        if branch is None and self.scene.ik == "analytic":
+            branch = BRANCHES[int(Puma560IK.from_robot(self.scene.robot).branch_of(q))]
+        return ev, Stored(base.pos, base.quat, q, branch)
+
+
+class FloorBase(BaseMode):
+    """Upright on a mounting plane: x = (u [m], v [m], yaw [rad]), q_s by IK on all branches."""
+
+    name = "floor"
+
+    def __init__(self, scene: Scene, spec: FloorSpec) -> None:
+        super().__init__(scene)
+        self.spec = spec
+        self.genes = ("u [m]", "v [m]", "yaw [rad]")
+        (u0, u1), (v0, v1) = spec.box
+        self.lower = np.array([u0, v0, spec.yaw[0]])
+        self.upper = np.array([u1, v1, spec.yaw[1]])
+        self._mount_quat = mat_to_quat(spec.mount)
+        self._origin = np.array([0.0, 0.0, spec.height])
+        pos, quat = scene.path.pose(0.0)
+        self._start = Pose.from_quat(pos, quat)
+        self._ik = Puma560IK.from_robot(scene.robot) if scene.ik == "analytic" else None
+
+    def poses(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Base positions (P, 3) [m] and quaternions (P, 4) of rows x (P, 3)."""
+        x = np.atleast_2d(x)
+        uv0 = np.column_stack([x[:, 0], x[:, 1], np.zeros(len(x))])
+        pos = self._origin + uv0 @ self.spec.mount.T
+        half = 0.5 * x[:, 2]
+        zero = np.zeros(len(x))
+        yaw = np.column_stack([np.cos(half), zero, zero, np.sin(half)])
+        return pos, quat_mul(self._mount_quat, yaw)
+
+    def base_positions(self, x: np.ndarray) -> np.ndarray:
+        return self.poses(x)[0]
+
+    def inside(self, x: np.ndarray) -> np.ndarray:
+        """True where the rows of x lie in the region (always, for a box region)."""
+        x = np.atleast_2d(x)
+        if self.spec.polygon is None:
+            return np.ones(len(x), bool)
+        return inside_polygon(x[:, :2], self.spec.polygon)
+
+    def candidates(self, x: np.ndarray) -> Candidates:
+        x = np.atleast_2d(x)
+        keep = np.flatnonzero(self.inside(x))
+        if keep.size == 0:
+            return _empty(self.scene.robot.n)
+        pos, quat = self.poses(x[keep])
+        rot = quat_to_mat(quat / np.linalg.norm(quat, axis=-1, keepdims=True))
+        base = Pose(pos, rot)
+        if self._ik is None:
+            return self._newton(keep, base)
+        target = base.inverse() @ self._start
+        p = len(keep)
+        poses = Pose(
+            np.broadcast_to(target.pos[:, None], (p, 8, 3)),
+            np.broadcast_to(target.rot[:, None], (p, 8, 3, 3)),
+        )
+        q, ok = self._ik.solve(poses, np.broadcast_to(np.arange(8), (p, 8)))
+        # A start outside the joint limits fails at node 0 anyway: do not score it.
+        ok &= self.scene.robot.within_limits(q)
+        rows, br = np.nonzero(ok)
+        return Candidates(q[rows, br], base[rows], keep[rows])
+
+    def _newton(self, keep: np.ndarray, base: Pose) -> Candidates:
+        kin = MujocoKinematics(self.scene.robot)
+        qs, rows = [], []
+        for j in range(len(keep)):
+            for _, q in start_configurations(self.scene, base[j], kin):
+                qs.append(q)
+                rows.append(j)
+        if not rows:
+            return _empty(self.scene.robot.n)
+        rows_a = np.array(rows)
+        return Candidates(np.array(qs), base[rows_a], keep[rows_a])
+
+    def base_reason(self, x: np.ndarray) -> Infeasibility | None:
+        x = np.asarray(x, dtype=float)
+        if bool(self.inside(x)[0]):
+            return None
+        msg = f"base position ({x[0]:.4f}, {x[1]:.4f}) m is outside optimizer.floor.region"
+        return _base_failure(msg, float("nan"), float("nan"))
+
+    def reference(self, x: np.ndarray, *, dense: bool = True) -> tuple[Evaluation, Stored]:
+        pos, quat = (a[0] for a in self.poses(np.asarray(x, dtype=float)))
+        base = stored_pose(pos, quat)  # exactly what the loader rebuilds from the scene
+        fail = self.base_reason(x)
+        if fail is not None:
+            ev = _infeasible(fail, base, np.zeros(self.scene.robot.n))
+        else:
+            ev = evaluate_with_base(self.scene, base, dense=dense)
+        return ev, Stored(pos, quat, None, ev.branch)
+
+
+def make_mode(scene: Scene, mode: str) -> BaseMode:
+    """The base mode ``mode`` configured from the scene's ``optimizer:`` section."""
+    opt = scene.optimizer or {}
+    if mode == "free":
+        return FreeBase(scene, parse_constraints(scene.file, opt.get("constraints")))
+    if mode == "floor":
+        return FloorBase(scene, parse_floor(scene.file, opt.get("floor")))
+    raise ValueError(f"mode: unknown {mode!r}; fix: use one of {MODES}")

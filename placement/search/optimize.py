@@ -1,0 +1,537 @@
+"""The optimal location search (Section 4): a GA (or DE) over a base mode, one call per scene.
+
+:func:`optimize` reads the scene's ``optimizer:`` section, lets keyword options override it,
+runs the search with the population fitness of Eq. (25) and re-evaluates the best candidate
+with the serial reference (:func:`placement.fitness.evaluation.evaluate_at`, dense), so the reported
+AMMVR, nodes and deviations are those ``placement evaluate`` reproduces from the written
+scene. The scene section (all keys optional)::
+
+    optimizer:
+      method: ga            # ga | de
+      mode: free            # free (x = q_s, the paper's) | floor (x = u, v, yaw), see base_modes
+      population: 200       # chromosomes per generation
+      generations: 500      # maximum, generation 0 (the random initial one) included
+      crossover: 0.7        # p_c per pair (ga only)
+      mutation: 0.03        # p_m per gene (ga only)
+      stall: 100            # stop after this many generations without improvement
+      seed: 0               # same seed -> bit-identical result
+      elitism: true         # keep the best chromosome (ga only; the paper's GA has none)
+      init: feasible        # feasible: redraw infeasible members of generation 0 (up to
+                            # init_rounds x population extra draws); random: the paper's
+      init_rounds: 10
+      top: 1                # how many distinct placements to report
+      min_distance: 0.1     # [m] between the base positions of those placements
+      constraints: {base_z: [lo, hi], max_tilt_deg: 20}           # free mode
+      floor: {height: 0.0, mount: floor, region: {box: {x: [lo, hi], y: [lo, hi]}},
+              yaw_deg: [-180, 180]}                               # floor mode
+
+Errors in the section are :class:`placement.scene.scene.SceneError` naming ``optimizer.<field>``;
+bad keyword options are :class:`OptionError` naming the keyword.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import datetime
+import importlib
+import numbers
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from placement.search.base_modes import (
+    MODES,
+    BaseMode,
+    Stored,
+    make_mode,
+    parse_constraints,
+    parse_floor,
+    section,
+)
+from placement.search.de import run_de
+from placement.fitness.evaluation import Evaluation
+from placement.fitness.evaluators import EVALUATORS
+from placement.search.ga import GaHistory, GaResult, GaSettings, GenerationStats, run_ga
+from placement.scene.scene import Scene
+
+METHODS = ("ga", "de")
+GA_ONLY = ("crossover", "mutation", "elitism")
+ARCHIVE = 2000
+# Archive entries re-evaluated with the reference if the search's best fails there.
+REFERENCE_TRIES = 5
+
+
+class OptionError(ValueError):
+    """A keyword option of :func:`optimize` is wrong; the message names it and the fix.
+
+    Attributes:
+        option: The keyword.
+        problem: What is wrong.
+        fix: How to fix it.
+    """
+
+    def __init__(self, option: str, problem: str, fix: str) -> None:
+        super().__init__(f"{option}: {problem}; fix: {fix}")
+        self.option, self.problem, self.fix = option, problem, fix
+
+    def __reduce__(self):  # picklable, so that it crosses a process pool
+        return (OptionError, (self.option, self.problem, self.fix))
+
+
+@dataclass(frozen=True)
+class OptimizerConfig:
+    """The search settings (defaults: Table 1, simulation 1, with elitism).
+
+    Attributes:
+        method: 'ga' or 'de'.
+        mode: 'free' or 'floor'.
+        population: Members per generation.
+        generations: Maximum generations, generation 0 included.
+        crossover: Crossover probability p_c (GA).
+        mutation: Mutation probability p_m per gene (GA).
+        stall: Generations without improvement before stopping.
+        seed: Seed of the search's random generator.
+        elitism: Keep the best chromosome from one generation to the next (GA).
+        top: Number of distinct placements to report.
+        min_distance: Least distance between their base positions [m].
+        init: 'feasible' (redraw the infeasible members of generation 0, up to
+            ``init_rounds`` rounds of ``population`` draws, evaluations counted) or
+            'random' (the paper's plain random generation 0).
+        init_rounds: Redraw rounds for init 'feasible'.
+    """
+
+    method: str = "ga"
+    mode: str = "free"
+    population: int = 200
+    generations: int = 500
+    crossover: float = 0.7
+    mutation: float = 0.03
+    stall: int = 100
+    seed: int = 0
+    elitism: bool = True
+    top: int = 1
+    min_distance: float = 0.1
+    init: str = "feasible"
+    init_rounds: int = 10
+
+
+INITS = ("feasible", "random")
+SECTION_KEYS = {f.name for f in dataclasses.fields(OptimizerConfig)} | {"constraints", "floor"}
+
+
+def _problem(name: str, v: Any) -> tuple[str, str] | None:
+    """(problem, fix) when ``v`` is not a valid value of setting ``name``, else None."""
+
+    def is_int(x: Any) -> bool:
+        return not isinstance(x, bool) and isinstance(x, numbers.Integral)
+
+    def is_num(x: Any) -> bool:
+        return not isinstance(x, bool) and isinstance(x, numbers.Real) and bool(np.isfinite(x))
+
+    choices = {"method": METHODS, "mode": MODES, "init": INITS}
+    minimum = {"population": 2, "generations": 1, "stall": 1, "seed": 0, "top": 1, "init_rounds": 0}
+    if name in choices and v not in choices[name]:
+        return f"unknown {v!r}", f"use one of {list(choices[name])}"
+    if name in minimum and (not is_int(v) or v < minimum[name]):
+        return (
+            f"must be an integer >= {minimum[name]}, got {v!r}",
+            f"use an integer >= {minimum[name]}",
+        )
+    if name in ("crossover", "mutation") and (not is_num(v) or not 0.0 <= v <= 1.0):
+        return f"must be a probability in [0, 1], got {v!r}", "use a value in [0, 1], e.g. 0.5"
+    if name == "elitism" and not isinstance(v, (bool, np.bool_)):
+        return f"must be true or false, got {v!r}", "write true or false"
+    if name == "min_distance" and (not is_num(v) or v < 0):
+        return f"must be a distance >= 0 [m], got {v!r}", "use e.g. 0.1"
+    return None
+
+
+def config_from_scene(scene: Scene) -> OptimizerConfig:
+    """The validated ``optimizer:`` section (constraints and floor checked too).
+
+    Raises:
+        SceneError: One line naming ``optimizer.<field>`` and the fix.
+    """
+    sec = section(scene.file, "optimizer", scene.optimizer or {}, SECTION_KEYS)
+    values = {}
+    for key, v in sec.data.items():
+        if key in ("constraints", "floor"):
+            continue
+        bad = _problem(key, v)
+        if bad:
+            sec.fail(key, *bad)
+        values[key] = float(v) if key == "min_distance" else v
+    parse_constraints(scene.file, sec.data.get("constraints"))
+    if values.get("mode") == "floor" or "floor" in sec.data:
+        parse_floor(scene.file, sec.data.get("floor"))
+    return OptimizerConfig(**values)
+
+
+def resolve_evaluator(name: str) -> tuple[str, str | None]:
+    """The evaluator to use and a note when 'batched' falls back to 'serial'.
+
+    The fallback happens only while the module ``placement.fitness.batched`` does not exist; any
+    other import error inside it propagates.
+    """
+    if name not in EVALUATORS:
+        raise OptionError("evaluator", f"unknown {name!r}", f"use one of {list(EVALUATORS)}")
+    if name == "batched":
+        try:
+            importlib.import_module("placement.fitness.batched")
+        except ModuleNotFoundError as exc:
+            if exc.name != "placement.fitness.batched":
+                raise
+            return "serial", "placement.fitness.batched is not available yet: using the serial evaluator"
+    return name, None
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """A reported placement.
+
+    Attributes:
+        x: Its decision vector in the mode's box.
+        evaluation: Serial reference evaluation.
+        stored: The values written back to a scene for it.
+    """
+
+    x: np.ndarray
+    evaluation: Evaluation = field(repr=False)
+    stored: Stored
+
+    def to_dict(self) -> dict[str, Any]:
+        """{ammvr, q_start [rad], base: {pos [m], quat (w, x, y, z)}} for the result file."""
+        return {
+            "ammvr": self.evaluation.ammvr,
+            "q_start": self.evaluation.q_start.tolist(),
+            "base": {"pos": self.stored.pos.tolist(), "quat": self.stored.quat.tolist()},
+        }
+
+
+@dataclass(frozen=True, eq=False)
+class OptimizationResult:
+    """Outcome of :func:`optimize`.
+
+    Attributes:
+        scene: The scene optimized.
+        config: The settings used (scene section merged with the keyword options).
+        evaluator: The evaluator actually used.
+        best: The best placement (first of ``candidates``), reference-evaluated (dense).
+        initial_best: Best of generation 0, reference-evaluated (dense).
+        candidates: Up to ``config.top`` placements, best first, base positions at least
+            ``config.min_distance`` apart.
+        history: Per-generation best, mean and feasible share of the search's fitness.
+        best_generation: Generation in which the search's best was first reached.
+        generations: Generations run, generation 0 included.
+        evaluations: Decision vectors scored.
+        candidate_evaluations: (q_s, base) candidates scored (floor mode: up to 8 IK
+            branches per vector; fewer when a base check or IK rules them out).
+        wall_time_s: Wall time of the whole call [s].
+        stop_reason: 'max_generations' or 'stall'.
+        date: ISO 8601 time of the run (UTC).
+        notes: One-line remarks for the user (evaluator fallback, fewer distinct placements).
+    """
+
+    scene: Scene = field(repr=False)
+    config: OptimizerConfig
+    evaluator: str
+    best: Candidate
+    initial_best: Candidate
+    candidates: tuple[Candidate, ...]
+    history: GaHistory = field(repr=False)
+    best_generation: int
+    generations: int
+    evaluations: int
+    candidate_evaluations: int
+    wall_time_s: float
+    stop_reason: str
+    date: str
+    notes: tuple[str, ...] = ()
+
+    @property
+    def feasible(self) -> bool:
+        """Whether any feasible placement was found."""
+        return self.best.evaluation.feasible
+
+    @property
+    def ratio(self) -> float:
+        """Final AMMVR over the initial generation's best (nan when that was 0)."""
+        a0 = self.initial_best.evaluation.ammvr
+        return self.best.evaluation.ammvr / a0 if a0 > 0 else float("nan")
+
+    def to_result_dict(self) -> dict[str, Any]:
+        """The result file's fields (schema in :mod:`placement.scene.result`)."""
+        ev, st = self.best.evaluation, self.best.stored
+        return {
+            "scene": str(self.scene.file),
+            "scene_name": self.scene.name,
+            "method": self.config.method,
+            "seed": self.config.seed,
+            "mode": self.config.mode,
+            "evaluator": self.evaluator,
+            "feasible": ev.feasible,
+            "ammvr": ev.ammvr,
+            "q_start": ev.q_start.tolist(),
+            "base": {"pos": st.pos.tolist(), "quat": st.quat.tolist()},
+            "branch": st.branch,
+            "nodes": [n.to_dict() for n in ev.nodes],
+            "initial_best": self.initial_best.to_dict(),
+            "history": {
+                "best": self.history.best.tolist(),
+                "mean": self.history.mean.tolist(),
+                "feasible_share": self.history.feasible_share.tolist(),
+            },
+            "best_generation": self.best_generation,
+            "generations": self.generations,
+            "evaluations": self.evaluations,
+            "wall_time_s": self.wall_time_s,
+            "stop_reason": self.stop_reason,
+            "max_position_deviation": _finite_or_none(ev.max_position_deviation),
+            "max_orientation_deviation": _finite_or_none(ev.max_orientation_deviation),
+            "candidates": [c.to_dict() for c in self.candidates],
+            "date": self.date,
+        }
+
+
+def _finite_or_none(x: float) -> float | None:
+    return float(x) if np.isfinite(x) else None
+
+
+def _merge(scene: Scene, overrides: dict[str, Any]) -> OptimizerConfig:
+    cfg = config_from_scene(scene)
+    given = {k: v for k, v in overrides.items() if v is not None}
+    for key, v in given.items():
+        bad = _problem(key, v)
+        if bad:
+            raise OptionError(key, *bad)
+    method = given.get("method", cfg.method)
+    ga_only = [k for k in GA_ONLY if k in given]
+    if method == "de" and ga_only:
+        raise OptionError(ga_only[0], "applies to method 'ga' only", "drop it, or use method 'ga'")
+    if "min_distance" in given:
+        given["min_distance"] = float(given["min_distance"])
+    return dataclasses.replace(cfg, **given)
+
+
+def check_options(scene: Scene, *, evaluator: str = "batched", **options: Any) -> OptimizerConfig:
+    """The settings :func:`optimize` would run with; raises what it would raise.
+
+    Raises:
+        SceneError: The scene's optimizer section is wrong.
+        OptionError: A keyword option is wrong.
+    """
+    if evaluator not in EVALUATORS:
+        raise OptionError("evaluator", f"unknown {evaluator!r}", f"use one of {list(EVALUATORS)}")
+    unknown = sorted(set(options) - {f.name for f in dataclasses.fields(OptimizerConfig)})
+    if unknown:
+        raise OptionError(unknown[0], "not an option of optimize", "drop it")
+    return _merge(scene, options)
+
+
+def _search(
+    mode: BaseMode,
+    cfg: OptimizerConfig,
+    evaluator: str,
+    progress: Callable[[GenerationStats], None] | None,
+) -> GaResult:
+    def fitness(x: np.ndarray) -> np.ndarray:
+        return mode.fitness(x, evaluator=evaluator)
+
+    init, extra = _initial_population(mode, cfg, fitness)
+    if cfg.method == "de":
+        res = run_de(
+            fitness,
+            mode.lower,
+            mode.upper,
+            population=cfg.population,
+            generations=cfg.generations,
+            seed=cfg.seed,
+            progress=progress,
+            stall=cfg.stall,
+            archive=ARCHIVE,
+            init=init,
+        )
+        return dataclasses.replace(res, evaluations=res.evaluations + extra)
+    settings = GaSettings(
+        population=cfg.population,
+        generations=cfg.generations,
+        crossover=cfg.crossover,
+        mutation=cfg.mutation,
+        stall=cfg.stall,
+        seed=cfg.seed,
+        elitism=cfg.elitism,
+        archive=ARCHIVE,
+    )
+    res = run_ga(fitness, mode.lower, mode.upper, settings, progress=progress, init=init)
+    return dataclasses.replace(res, evaluations=res.evaluations + extra)
+
+
+def _initial_population(
+    mode: BaseMode, cfg: OptimizerConfig, fitness: Callable[[np.ndarray], np.ndarray]
+) -> tuple[np.ndarray | None, int]:
+    """Generation 0 for init 'feasible': uniform draws, infeasible members redrawn.
+
+    Where the feasible share of the box is small (about 1% for a free base on the paper
+    scene), a plain random generation 0 often holds no feasible member, and roulette
+    selection then collapses on the first one found. Returns (population or None, the
+    evaluations spent beyond one generation).
+    """
+    if cfg.init == "random" or cfg.init_rounds == 0:
+        return None, 0
+    rng = np.random.default_rng([cfg.seed, 0x1A17])  # its own stream: the search's is untouched
+    pop = rng.uniform(mode.lower, mode.upper, (cfg.population, len(mode.lower)))
+    fit = fitness(pop)
+    spent = 0
+    for _ in range(cfg.init_rounds):
+        bad = np.nonzero(fit <= 0)[0]
+        if not len(bad):
+            break
+        draw = rng.uniform(mode.lower, mode.upper, (cfg.population, len(mode.lower)))
+        f = fitness(draw)
+        spent += cfg.population
+        good = np.nonzero(f > 0)[0][: len(bad)]
+        pop[bad[: len(good)]] = draw[good]
+        fit[bad[: len(good)]] = f[good]
+    # The search scores generation 0 again (a memo lookup with the batched evaluator) and
+    # counts it; the first scoring and the redraws are the extra evaluations.
+    return pop, spent + cfg.population
+
+
+def _reference(mode: BaseMode, x: np.ndarray, *, dense: bool) -> Candidate:
+    ev, stored = mode.reference(x, dense=dense)
+    return Candidate(np.array(x), ev, stored)
+
+
+def _best(mode: BaseMode, res: GaResult) -> Candidate:
+    """The search's best, reference-evaluated; the next archive entries if it fails there."""
+    first = _reference(mode, res.best_x, dense=True)
+    if first.evaluation.feasible or res.best_fitness <= 0:
+        return first
+    for x in res.archive_x[:REFERENCE_TRIES]:
+        if np.array_equal(x, res.best_x):
+            continue
+        c = _reference(mode, x, dense=True)
+        if c.evaluation.feasible:
+            return c
+    return first
+
+
+def _distinct(
+    mode: BaseMode, res: GaResult, best: Candidate, top: int, min_distance: float
+) -> tuple[Candidate, ...]:
+    """Greedy best-first placements whose base positions are >= min_distance apart."""
+    picked = [best]
+    if top == 1 or not best.evaluation.feasible or len(res.archive_x) == 0:
+        return tuple(picked)
+    positions = mode.base_positions(res.archive_x)
+    for x, p in zip(res.archive_x, positions, strict=True):
+        if len(picked) == top:
+            break
+        if np.array_equal(x, best.x) or any(
+            np.linalg.norm(p - c.stored.pos) < min_distance for c in picked
+        ):
+            continue
+        c = _reference(mode, x, dense=False)
+        if c.evaluation.feasible:
+            picked.append(c)
+    return tuple(picked)
+
+
+def optimize(
+    scene: Scene,
+    *,
+    method: str | None = None,
+    mode: str | None = None,
+    population: int | None = None,
+    generations: int | None = None,
+    crossover: float | None = None,
+    mutation: float | None = None,
+    stall: int | None = None,
+    seed: int | None = None,
+    elitism: bool | None = None,
+    evaluator: str = "batched",
+    top: int | None = None,
+    min_distance: float | None = None,
+    init: str | None = None,
+    progress: Callable[[GenerationStats], None] | None = None,
+) -> OptimizationResult:
+    """Searches the base placement that maximizes the AMMVR (Eq. 24) of the scene's path.
+
+    Options left at None come from the scene's ``optimizer:`` section, then from
+    :class:`OptimizerConfig`.
+
+    Args:
+        scene: The scene.
+        method: 'ga' (the paper's) or 'de'.
+        mode: 'free' or 'floor' (see :mod:`placement.search.base_modes`).
+        population: Members per generation.
+        generations: Maximum generations, generation 0 included.
+        crossover: p_c (GA only).
+        mutation: p_m per gene (GA only).
+        stall: Generations without improvement before stopping.
+        seed: Seed; the same seed gives a bit-identical result (wall time and date aside).
+        elitism: Keep the best chromosome (GA only).
+        evaluator: 'batched' (falls back to 'serial' while placement.fitness.batched is missing)
+            or 'serial'.
+        top: Number of distinct placements to report.
+        min_distance: Least distance between their base positions [m].
+        init: 'feasible' or 'random' generation 0 (see :class:`OptimizerConfig`).
+        progress: Called once per generation with the search's statistics.
+
+    Returns:
+        The result; ``result.feasible`` is False when every candidate scored 0.
+
+    Raises:
+        SceneError: The scene's optimizer section is wrong.
+        OptionError: A keyword option is wrong.
+    """
+    t0 = time.perf_counter()
+    cfg = _merge(
+        scene,
+        {
+            "method": method,
+            "mode": mode,
+            "population": population,
+            "generations": generations,
+            "crossover": crossover,
+            "mutation": mutation,
+            "stall": stall,
+            "seed": seed,
+            "elitism": elitism,
+            "top": top,
+            "min_distance": min_distance,
+            "init": init,
+        },
+    )
+    used, note = resolve_evaluator(evaluator)
+    notes = [note] if note else []
+    base_mode = make_mode(scene, cfg.mode)
+    res = _search(base_mode, cfg, used, progress)
+    best = _best(base_mode, res)
+    initial = _reference(base_mode, res.initial_best_x, dense=True)
+    candidates = _distinct(base_mode, res, best, cfg.top, cfg.min_distance)
+    if best.evaluation.feasible and len(candidates) < cfg.top:
+        notes.append(
+            f"only {len(candidates)} of {cfg.top} placements are {cfg.min_distance:g} m apart "
+            "among the feasible candidates seen; fix: lower --min-distance or raise the budget"
+        )
+    return OptimizationResult(
+        scene=scene,
+        config=cfg,
+        evaluator=used,
+        best=best,
+        initial_best=initial,
+        candidates=candidates,
+        history=res.history,
+        best_generation=res.best_generation,
+        generations=res.generations,
+        evaluations=res.evaluations,
+        candidate_evaluations=base_mode.candidate_evaluations,
+        wall_time_s=time.perf_counter() - t0,
+        stop_reason=res.stop_reason,
+        date=datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        notes=tuple(notes),
+    )

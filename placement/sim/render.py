@@ -1,0 +1,702 @@
+"""Offscreen videos and posters of placements: the spline trajectory replayed in MuJoCo.
+
+Each placement is a ``(q_start, base, nodes)`` triple (:class:`Placed`): the robot is
+attached at ``base`` in the scene's workcell (:func:`placement.sim.workcell.assemble`), the
+desired path and the nodes are drawn, and the joint-space spline through the nodes
+(:class:`placement.fitness.trajectory.SplineTrajectory`) is played under the scene's speed law.
+A TCP trace grows behind the tool. With two placements the two views are rendered side by
+side into one frame (each with its own model and renderer), e.g. the best of the GA's
+first generation against the optimum, each captioned with its AMMVR.
+
+Rendering is offscreen through ``mujoco.Renderer`` with ``MUJOCO_GL=egl`` (Mesa's EGL runs
+on the CPU; no GPU or display needed). Videos are H.264 MP4 written by ``mediapy`` with the
+ffmpeg of the ``imageio-ffmpeg`` wheel; frames are streamed, so memory stays flat with the
+video's length. Files are written to a temporary name and renamed.
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import itertools
+import numbers
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, NamedTuple
+
+import mujoco
+import numpy as np
+
+from placement.files import atomic_path
+from placement.fitness.evaluation import NodeReport
+from placement.geometry.pose import Pose
+from placement.scene.scene import Scene
+from placement.fitness.trajectory import SplineTrajectory
+from placement.sim.workcell import Workcell, assemble, default_path_radius
+
+TRACE_RGBA = (1.0, 0.45, 0.05, 1.0)
+"""Colour of the TCP trace (orange)."""
+MAX_TRACE_SEGMENTS = 240
+FREE_CAMERA_ELEVATION = -20.0
+"""Elevation of the default free camera [deg] (negative: looking down)."""
+QUALITY = {
+    # name: (multisamples or None for the model's, shadows, reflections)
+    "draft": (0, False, False),
+    "standard": (0, True, False),
+    "high": (None, True, True),
+}
+"""Render presets. On Mesa's CPU rasterizer (640x480, 2 cores) a frame takes about 30 ms
+with neither shadows nor multisampling (draft), 100 ms with shadows (standard) and 300 ms
+or more with the model's multisampling and floor reflections too (high)."""
+GL_FIX = (
+    "fix: install the EGL and Mesa libraries (apt-get install libegl1 libgl1-mesa-dri), "
+    "or set MUJOCO_GL=osmesa (apt-get install libosmesa6)"
+)
+
+
+class RenderError(ValueError):
+    """Rendering cannot run or was asked for something impossible; one line with the fix."""
+
+
+class Placed(NamedTuple):
+    """One placement to render.
+
+    Attributes:
+        q_start: Start configuration q_s [rad] (n,).
+        base: Base pose in the world [m, rotation matrix].
+        nodes: The trajectory's nodes, sorted by s (NodeReport, or dicts as in a result
+            file), at least two.
+    """
+
+    q_start: np.ndarray
+    base: Pose
+    nodes: Sequence[Any]
+
+
+def nodes_from_dicts(nodes: Sequence[dict[str, Any]], *, where: str = "nodes") -> list[NodeReport]:
+    """Nodes of a result file (``{s, q, dq_ds, qdot, mvr, ...}``) as NodeReport objects.
+
+    Raises:
+        ValueError: Naming the node and the missing or malformed field.
+    """
+    out = []
+    for i, d in enumerate(nodes):
+        if isinstance(d, NodeReport):
+            out.append(d)
+            continue
+        if not isinstance(d, dict):
+            raise ValueError(f"{where}[{i}]: must be a mapping, got {type(d).__name__}")
+        try:
+            out.append(
+                NodeReport(
+                    s=float(d["s"]),
+                    q=np.asarray(d["q"], dtype=float),
+                    dq_ds=np.asarray(d["dq_ds"], dtype=float),
+                    qdot=np.asarray(d.get("qdot", np.zeros_like(d["q"])), dtype=float),
+                    mvr=float(d["mvr"]) if d.get("mvr") is not None else float("nan"),
+                    manipulability=float(d.get("manipulability") or float("nan")),
+                    condition=float(d.get("condition") or float("nan")),
+                    sigma_min=float(d.get("sigma_min") or float("nan")),
+                )
+            )
+        except KeyError as exc:
+            raise ValueError(f"{where}[{i}].{exc.args[0]}: missing") from None
+        except (TypeError, ValueError):
+            raise ValueError(f"{where}[{i}]: malformed numbers") from None
+    return out
+
+
+def ammvr_of(nodes: Sequence[NodeReport]) -> float:
+    """min of the node MVRs (Eq. 23), NaN when the nodes carry none."""
+    values = [n.mvr for n in nodes if np.isfinite(n.mvr)]
+    return float(min(values)) if values else float("nan")
+
+
+# ----------------------------------------------------------------------------- validation
+
+
+def _positive_int(name: str, value: Any, *, even: bool = False, minimum: int = 1) -> int:
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < minimum:
+        raise ValueError(f"{name}: must be an integer >= {minimum}, got {value!r}")
+    if even and value % 2:
+        raise ValueError(
+            f"{name}: must be even for H.264 (yuv420p), got {value}; fix: use {value + 1}"
+        )
+    return int(value)
+
+
+def _positive_float(name: str, value: Any) -> float:
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, numbers.Real)
+        or not np.isfinite(value)
+        or value <= 0
+    ):
+        raise ValueError(f"{name}: must be a positive number, got {value!r}")
+    return float(value)
+
+
+def _check_placements(scene: Scene, placements: Any) -> list[Placed]:
+    if isinstance(placements, Placed) or (
+        isinstance(placements, tuple) and len(placements) == 3 and isinstance(placements[1], Pose)
+    ):
+        placements = [placements]
+    if not isinstance(placements, Sequence) or not 1 <= len(placements) <= 2:
+        raise ValueError(
+            "placements: give one or two (q_start, base, nodes) triples; "
+            f"got {type(placements).__name__}"
+            + (f" of length {len(placements)}" if isinstance(placements, Sequence) else "")
+        )
+    out = []
+    for i, p in enumerate(placements):
+        if not isinstance(p, tuple) or len(p) != 3:
+            raise ValueError(f"placements[{i}]: must be a (q_start, base, nodes) triple")
+        q, base, nodes = p
+        q = np.asarray(q, dtype=float)
+        if q.shape != (scene.robot.n,) or not np.all(np.isfinite(q)):
+            raise ValueError(
+                f"placements[{i}].q_start: must be {scene.robot.n} finite joint values [rad]"
+            )
+        if not isinstance(base, Pose):
+            raise ValueError(f"placements[{i}].base: must be a placement.geometry.pose.Pose")
+        nodes = nodes_from_dicts(list(nodes), where=f"placements[{i}].nodes")
+        if len(nodes) < 2:
+            raise ValueError(
+                f"placements[{i}].nodes: a trajectory needs >= 2 nodes, got {len(nodes)}; "
+                "fix: evaluate the placement (evaluate_at) to get its nodes"
+            )
+        out.append(Placed(q, base, nodes))
+    return out
+
+
+def _check_captions(captions: Any, count: int) -> list[str] | None:
+    if captions is None:
+        return None
+    if isinstance(captions, str):
+        captions = [captions]
+    if not isinstance(captions, Sequence) or len(captions) != count:
+        raise ValueError(f"captions: give one string per placement ({count}), got {captions!r}")
+    if not all(isinstance(c, str) for c in captions):
+        raise ValueError("captions: every caption must be a string")
+    return list(captions)
+
+
+def _check_camera(camera: Any) -> str | None:
+    if camera is not None and (not isinstance(camera, str) or not camera):
+        raise ValueError(f"camera: must be a camera name of the cell or None, got {camera!r}")
+    return camera
+
+
+# ------------------------------------------------------------------------------ rendering
+
+
+def _gl_context_class() -> None:
+    """Makes ``mujoco.Renderer`` use the context that MUJOCO_GL names now.
+
+    MuJoCo picks its OpenGL backend when ``mujoco`` is first imported; the placement
+    modules import it before this one, so a MUJOCO_GL set here would come too late.
+    """
+    from mujoco.rendering.classic import gl_context
+
+    wanted = os.environ.get("MUJOCO_GL", "").lower().strip()
+    if getattr(gl_context, "_MUJOCO_GL", wanted) == wanted:
+        return
+    try:
+        if wanted == "egl":
+            from mujoco.egl import GLContext
+        elif wanted == "osmesa":
+            from mujoco.osmesa import GLContext
+        else:
+            return
+    except Exception as exc:
+        raise RenderError(
+            f"offscreen OpenGL (MUJOCO_GL={wanted}) is unavailable: {_first_line(exc)}; {GL_FIX}"
+        ) from None
+    gl_context.GLContext = GLContext
+    gl_context._MUJOCO_GL = wanted
+
+
+def _umask_permissions(path: Path) -> None:
+    """Gives a finished temporary file the usual permissions (mkstemp makes it 0600)."""
+    mask = os.umask(0)
+    os.umask(mask)
+    os.chmod(path, 0o666 & ~mask)
+
+
+def _first_line(exc: BaseException) -> str:
+    text = str(exc).strip()
+    return text.splitlines()[0] if text else type(exc).__name__
+
+
+def _check_quality(quality: Any) -> str:
+    if not isinstance(quality, str) or quality not in QUALITY:
+        raise ValueError(f"quality: {quality!r} is not one of {sorted(QUALITY)}")
+    return quality
+
+
+def make_renderer(
+    model: mujoco.MjModel, width: int, height: int, quality: str = "standard"
+) -> mujoco.Renderer:
+    """An offscreen renderer for ``model`` of ``width`` x ``height`` pixels.
+
+    The model's offscreen buffer is enlarged to fit, and its multisampling set by
+    ``quality`` (see :data:`QUALITY`).
+
+    Raises:
+        RenderError: When no offscreen OpenGL context can be made (names the remedy).
+    """
+    samples = QUALITY[_check_quality(quality)][0]
+    if samples is not None:
+        model.vis.quality.offsamples = samples
+    _gl_context_class()
+    model.vis.global_.offwidth = max(int(model.vis.global_.offwidth), width)
+    model.vis.global_.offheight = max(int(model.vis.global_.offheight), height)
+    try:
+        return mujoco.Renderer(model, height=height, width=width, max_geom=20000)
+    except Exception as exc:
+        backend = os.environ.get("MUJOCO_GL", "")
+        raise RenderError(
+            f"offscreen OpenGL (MUJOCO_GL={backend}) failed: {_first_line(exc)}; {GL_FIX}"
+        ) from None
+
+
+@dataclass
+class _Side:
+    """One placement being rendered: its workcell, data, renderer and trajectory."""
+
+    cell: Workcell
+    data: mujoco.MjData
+    renderer: mujoco.Renderer
+    trajectory: SplineTrajectory
+    caption: str
+    ammvr: float
+
+
+def _free_camera(sides: Sequence[_Side], scene: Scene, width: int, height: int) -> mujoco.MjvCamera:
+    """A free camera that frames the path and the robot over the whole trajectory.
+
+    The camera looks at the centre of the bounding box of the path and of the robot's
+    bodies over the trajectory, across the line from the base to the path (base on the
+    right, or on the left when cell geometry blocks that view), from
+    ``FREE_CAMERA_ELEVATION``, at the smallest distance that keeps every point in view.
+    """
+    pts = [scene.path.position(np.linspace(0.0, scene.path.length, 64))]
+    corners = np.array(np.meshgrid([-1, 1], [-1, 1], [-1, 1])).T.reshape(-1, 3)
+    for side in sides:
+        model, data = side.cell.model, mujoco.MjData(side.cell.model)
+        robot_geoms = [
+            g
+            for g in range(model.ngeom)
+            if model.geom_group[g] <= 2
+            and (
+                mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, model.geom_bodyid[g]) or ""
+            ).startswith(side.cell.prefix)
+        ]
+        # A geom's bounding sphere, boxed: 8 corners of xpos +- rbound per geom.
+        rbound = model.geom_rbound[robot_geoms][:, None, None]
+        qs, _ = side.trajectory.at_s(np.linspace(0.0, side.trajectory.length, 9))
+        for q in qs:
+            side.cell.set_q(data, q)
+            pts.append((data.geom_xpos[robot_geoms][:, None, :] + rbound * corners).reshape(-1, 3))
+    pts = np.vstack(pts)
+    lookat = 0.5 * (pts.max(axis=0) + pts.min(axis=0))
+    path_mid = scene.path.position(0.5 * scene.path.length)
+    d = path_mid - np.mean([s.cell.base.pos for s in sides], axis=0)
+    across = np.degrees(np.arctan2(-d[0], d[1])) if np.hypot(d[0], d[1]) > 1e-9 else 135.0
+    fovy = np.radians(float(sides[0].cell.model.vis.global_.fovy))
+    extent = float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0)))
+    best: tuple[float, float, float] | None = None
+    # Either side of the base-to-path line (base on the right first), from above; the
+    # first view not blocked by the cell (a wall, say) wins.
+    for az in (across, across + 180.0, across + 90.0, across - 90.0):
+        dist = _framing_distance(pts, lookat, az, FREE_CAMERA_ELEVATION, fovy, width / height)
+        dist = max(dist, 0.1 * extent, 0.05)
+        if best is None:
+            best = (az, FREE_CAMERA_ELEVATION, dist)
+        if not _view_blocked(sides[0].cell, lookat, az, FREE_CAMERA_ELEVATION, dist):
+            best = (az, FREE_CAMERA_ELEVATION, dist)
+            break
+    az, el, dist = best
+    cam = mujoco.MjvCamera()
+    cam.type = mujoco.mjtCamera.mjCAMERA_FREE
+    cam.lookat[:] = lookat
+    cam.distance = dist
+    cam.azimuth = az
+    cam.elevation = el
+    return cam
+
+
+def _camera_axes(az: float, el: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Forward, right and up unit vectors of a free camera at azimuth, elevation [deg]."""
+    a, e = np.radians(az), np.radians(el)
+    forward = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
+    right = np.cross(forward, [0.0, 0.0, 1.0])
+    right /= np.linalg.norm(right)
+    return forward, right, np.cross(right, forward)
+
+
+def _framing_distance(
+    pts: np.ndarray, lookat: np.ndarray, az: float, el: float, fovy: float, aspect: float
+) -> float:
+    """The smallest camera distance [m] that keeps every point inside the view frustum."""
+    forward, right, up = _camera_axes(az, el)
+    ty = np.tan(fovy / 2.0)
+    tx = ty * aspect
+    rel = pts - lookat
+    need = np.maximum(np.abs(rel @ right) / tx, np.abs(rel @ up) / ty) - rel @ forward
+    return 1.08 * float(need.max())
+
+
+def _view_blocked(cell: Workcell, lookat: np.ndarray, az: float, el: float, dist: float) -> bool:
+    """True when cell geometry (not the robot, not the path) lies between camera and lookat."""
+    model = cell.model
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    forward, _, _ = _camera_axes(az, el)
+    start, direction = np.array(lookat, dtype=float), -forward
+    own = {
+        b
+        for b in range(model.nbody)
+        if (mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, b) or "").startswith(cell.prefix)
+        or mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, b) == cell.path_body
+    }
+    groups = np.array([1, 1, 1, 0, 0, 0], dtype=np.uint8)  # drawn groups only
+    geomid = np.zeros(1, dtype=np.int32)
+    travelled = 0.0
+    for _ in range(64):
+        hit = mujoco.mj_ray(model, data, start, direction, groups, 1, -1, geomid)
+        if hit < 0 or travelled + hit >= dist:
+            return False
+        if int(model.geom_bodyid[geomid[0]]) not in own:
+            return True
+        step = hit + 1e-6
+        start = start + step * direction
+        travelled += step
+    return False
+
+
+def _font(height: int) -> Any:
+    from PIL import ImageFont
+
+    size = max(9, round(height / 24))
+    try:
+        return ImageFont.load_default(size=size)
+    except (TypeError, OSError):  # Pillow < 10.1 or no FreeType: the fixed bitmap font
+        return ImageFont.load_default()
+
+
+def _annotate(image: np.ndarray, lines: Sequence[str], footer: str, font: Any) -> np.ndarray:
+    """Draws caption lines at the top left and a footer at the bottom left (Pillow)."""
+    from PIL import Image, ImageDraw
+
+    img = Image.fromarray(image).convert("RGBA")
+    overlay = Image.new("RGBA", img.size, (0, 0, 0, 0))
+    draw = ImageDraw.Draw(overlay)
+    pad = max(2, img.height // 120)
+    y = pad
+    for text in [t for t in lines if t]:
+        box = draw.textbbox((pad, y), text, font=font)
+        draw.rectangle(
+            (box[0] - pad, box[1] - pad, box[2] + pad, box[3] + pad), fill=(0, 0, 0, 150)
+        )
+        draw.text((pad, y), text, font=font, fill=(255, 255, 255, 255))
+        y = box[3] + 2 * pad
+    if footer:
+        box = draw.textbbox((0, 0), footer, font=font)
+        fy = img.height - (box[3] - box[1]) - 3 * pad
+        box = draw.textbbox((pad, fy), footer, font=font)
+        draw.rectangle(
+            (box[0] - pad, box[1] - pad, box[2] + pad, box[3] + pad), fill=(0, 0, 0, 150)
+        )
+        draw.text((pad, fy), footer, font=font, fill=(230, 230, 230, 255))
+    return np.asarray(Image.alpha_composite(img, overlay).convert("RGB"))
+
+
+class _Stage:
+    """The panes of one render: one side per placement, a shared camera and timeline."""
+
+    def __init__(
+        self,
+        scene: Scene,
+        placements: list[Placed],
+        width: int,
+        height: int,
+        camera: str | None,
+        captions: list[str] | None,
+        quality: str = "standard",
+        path_samples: int = 200,
+    ):
+        self.scene = scene
+        self.quality = QUALITY[quality]
+        self.width, self.height = width, height
+        n = len(placements)
+        self.pane_widths = [width // n] * n
+        self.pane_widths[-1] = width - sum(self.pane_widths[:-1])
+        radius = default_path_radius(scene, [p.base for p in placements])
+        self.sides: list[_Side] = []
+        for i, p in enumerate(placements):
+            cell = assemble(
+                scene, p.base, nodes=p.nodes, path_samples=path_samples, path_radius=radius
+            )
+            if camera is not None and camera not in cell.cameras:
+                raise RenderError(
+                    f"camera {camera!r}: no such camera in "
+                    f"{cell.cell_file or 'the default world'}; fix: use one of "
+                    f"{cell.cameras} or leave --camera out for a free camera"
+                )
+            traj = SplineTrajectory(p.nodes, scene.path.length, scene.speed_law)
+            ammvr = ammvr_of(p.nodes)
+            if captions is not None:
+                caption = captions[i]
+            else:
+                label = ("before: ", "after: ")[i] if n == 2 else ""
+                caption = f"{label}AMMVR {ammvr:.4f}"
+            renderer = make_renderer(cell.model, self.pane_widths[i], height, quality)
+            self.sides.append(
+                _Side(cell, cell.make_data(p.q_start), renderer, traj, caption, ammvr)
+            )
+        self.radius = radius
+        self.camera: str | mujoco.MjvCamera = (
+            camera
+            if camera is not None
+            else _free_camera(self.sides, scene, self.pane_widths[0], height)
+        )
+        self.option = mujoco.MjvOption()
+        self.font = _font(height)
+        self.duration = max(s.trajectory.duration for s in self.sides)
+        self.traces = {id(s): self._trace_samples(s) for s in self.sides}
+
+    def close(self) -> None:
+        for side in self.sides:
+            side.renderer.close()
+
+    @staticmethod
+    def _trace_samples(side: _Side) -> tuple[np.ndarray, np.ndarray]:
+        """TCP positions [m] at MAX_TRACE_SEGMENTS + 1 times [s] over the trajectory."""
+        t = np.linspace(0.0, side.trajectory.duration, MAX_TRACE_SEGMENTS + 1)
+        q, _, _ = side.trajectory.at_time(t)
+        data = mujoco.MjData(side.cell.model)
+        pts = np.empty((len(q), 3))
+        for k, qk in enumerate(q):
+            side.cell.set_q(data, qk)
+            pts[k] = data.site_xpos[side.cell.site_id]
+        return t, pts
+
+    def frame(self, t: float) -> np.ndarray:
+        """The frame at trajectory time t [s]: panes side by side, captions drawn."""
+        panes = []
+        for side in self.sides:
+            t_side = min(t, side.trajectory.duration)
+            q, _, _ = side.trajectory.at_time(np.array([t_side]))
+            side.cell.set_q(side.data, q[0])
+            r = side.renderer
+            r.update_scene(side.data, camera=self.camera, scene_option=self.option)
+            _, shadows, reflections = self.quality
+            r.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = shadows
+            r.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = reflections
+            tt, pts = self.traces[id(side)]
+            now = side.data.site_xpos[side.cell.site_id][None]
+            self._add_trace(r.scene, np.vstack([pts[tt < t_side], now]))
+            image = r.render()
+            s_now = float(
+                side.trajectory.speed_law.arc_length(np.array([t_side]), side.trajectory.length)[0]
+            )
+            footer = f"t = {t_side:5.2f} s   s = {s_now:.3f} m"
+            panes.append(_annotate(image, [side.caption], footer, self.font))
+        out = np.concatenate(panes, axis=1)
+        if len(panes) == 2:
+            x = self.pane_widths[0]
+            out[:, max(x - 1, 0) : x + 1] = 255
+        return out
+
+    def _add_trace(self, scn: mujoco.MjvScene, pts: np.ndarray) -> None:
+        width = 1.6 * self.radius
+        eye = np.eye(3).flatten()
+        for a, b in itertools.pairwise(pts):
+            if scn.ngeom >= scn.maxgeom:
+                break
+            if np.linalg.norm(b - a) < 1e-9:
+                continue
+            g = scn.geoms[scn.ngeom]
+            mujoco.mjv_initGeom(
+                g,
+                mujoco.mjtGeom.mjGEOM_CAPSULE,
+                np.zeros(3),
+                np.zeros(3),
+                eye,
+                np.array(TRACE_RGBA, dtype=np.float32),
+            )
+            mujoco.mjv_connector(g, mujoco.mjtGeom.mjGEOM_CAPSULE, width, a, b)
+            g.category = mujoco.mjtCatBit.mjCAT_DECOR
+            scn.ngeom += 1
+
+
+def _times(duration_video: float, fps: float, duration_traj: float) -> np.ndarray:
+    count = max(2, round(duration_video * fps))
+    return np.linspace(0.0, duration_traj, count)
+
+
+def iter_frames(
+    scene: Scene,
+    placements: Sequence[Placed] | Placed,
+    *,
+    width: int = 640,
+    height: int = 480,
+    fps: float = 30.0,
+    camera: str | None = None,
+    duration: float | None = None,
+    captions: Sequence[str] | None = None,
+    quality: str = "standard",
+) -> Iterator[np.ndarray]:
+    """The frames of :func:`render_video` as (height, width, 3) uint8 arrays, one at a time.
+
+    Args: as :func:`render_video`.
+    """
+    width = _positive_int("width", width)
+    height = _positive_int("height", height)
+    fps = _positive_float("fps", fps)
+    camera = _check_camera(camera)
+    if duration is not None:
+        duration = _positive_float("duration", duration)
+    placed = _check_placements(scene, placements)
+    caps = _check_captions(captions, len(placed))
+    quality = _check_quality(quality)
+    stage = _Stage(scene, placed, width, height, camera, caps, quality)
+    try:
+        for t in _times(duration or stage.duration, fps, stage.duration):
+            yield stage.frame(float(t))
+    finally:
+        stage.close()
+
+
+def render_video(
+    scene: Scene,
+    placements: Sequence[Placed] | Placed,
+    out_path: str | Path,
+    *,
+    width: int = 640,
+    height: int = 480,
+    fps: float = 30.0,
+    camera: str | None = None,
+    duration: float | None = None,
+    captions: Sequence[str] | None = None,
+    quality: str = "standard",
+    crf: float = 20.0,
+) -> Path:
+    """Renders the trajectory of one placement, or two side by side, to an H.264 MP4.
+
+    Args:
+        scene: The scene (robot, path, speed law, workcell).
+        placements: One or two ``(q_start, base, nodes)`` triples (:class:`Placed`); with
+            two, each gets half the frame width, left and right.
+        out_path: The ``.mp4`` file (written atomically).
+        width: Frame width [px] (even: H.264 with yuv420p).
+        height: Frame height [px] (even).
+        fps: Frames per second [1/s].
+        camera: A named camera of the workcell, or None for a free camera that frames
+            the path and the robot.
+        duration: Length of the video [s]; the whole trajectory is time-scaled into it.
+            Default: the trajectory's own duration (real time). The video has
+            ``max(2, round(duration * fps))`` frames.
+        captions: One caption per placement, drawn at the top left of its pane; default
+            ``AMMVR <value>`` (``before:`` / ``after:`` with two).
+        quality: Render preset, ``draft`` | ``standard`` | ``high`` (:data:`QUALITY`).
+        crf: H.264 constant rate factor (lower: better quality, bigger file).
+
+    Returns:
+        The written file.
+
+    Raises:
+        ValueError: A bad option, named, before any rendering.
+        RenderError: No offscreen OpenGL, or an unknown camera (one line with the fix).
+    """
+    width = _positive_int("width", width, even=True, minimum=2)
+    height = _positive_int("height", height, even=True, minimum=2)
+    fps = _positive_float("fps", fps)
+    crf = _positive_float("crf", crf)
+    quality = _check_quality(quality)
+    out = Path(out_path)
+    if out.suffix.lower() != ".mp4":
+        raise ValueError(f"out_path: {out} is not an .mp4 file; fix: name it NAME.mp4")
+    frames = iter_frames(
+        scene,
+        placements,
+        width=width,
+        height=height,
+        fps=fps,
+        camera=camera,
+        duration=duration,
+        captions=captions,
+        quality=quality,
+    )
+    first = next(frames)  # validates and builds everything before ffmpeg starts
+    import imageio_ffmpeg
+    import mediapy
+
+    mediapy.set_ffmpeg(imageio_ffmpeg.get_ffmpeg_exe())
+    with (
+        atomic_path(out, suffix=".mp4") as tmp,
+        mediapy.VideoWriter(tmp, shape=(height, width), fps=fps, codec="h264", crf=crf) as w,
+    ):
+        w.add_image(first)
+        for image in frames:
+            w.add_image(image)
+        w.close()
+        _umask_permissions(tmp)
+    return out
+
+
+def render_poster(
+    scene: Scene,
+    placements: Sequence[Placed] | Placed,
+    out_path: str | Path,
+    *,
+    width: int = 640,
+    height: int = 480,
+    camera: str | None = None,
+    captions: Sequence[str] | None = None,
+    at: float = 0.5,
+    quality: str = "high",
+) -> Path:
+    """Renders one PNG frame: the robot at mid-trajectory, the full path and the nodes.
+
+    Args:
+        scene: The scene.
+        placements: One or two ``(q_start, base, nodes)`` triples, as for
+            :func:`render_video`.
+        out_path: The ``.png`` file (written atomically).
+        width: Image width [px].
+        height: Image height [px].
+        camera: A named camera of the workcell, or None for the framing free camera.
+        captions: One caption per placement (default ``AMMVR <value>``).
+        at: Fraction of the trajectory's duration at which the robot is shown, in [0, 1].
+        quality: Render preset (default ``high``: one frame is cheap).
+
+    Returns:
+        The written file.
+    """
+    width = _positive_int("width", width)
+    height = _positive_int("height", height)
+    camera = _check_camera(camera)
+    if isinstance(at, bool) or not isinstance(at, numbers.Real) or not 0.0 <= at <= 1.0:
+        raise ValueError(f"at: must be a fraction in [0, 1], got {at!r}")
+    out = Path(out_path)
+    if out.suffix.lower() != ".png":
+        raise ValueError(f"out_path: {out} is not a .png file; fix: name it NAME.png")
+    placed = _check_placements(scene, placements)
+    caps = _check_captions(captions, len(placed))
+    quality = _check_quality(quality)
+    stage = _Stage(scene, placed, width, height, camera, caps, quality)
+    try:
+        image = stage.frame(float(at) * stage.duration)
+    finally:
+        stage.close()
+    import mediapy
+
+    with atomic_path(out, suffix=".png") as tmp:
+        mediapy.write_image(tmp, image)
+        _umask_permissions(tmp)
+    return out

@@ -1,0 +1,503 @@
+"""Scene assembly: the robot at a base pose inside a workcell, with the desired path drawn.
+
+A scene may name an MJCF workcell (a top-level key of the scene file)::
+
+    workcell:
+      model: ../models/cells/pipe_cell.xml   # relative to the scene file
+      frame: robot_mount                     # optional: a site or frame of the cell
+
+The robot's MJCF (``scene.robot.model_path``) is loaded with :meth:`mujoco.MjSpec.from_file`
+and its base body is attached into the cell spec under a new frame (names prefixed
+``robot/``). With ``frame``, the robot hangs below the body that holds that site or frame;
+otherwise below the world. Either way the attachment frame is chosen so that the robot's
+base body ends exactly at the placement's base pose in the world, the frame of the path.
+Without a ``workcell`` key a plain world is built (sky, ground plane, lights), like the
+robot's sibling ``scene.xml``.
+
+The desired path is drawn as visual-only geometry in a ``path`` body on the world: thin
+capsules between consecutive samples of the path (contype = conaffinity = 0, group 1), and
+the nodes, when given, as small spheres with a short stub along the desired approach axis
+(the tool z axis), as in Fig. 10 of the paper.
+"""
+
+from __future__ import annotations
+
+import numbers
+import warnings
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path as FilePath
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from placement.geometry.pose import Pose
+from placement.geometry.rotations import mat_to_quat, quat_to_mat
+from placement.scene.scene import Scene, SceneError
+
+WORKCELL_KEYS = {"model", "frame"}
+ROBOT_PREFIX = "robot/"
+PATH_BODY = "path"
+PATH_GROUP = 1
+PATH_RGBA = (0.1, 0.75, 0.95, 1.0)
+"""Colour of the desired path (cyan)."""
+NODE_RGBA = (0.1, 0.1, 0.1, 1.0)
+"""Colour of the node spheres (black, as in Fig. 10)."""
+AXIS_RGBA = (0.95, 0.25, 0.6, 1.0)
+"""Colour of the approach-axis stubs at the nodes (magenta)."""
+
+_DEFAULT_WORLD = """<mujoco model="{name}">
+  <visual>
+    <headlight diffuse="0.6 0.6 0.6" ambient="0.3 0.3 0.3" specular="0 0 0"/>
+    <rgba haze="0.15 0.25 0.35 1"/>
+    <global azimuth="135" elevation="-25"/>
+    <map znear="0.01" zfar="{zfar:.6g}"/>
+  </visual>
+  <asset>
+    <texture type="skybox" builtin="gradient" rgb1="0.3 0.5 0.7" rgb2="0 0 0" width="512"
+      height="3072"/>
+    <texture type="2d" name="groundplane" builtin="checker" mark="edge" rgb1="0.2 0.3 0.4"
+      rgb2="0.1 0.2 0.3" markrgb="0.8 0.8 0.8" width="300" height="300"/>
+    <material name="groundplane" texture="groundplane" texuniform="true" texrepeat="5 5"
+      reflectance="0.2"/>
+  </asset>
+  <worldbody>
+    <light pos="0 0 {light_z:.6g}" dir="0 0 -1" directional="true"/>
+    <light pos="{fill:.6g} {mfill:.6g} {light_z:.6g}" dir="-0.3 0.3 -1" diffuse="0.4 0.4 0.4"/>
+    <geom name="floor" pos="0 0 {floor_z:.6g}" size="0 0 0.05" type="plane"
+      material="groundplane"/>
+  </worldbody>
+</mujoco>
+"""
+
+
+@dataclass(frozen=True)
+class WorkcellConfig:
+    """The ``workcell:`` section of a scene.
+
+    Attributes:
+        model: The cell's MJCF file (absolute), or None for the plain default world.
+        frame: Name of the site or frame of the cell that carries the robot, or None for
+            the world.
+    """
+
+    model: FilePath | None = None
+    frame: str | None = None
+
+
+@dataclass
+class Workcell:
+    """A compiled workcell with the robot attached at a base pose and the path drawn.
+
+    Attributes:
+        spec: The assembled spec (``spec.to_xml()`` writes it out).
+        model: The compiled model.
+        qpos_adr: qpos addresses of the arm's joints in ``model``, base to tip.
+        dof_adr: dof addresses of the arm's joints in ``model``.
+        site_id: Id of the TCP site in ``model``.
+        prefix: Name prefix of every robot element (``robot/``).
+        joint_names: Names of the arm's joints in ``model``.
+        site_name: Name of the TCP site in ``model``.
+        base_body: Name of the robot's base body in ``model``.
+        path_body: Name of the body holding the path drawing.
+        path_geoms: Names of the path capsules.
+        node_geoms: Names of the node spheres (one per node, in order).
+        axis_geoms: Names of the approach-axis stubs at the nodes.
+        cameras: Names of the cameras of the cell.
+        cell_file: The cell MJCF, or None for the default world.
+        mount: The site or frame the robot is attached to, or None (world).
+        mount_offset: The robot base pose in the mount's frame (identity when the
+            placement's base coincides with the mount) [m, rotation matrix].
+        base: The robot base pose in the world [m, rotation matrix].
+        path_radius: Radius of the path capsules [m].
+    """
+
+    spec: mujoco.MjSpec
+    model: mujoco.MjModel
+    qpos_adr: np.ndarray
+    dof_adr: np.ndarray
+    site_id: int
+    prefix: str
+    joint_names: list[str]
+    site_name: str
+    base_body: str
+    path_body: str
+    path_geoms: list[str]
+    node_geoms: list[str]
+    axis_geoms: list[str]
+    cameras: list[str]
+    cell_file: FilePath | None
+    mount: str | None
+    mount_offset: Pose
+    base: Pose
+    path_radius: float
+    _data: mujoco.MjData | None = field(default=None, repr=False)
+
+    def make_data(self, q: np.ndarray | None = None) -> mujoco.MjData:
+        """A fresh ``MjData`` with the arm at q [rad] (default qpos0), kinematics done."""
+        data = mujoco.MjData(self.model)
+        if q is not None:
+            self.set_q(data, q)
+        else:
+            _kinematics(self.model, data)
+        return data
+
+    def set_q(self, data: mujoco.MjData, q: np.ndarray) -> None:
+        """Puts the arm at q (n,) [rad]; updates bodies, sites, cameras and lights."""
+        data.qpos[self.qpos_adr] = np.asarray(q, dtype=float)
+        _kinematics(self.model, data)
+
+    def tcp(self, q: np.ndarray) -> Pose:
+        """World pose of the TCP site at q (n,) [rad]."""
+        if self._data is None:
+            self._data = mujoco.MjData(self.model)
+        self.set_q(self._data, q)
+        return Pose(
+            self._data.site_xpos[self.site_id].copy(),
+            self._data.site_xmat[self.site_id].reshape(3, 3).copy(),
+        )
+
+
+def _kinematics(model: mujoco.MjModel, data: mujoco.MjData) -> None:
+    """Positions of bodies, sites, cameras and lights (``mj_kinematics`` alone leaves the
+    cameras at the origin)."""
+    mujoco.mj_kinematics(model, data)
+    mujoco.mj_comPos(model, data)
+    mujoco.mj_camlight(model, data)
+
+
+def workcell_config(scene: Scene) -> WorkcellConfig:
+    """Reads and validates the scene's ``workcell:`` section.
+
+    Raises:
+        SceneError: One line naming the scene file, the field and the fix.
+    """
+    raw = scene.raw.get("workcell") if isinstance(scene.raw, dict) else None
+    if raw is None:
+        return WorkcellConfig()
+    where = f"{scene.file}: workcell"
+    if not isinstance(raw, dict):
+        raise SceneError(
+            f"{where}: must be a mapping, got {type(raw).__name__}; "
+            "fix: write workcell: {model: ../models/cells/NAME.xml, frame: SITE}"
+        )
+    unknown = sorted(set(raw) - WORKCELL_KEYS)
+    if unknown:
+        raise SceneError(
+            f"{where}.{unknown[0]}: unknown key; fix: use one of {sorted(WORKCELL_KEYS)}"
+        )
+    if "model" not in raw:
+        raise SceneError(
+            f"{where}.model: missing; fix: give the cell's MJCF file, relative to the scene file"
+        )
+    if not isinstance(raw["model"], str) or not raw["model"].strip():
+        raise SceneError(
+            f"{where}.model: must be a file name, got {raw['model']!r}; "
+            "fix: e.g. model: ../models/cells/pipe_cell.xml"
+        )
+    model = (scene.file.parent / raw["model"]).resolve()
+    if not model.is_file():
+        raise SceneError(
+            f"{where}.model: file {model} not found; fix: give the path relative to the scene"
+        )
+    frame = raw.get("frame")
+    if frame is not None and (not isinstance(frame, str) or not frame.strip()):
+        raise SceneError(
+            f"{where}.frame: must be the name of a site or frame of the cell, got {frame!r}; "
+            "fix: e.g. frame: robot_mount, or drop the key to attach at the world origin"
+        )
+    return WorkcellConfig(model, frame)
+
+
+def _node_arc_lengths(nodes: Sequence[Any] | None, length: float) -> np.ndarray:
+    """Arc lengths of nodes given as NodeReport-like objects, dicts with 's', or numbers."""
+    if nodes is None:
+        return np.zeros(0)
+    if isinstance(nodes, (str, bytes)) or not isinstance(nodes, Sequence):
+        raise TypeError(
+            f"nodes: must be a sequence of nodes, got {type(nodes).__name__}; "
+            "fix: pass Evaluation.nodes or the result's 'nodes' list"
+        )
+    out = []
+    for i, n in enumerate(nodes):
+        if isinstance(n, dict):
+            s = n.get("s")
+        elif isinstance(n, numbers.Real):
+            s = n
+        else:
+            s = getattr(n, "s", None)
+        if isinstance(s, bool) or not isinstance(s, numbers.Real) or not np.isfinite(s):
+            raise ValueError(f"nodes[{i}]: no finite arc length 's'; fix: pass the nodes as given")
+        out.append(float(s))
+    return np.clip(np.array(out), 0.0, length)
+
+
+def _check_options(base: Pose, path_samples: Any, path_radius: Any, prefix: Any) -> None:
+    if not isinstance(base, Pose):
+        raise TypeError(f"base: must be a placement.geometry.pose.Pose, got {type(base).__name__}")
+    if np.shape(base.pos) != (3,) or np.shape(base.rot) != (3, 3):
+        raise ValueError("base: must be a single pose (pos (3,), rot (3, 3)); fix: index it")
+    if not (np.all(np.isfinite(base.pos)) and np.all(np.isfinite(base.rot))):
+        raise ValueError("base: pose is not finite; fix: check the placement")
+    if (
+        isinstance(path_samples, bool)
+        or not isinstance(path_samples, numbers.Integral)
+        or path_samples < 2
+    ):
+        raise ValueError(f"path_samples: must be an integer >= 2, got {path_samples!r}")
+    if path_radius is not None and (
+        isinstance(path_radius, bool)
+        or not isinstance(path_radius, numbers.Real)
+        or not np.isfinite(path_radius)
+        or path_radius <= 0
+    ):
+        raise ValueError(f"path_radius: must be a positive number [m] or None, got {path_radius!r}")
+    if not isinstance(prefix, str) or not prefix:
+        raise ValueError(f"prefix: must be a non-empty string, got {prefix!r}")
+
+
+def default_path_radius(scene: Scene, bases: Sequence[Pose]) -> float:
+    """A path-capsule radius [m] visible at the scale of the path and the robot bases."""
+    pts = scene.path.position(np.linspace(0.0, scene.path.length, 64))
+    pts = np.vstack([pts, *[np.asarray(b.pos)[None] for b in bases]])
+    extent = float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0)))
+    return max(0.0025 * extent, 5e-4)
+
+
+def _load_spec(file: FilePath, scene: Scene, field_name: str) -> mujoco.MjSpec:
+    try:
+        return mujoco.MjSpec.from_file(str(file))
+    except Exception as exc:  # MuJoCo raises ValueError with a multi-line text
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise SceneError(
+            f"{scene.file}: {field_name}: MuJoCo cannot load {file}: {first}; fix: repair the MJCF"
+        ) from None
+
+
+def _compile(spec: mujoco.MjSpec, scene: Scene, what: str) -> mujoco.MjModel:
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # attach conflicts are reported by MuJoCo itself
+            return spec.compile()
+    except Exception as exc:
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise SceneError(
+            f"{scene.file}: {what}: the assembled model does not compile: {first}; "
+            "fix: check the cell MJCF and its element names"
+        ) from None
+
+
+def _default_world(scene: Scene, base: Pose) -> mujoco.MjSpec:
+    """Sky, a ground plane below the path and the base, and lights, sized to the scene."""
+    pts = scene.path.position(np.linspace(0.0, scene.path.length, 64))
+    pts = np.vstack([pts, base.pos[None]])
+    extent = float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0)))
+    size = max(extent, 1.0)
+    low = float(pts[:, 2].min())
+    floor_z = 0.0 if low >= 0.0 else low - 0.05 * size
+    xml = _DEFAULT_WORLD.format(
+        name=f"{scene.name} world",
+        zfar=50.0 * size,
+        light_z=max(float(pts[:, 2].max()), 0.0) + 2.0 * size,
+        fill=size,
+        mfill=-size,
+        floor_z=floor_z,
+    )
+    return mujoco.MjSpec.from_string(xml)
+
+
+def _body_world_pose(model: mujoco.MjModel, body_id: int) -> Pose:
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    return Pose(data.xpos[body_id].copy(), data.xmat[body_id].reshape(3, 3).copy())
+
+
+def _mount(cell: mujoco.MjSpec, config: WorkcellConfig, scene: Scene) -> tuple[Any, Pose, Pose]:
+    """The spec element to attach under, its world pose and the mount's world pose."""
+    if config.frame is None:
+        return cell.worldbody, Pose.identity(), Pose.identity()
+    where = f"{scene.file}: workcell.frame"
+    site, frame = cell.site(config.frame), cell.frame(config.frame)
+    if site is None and frame is None:
+        names = sorted(
+            [s.name for s in cell.sites if s.name] + [f.name for f in cell.frames if f.name]
+        )
+        raise SceneError(
+            f"{where}: no site or frame named {config.frame!r} in {config.model}; "
+            f"fix: use one of {names} or drop the key"
+        )
+    probe_spec = cell.copy()
+    probe_name = "__placement_mount_probe__"
+    if site is not None:
+        probe_name = config.frame
+    else:
+        probe_spec.frame(config.frame).add_site(name=probe_name)
+    model = _compile(probe_spec, scene, "workcell.model")
+    sid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, probe_name)
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    mount_pose = Pose(data.site_xpos[sid].copy(), data.site_xmat[sid].reshape(3, 3).copy())
+    body_id = int(model.site_bodyid[sid])
+    body_pose = _body_world_pose(model, body_id)
+    body_name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, body_id)
+    parent = cell.worldbody if body_id == 0 else cell.body(body_name)
+    return parent, body_pose, mount_pose
+
+
+def _add_path(
+    cell: mujoco.MjSpec,
+    scene: Scene,
+    node_s: np.ndarray,
+    samples: int,
+    radius: float,
+) -> tuple[list[str], list[str], list[str]]:
+    if cell.body(PATH_BODY) is not None:
+        raise SceneError(
+            f"{scene.file}: workcell.model: the cell already has a body named {PATH_BODY!r}; "
+            "fix: rename it (the path drawing uses that name)"
+        )
+    body = cell.worldbody.add_body(name=PATH_BODY)
+    pts = scene.path.position(np.linspace(0.0, scene.path.length, samples))
+    common = {"contype": 0, "conaffinity": 0, "group": PATH_GROUP}
+    path_geoms, node_geoms, axis_geoms = [], [], []
+    for i in range(samples - 1):
+        a, b = pts[i], pts[i + 1]
+        name = f"path_seg{i}"
+        if np.linalg.norm(b - a) < 1e-12:
+            continue
+        body.add_geom(
+            name=name,
+            type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+            fromto=np.concatenate([a, b]),
+            size=[radius, 0.0, 0.0],
+            rgba=PATH_RGBA,
+            **common,
+        )
+        path_geoms.append(name)
+    if len(node_s):
+        npos, nquat = scene.path.pose(node_s)
+        zaxes = quat_to_mat(nquat)[..., :, 2]
+        stub = 12.0 * radius
+        for i, (p, z) in enumerate(zip(npos, zaxes, strict=True)):
+            name = f"node{i}"
+            body.add_geom(
+                name=name,
+                type=mujoco.mjtGeom.mjGEOM_SPHERE,
+                pos=p,
+                size=[2.6 * radius, 0.0, 0.0],
+                rgba=NODE_RGBA,
+                **common,
+            )
+            node_geoms.append(name)
+            aname = f"node{i}_axis"
+            body.add_geom(
+                name=aname,
+                type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+                fromto=np.concatenate([p, p - stub * z]),
+                size=[0.6 * radius, 0.0, 0.0],
+                rgba=AXIS_RGBA,
+                **common,
+            )
+            axis_geoms.append(aname)
+    return path_geoms, node_geoms, axis_geoms
+
+
+def assemble(
+    scene: Scene,
+    base: Pose,
+    *,
+    nodes: Sequence[Any] | None = None,
+    path_samples: int = 200,
+    path_radius: float | None = None,
+    prefix: str = ROBOT_PREFIX,
+) -> Workcell:
+    """Builds the workcell model: cell (or default world) + robot at ``base`` + path drawing.
+
+    Args:
+        scene: The scene (its ``workcell:`` section, robot and path are used).
+        base: The robot base pose in the world [m, rotation matrix].
+        nodes: Nodes to mark (NodeReport-like objects, dicts with ``s`` [m], or arc
+            lengths [m]); None draws none.
+        path_samples: Samples of the path; the path is drawn as ``path_samples - 1``
+            capsules.
+        path_radius: Radius of the path capsules [m] (node spheres are 2.6 times larger);
+            default :func:`default_path_radius`.
+        prefix: Prefix of the robot's element names.
+
+    Returns:
+        The compiled workcell.
+
+    Raises:
+        SceneError: A bad ``workcell:`` section or cell MJCF (one line, with the fix).
+        ValueError, TypeError: Bad options, named.
+    """
+    _check_options(base, path_samples, path_radius, prefix)
+    base = Pose(np.asarray(base.pos, dtype=float), np.asarray(base.rot, dtype=float))
+    node_s = _node_arc_lengths(nodes, scene.path.length)
+    radius = float(path_radius) if path_radius is not None else default_path_radius(scene, [base])
+    config = workcell_config(scene)
+    if config.model is not None:
+        cell = _load_spec(config.model, scene, "workcell.model")
+    else:
+        cell = _default_world(scene, base)
+
+    robot_spec = _load_spec(scene.robot.model_path, scene, "robot.model")
+    robot_base = robot_spec.body(scene.robot.base_body)
+    # Robot.load computes kinematics with the base body at the identity: do the same here.
+    robot_base.pos = [0.0, 0.0, 0.0]
+    robot_base.quat = [1.0, 0.0, 0.0, 0.0]
+    robot_base.alt.type = mujoco.mjtOrientation.mjORIENTATION_QUAT
+    cell.option.integrator = robot_spec.option.integrator
+    cell.option.timestep = robot_spec.option.timestep
+
+    parent, parent_pose, mount_pose = _mount(cell, config, scene)
+    rel = parent_pose.inverse() @ base
+    frame = parent.add_frame(pos=rel.pos, quat=mat_to_quat(rel.rot))
+    frame.attach_body(robot_base, prefix, "")
+
+    path_geoms, node_geoms, axis_geoms = _add_path(cell, scene, node_s, path_samples, radius)
+
+    if not np.all(np.isfinite(cell.stat.center)) or not np.isfinite(cell.stat.extent):
+        pts = scene.path.position(np.linspace(0.0, scene.path.length, 64))
+        pts = np.vstack([pts, base.pos[None]])
+        cell.stat.center = 0.5 * (pts.max(axis=0) + pts.min(axis=0))
+        cell.stat.extent = max(float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0))), 0.5)
+
+    model = _compile(cell, scene, "workcell")
+    joint_names = [prefix + n for n in scene.robot.joint_names]
+    jids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, n) for n in joint_names]
+    site_name = prefix + scene.robot.site
+    site_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, site_name)
+    if min(jids) < 0 or site_id < 0:
+        raise SceneError(
+            f"{scene.file}: robot.model: joints or site {scene.robot.site!r} missing after "
+            "attaching the robot; fix: check robot.site and robot.base_body"
+        )
+    jids_arr = np.array(jids, dtype=int)
+    cameras = [
+        mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_CAMERA, i)
+        for i in range(model.ncam)
+        if mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_CAMERA, i)
+    ]
+    return Workcell(
+        spec=cell,
+        model=model,
+        qpos_adr=model.jnt_qposadr[jids_arr].copy(),
+        dof_adr=model.jnt_dofadr[jids_arr].copy(),
+        site_id=int(site_id),
+        prefix=prefix,
+        joint_names=joint_names,
+        site_name=site_name,
+        base_body=prefix + scene.robot.base_body,
+        path_body=PATH_BODY,
+        path_geoms=path_geoms,
+        node_geoms=node_geoms,
+        axis_geoms=axis_geoms,
+        cameras=cameras,
+        cell_file=config.model,
+        mount=config.frame,
+        mount_offset=mount_pose.inverse() @ base,
+        base=base,
+        path_radius=radius,
+    )
