@@ -9,8 +9,8 @@ import pytest
 
 from placement.fitness.approximation import ApproximationOptions, Tolerance, free_base, hermite
 from placement.fitness.evaluation import evaluate, evaluate_at
-from placement.robot.kinematics import MujocoKinematics
 from placement.geometry.pose import Pose
+from placement.robot.kinematics import MujocoKinematics
 from placement.scene.scene import load_scene, scene_from_dict
 
 from conftest import ROOT, SCENES

@@ -9,8 +9,8 @@ import sys
 import pytest
 
 from placement.runs.batch import make_jobs, run_batch
-from placement.search.optimize import optimize
 from placement.scene.scene import load_scene
+from placement.search.optimize import optimize
 
 from conftest import ROOT
 
@@ -51,7 +51,7 @@ def test_dask_local_cluster_gives_the_same_results(local, tmp_path):
 
 def _cli(*args):
     return subprocess.run(
-        [sys.executable, "-m", "placement.cli.main", "batch", *args],
+        [sys.executable, "-m", "placement.cli", "batch", *args],
         capture_output=True,
         text=True,
         cwd=ROOT,

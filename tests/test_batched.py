@@ -8,10 +8,10 @@ import pytest
 from placement.fitness.approximation import free_base
 from placement.fitness.batched import BatchedEvaluator
 from placement.fitness.evaluation import evaluate_at
-from placement.robot.ik import Puma560IK
-from placement.robot.kinematics import MujocoKinematics
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import rot_z
+from placement.robot.ik import Puma560IK
+from placement.robot.kinematics import MujocoKinematics
 from placement.scene.scene import load_scene
 
 from conftest import SCENES

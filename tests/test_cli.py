@@ -15,7 +15,7 @@ PAPER = ROOT / "scenes" / "paper_puma560.yaml"
 
 def run(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run(
-        [sys.executable, "-m", "placement.cli.main", *args], capture_output=True, text=True, cwd=ROOT
+        [sys.executable, "-m", "placement.cli", *args], capture_output=True, text=True, cwd=ROOT
     )
 
 

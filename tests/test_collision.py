@@ -9,9 +9,9 @@ import pytest
 
 from placement.fitness.batched import BatchedEvaluator
 from placement.fitness.evaluation import evaluate, evaluate_with_base
-from placement.search.optimize import optimize
 from placement.geometry.pose import Pose
 from placement.scene.scene import SceneError, load_scene, scene_from_dict
+from placement.search.optimize import optimize
 
 from conftest import ROOT
 

@@ -1,4 +1,4 @@
-"""The search engines: the simple GA (placement.search.ga) and the DE wrapper (placement.search.de)."""
+"""The search engines: the simple GA (placement.search.ga) and DE (placement.search.de)."""
 
 from __future__ import annotations
 

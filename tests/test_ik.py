@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from placement.geometry.pose import Pose
 from placement.robot.ik import BRANCHES, Puma560IK, solve_newton
 from placement.robot.kinematics import ChainKinematics, MujocoKinematics
-from placement.geometry.pose import Pose
 
 
 def _poses(robot, count, seed):

@@ -5,9 +5,9 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from placement.robot.kinematics import ChainKinematics, MujocoKinematics
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import quat_to_mat, so3_log
+from placement.robot.kinematics import ChainKinematics, MujocoKinematics
 
 
 def _random_q(robot, count, seed=0):

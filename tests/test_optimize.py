@@ -15,11 +15,11 @@ import numpy as np
 import pytest
 import yaml
 
-from placement.search.base_modes import FloorBase, FreeBase, inside_polygon, parse_constraints
 from placement.cli.main import main
-from placement.search.optimize import OptionError, optimize, resolve_evaluator
 from placement.geometry.rotations import mat_angle, quat_to_mat
 from placement.scene.scene import SceneError, load_scene
+from placement.search.base_modes import FloorBase, FreeBase, inside_polygon, parse_constraints
+from placement.search.optimize import OptionError, optimize, resolve_evaluator
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "scenes" / "paper_puma560.yaml"

@@ -10,6 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
+from placement.geometry.rotations import euler_to_mat, mat_to_quat, quat_to_mat, so3_log
 from placement.path.path import (
     Arc,
     Composite,
@@ -25,7 +26,6 @@ from placement.path.path import (
     TangentOrientation,
     path_from_dict,
 )
-from placement.geometry.rotations import euler_to_mat, mat_to_quat, quat_to_mat, so3_log
 from placement.path.speed_law import ConstantSpeed, Trapezoidal, speed_law_from_dict
 
 S_CURVE = [[0, 0, 0], [0.25, 0.1, 0], [0.5, 0, 0], [0.75, -0.1, 0], [1.0, 0, 0]]

@@ -10,9 +10,9 @@ import pytest
 
 from placement.cli.main import main
 from placement.fitness.evaluation import evaluate
-from placement.sim.plots import plot_placements, plot_result, slug
 from placement.scene.result import save_result
 from placement.scene.scene import load_scene
+from placement.sim.plots import plot_placements, plot_result, slug
 
 ROOT = Path(__file__).resolve().parents[1]
 PIPE = ROOT / "scenes" / "pipe_weld_puma560.yaml"

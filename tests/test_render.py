@@ -13,6 +13,8 @@ import pytest
 from placement.cli.main import main
 from placement.fitness.evaluation import evaluate
 from placement.geometry.pose import Pose
+from placement.scene.result import save_result
+from placement.scene.scene import load_scene
 from placement.sim.render import (
     Placed,
     RenderError,
@@ -21,8 +23,6 @@ from placement.sim.render import (
     render_poster,
     render_video,
 )
-from placement.scene.result import save_result
-from placement.scene.scene import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]
 PIPE = ROOT / "scenes" / "pipe_weld_puma560.yaml"

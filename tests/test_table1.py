@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from placement.cli.main import main
-from placement.scene.scene import load_scene
 from placement.runs.paper import COLUMNS, PAPER_ROWS, PAPER_SCENE, budget, row_scene
+from placement.scene.scene import load_scene
 
 
 def test_rows_follow_the_paper():

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 import yaml
 
-from placement.fitness.approximation import Tolerance
 from placement.cli.main import main
+from placement.fitness.approximation import Tolerance
 from placement.scene.result import save_result
 from placement.scene.scene import load_scene
 from placement.sim.validate import CHECKS, format_report, scene_placement, validate

@@ -37,17 +37,23 @@ import mujoco
 import numpy as np
 import yaml
 
+from placement.errors import UsageError
 from placement.files import atomic_path
-from placement.search.base_modes import MODES, Stored, stored_pose
-from placement.cli.main import UsageError
 from placement.fitness.evaluation import evaluate
 from placement.fitness.evaluators import EVALUATORS
-from placement.search.ga import GenerationStats
-from placement.robot.kinematics import MujocoKinematics
-from placement.search.optimize import METHODS, OptimizationResult, OptionError, config_from_scene, optimize
-from placement.scene.result import json_ready
 from placement.geometry.rotations import mat_angle
+from placement.robot.kinematics import MujocoKinematics
+from placement.scene.result import json_ready
 from placement.scene.scene import Scene, SceneError, load_scene, scene_from_dict
+from placement.search.base_modes import MODES, Stored, stored_pose
+from placement.search.ga import GenerationStats
+from placement.search.optimize import (
+    METHODS,
+    OptimizationResult,
+    OptionError,
+    config_from_scene,
+    optimize,
+)
 
 HELP = """\
 Searches the base placement with the highest AMMVR (the worst manipulator velocity ratio
@@ -536,7 +542,7 @@ def cmd_optimize(args: argparse.Namespace) -> int:
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    """Adds ``placement optimize`` and ``placement paper`` to the command line."""
+    """Adds ``placement optimize`` to the command line."""
     p = sub.add_parser(
         "optimize",
         help="search the base placement with the highest AMMVR and write it back",
@@ -582,6 +588,3 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="the paper's simple GA without elitism",
     )
     p.set_defaults(func=cmd_optimize)
-    from placement.runs.paper import register as register_paper
-
-    register_paper(sub)

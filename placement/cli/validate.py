@@ -23,7 +23,7 @@ import numpy as np
 
 
 def _usage(message: str) -> Exception:
-    from placement.cli.main import UsageError
+    from placement.errors import UsageError
 
     return UsageError(message)
 
@@ -44,10 +44,10 @@ def _load(path_text: str) -> tuple[Any, Any, str | None]:
     Returns None for the placement when the scene's placement has no trajectory; the note
     then says why.
     """
-    from placement.cli.visual import SCENE_SUFFIXES, _load_source
+    from placement.cli.sources import SCENE_SUFFIXES, load_source
     from placement.geometry.pose import Pose
-    from placement.sim.render import Placed, nodes_from_dicts
     from placement.scene.scene import load_scene
+    from placement.sim.render import Placed, nodes_from_dicts
     from placement.sim.validate import NoTrajectoryError, scene_placement
 
     path = Path(path_text)
@@ -60,7 +60,7 @@ def _load(path_text: str) -> tuple[Any, Any, str | None]:
         except ValueError as exc:
             raise _usage(str(exc)) from None
         return scene, placed, note
-    source, scene = _load_source(path_text, "validate")  # the result file, as render reads it
+    source, scene = load_source(path_text, "validate")  # the result file, as render reads it
     try:
         nodes = nodes_from_dicts(source.nodes or [], where=f"{path}: nodes")
     except ValueError as exc:

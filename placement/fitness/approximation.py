@@ -24,14 +24,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from placement.errors import InfeasibleError
+from placement.fitness.mvr import MvrWeights, mvr
+from placement.geometry.pose import Pose
+from placement.geometry.rotations import mat_angle
+from placement.path.path import Path
+from placement.path.speed_law import SpeedLaw
 from placement.robot.ik import BranchSolver
 from placement.robot.kinematics import Kinematics
-from placement.fitness.mvr import MvrWeights, mvr
-from placement.path.path import Path
-from placement.geometry.pose import Pose
 from placement.robot.model import Robot
-from placement.geometry.rotations import mat_angle
-from placement.path.speed_law import SpeedLaw
 
 
 @dataclass(frozen=True)
@@ -142,11 +143,6 @@ class Approximation:
     def feasible(self) -> bool:
         return self.failure is None
 
-
-class InfeasibleError(Exception):
-    def __init__(self, failure: Infeasibility):
-        super().__init__(failure.message)
-        self.failure = failure
 
 
 def hermite_segments(

@@ -25,11 +25,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from placement.fitness.approximation import MIN_SEGMENT, hermite_segments, march_schedule
-from placement.robot.ik import Puma560IK
-from placement.robot.kinematics import ChainKinematics
 from placement.fitness.mvr import mvr
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import mat_angle, quat_to_mat
+from placement.robot.ik import Puma560IK
+from placement.robot.kinematics import ChainKinematics
 from placement.scene.scene import Scene
 
 

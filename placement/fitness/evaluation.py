@@ -21,6 +21,9 @@ from placement.fitness.approximation import (
     hermite,
     node_mvr,
 )
+from placement.fitness.mvr import condition_number, manipulability, mvr
+from placement.geometry.pose import Pose
+from placement.geometry.rotations import mat_angle
 from placement.robot.ik import (
     BRANCHES,
     AnalyticBranch,
@@ -30,9 +33,6 @@ from placement.robot.ik import (
     wrap_into,
 )
 from placement.robot.kinematics import Kinematics, MujocoKinematics
-from placement.fitness.mvr import condition_number, manipulability, mvr
-from placement.geometry.pose import Pose
-from placement.geometry.rotations import mat_angle
 from placement.scene.scene import Scene
 
 

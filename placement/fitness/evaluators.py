@@ -12,8 +12,8 @@ import numpy as np
 
 from placement.fitness.approximation import free_base
 from placement.fitness.evaluation import evaluate_at
-from placement.robot.kinematics import MujocoKinematics
 from placement.geometry.pose import Pose
+from placement.robot.kinematics import MujocoKinematics
 from placement.scene.scene import Scene
 
 EVALUATORS = ("serial", "batched")

@@ -25,10 +25,10 @@ from typing import Protocol
 
 import numpy as np
 
-from placement.robot.kinematics import Kinematics
 from placement.geometry.pose import Pose
-from placement.robot.model import Robot, RobotModelError
 from placement.geometry.rotations import so3_log
+from placement.robot.kinematics import Kinematics
+from placement.robot.model import Robot, RobotModelError
 
 BRANCHES: tuple[str, ...] = tuple(
     f"{a}-{e}-{w}"

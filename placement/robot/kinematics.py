@@ -21,8 +21,8 @@ import mujoco
 import numpy as np
 
 from placement.geometry.pose import Pose
-from placement.robot.model import Robot
 from placement.geometry.rotations import quat_to_mat
+from placement.robot.model import Robot
 
 
 class Kinematics(Protocol):

@@ -8,11 +8,10 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from placement.errors import RobotModelError
+
 SPEED_LIMITS_NUMERIC = "joint_speed_limits"
 
-
-class RobotModelError(ValueError):
-    """The robot's MJCF file lacks something this tool needs."""
 
 
 @dataclass(frozen=True)

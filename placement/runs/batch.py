@@ -23,11 +23,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from placement.errors import BatchError
 from placement.search.optimize import METHODS
-
-
-class BatchError(ValueError):
-    """A batch option is wrong; the message names it and the fix."""
 
 
 @dataclass(frozen=True)
@@ -78,8 +75,8 @@ def make_jobs(
     out = Path(out_dir)
     extra = tuple(sorted((overrides or {}).items()))
     # Check every scene and option here, where an error is one line, not in a worker.
-    from placement.search.optimize import OptionError, check_options
     from placement.scene.scene import SceneError, load_scene
+    from placement.search.optimize import OptionError, check_options
 
     for p in paths:
         for m in methods:
@@ -95,9 +92,9 @@ def make_jobs(
 
 def run_job(job: Job) -> dict[str, Any]:
     """Runs one job (in a worker): optimize, write the result file, return a summary."""
-    from placement.search.optimize import optimize
     from placement.scene.result import save_result
     from placement.scene.scene import load_scene
+    from placement.search.optimize import optimize
 
     res = optimize(load_scene(job.scene), method=job.method, seed=job.seed, **dict(job.overrides))
     result = {**res.to_result_dict(), "scene": str(job.scene)}

@@ -20,34 +20,19 @@ same size), so compare the ratios final / initial and the trends.
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import datetime
-import sys
-import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
 from placement.fitness.approximation import Tolerance
-from placement.files import write_text_atomic
-from placement.cli.main import UsageError
 from placement.fitness.evaluation import Evaluation
-from placement.fitness.evaluators import EVALUATORS
+from placement.scene.scene import Scene
 from placement.search.optimize import OptimizationResult, OptionError, optimize
-from placement.scene.scene import Scene, load_scene
 
-HELP = """\
-Re-runs the ten GA parameter sets of Table 1 (Nektarios & Aspragathos 2010) on
-scenes/paper_puma560.yaml: free base, seed = row number, each row's tolerances. Budget:
-at most 500 generations (1000 for rows 8 and 10), stop after 100 generations without
-improvement (250 for row 8). Prints a markdown table beside the paper's columns; --output
-also writes it. --quick: population 30 and 15 generations per row (a smoke test,
-labelled as such in the table).
-"""
 PAPER_SCENE = Path(__file__).resolve().parents[2] / "scenes" / "paper_puma560.yaml"
 QUICK_POPULATION = 30
 QUICK_GENERATIONS = 15
@@ -296,102 +281,3 @@ def markdown(results: list[RowResult], *, command: str, quick: bool, scene: Scen
         "- Our GA keeps the best chromosome (elitism); the paper's simple GA has none.",
     ]
     return "\n".join(head + body + notes) + "\n"
-
-
-def _rows_arg(text: str | None) -> tuple[int, ...] | None:
-    if text is None:
-        return None
-    try:
-        return tuple(int(t) for t in text.replace(",", " ").split())
-    except ValueError:
-        raise UsageError(
-            f"--rows: {text!r} is not a list of row numbers; fix: e.g. --rows 1,4"
-        ) from None
-
-
-def cmd_paper(args: argparse.Namespace) -> int:
-    """``placement paper``: runs the rows, prints the markdown and writes it to --output."""
-    scene = load_scene(args.scene)
-    try:
-        scale = float(args.budget_scale)
-    except ValueError:
-        raise UsageError(f"--budget-scale: {args.budget_scale!r} is not a number") from None
-    if args.evaluator not in EVALUATORS:
-        raise UsageError(
-            f"--evaluator: unknown {args.evaluator!r}; fix: use one of {list(EVALUATORS)}"
-        )
-    show = not args.quiet and sys.stderr.isatty()
-
-    def report(r: RowResult) -> None:
-        ev = r.result.best.evaluation
-        print(
-            f"row {r.paper.number:>2}: AMMVR {ev.ammvr:.5f} after {r.result.generations} "
-            f"generations ({r.result.wall_time_s:.1f} s)",
-            file=sys.stderr,
-            flush=True,
-        )
-
-    t0 = time.perf_counter()
-    try:
-        results = run_table1(
-            scene,
-            quick=args.quick,
-            budget_scale=scale,
-            evaluator=args.evaluator,
-            rows=_rows_arg(args.rows),
-            elitism=not args.no_elitism,
-            progress=report if show else None,
-        )
-    except OptionError as exc:
-        raise UsageError(
-            f"--{exc.option.replace('_', '-')}: {exc.problem}; fix: {exc.fix}"
-        ) from None
-    command = _command(args)
-    text = markdown(results, command=command, quick=args.quick, scene=scene)
-    if args.output:
-        try:
-            write_text_atomic(args.output, text)
-        except OSError as exc:
-            raise UsageError(f"{args.output}: cannot write: {exc.strerror}") from None
-    print(text, end="")
-    if show:
-        print(f"total {time.perf_counter() - t0:.1f} s", file=sys.stderr)
-    return 0
-
-
-def _command(args: argparse.Namespace) -> str:
-    parts: list[Any] = ["placement paper"]
-    if args.quick:
-        parts.append("--quick")
-    if float(args.budget_scale) != 1.0:
-        parts.append(f"--budget-scale {args.budget_scale}")
-    if Path(args.scene).resolve() != PAPER_SCENE:
-        parts.append(f"--scene {args.scene}")
-    if args.rows:
-        parts.append(f"--rows {args.rows}")
-    if args.no_elitism:
-        parts.append("--no-elitism")
-    parts.append(f"--evaluator {args.evaluator}")
-    if args.output:
-        parts.append(f"--output {args.output}")
-    return " ".join(parts)
-
-
-def register(sub: argparse._SubParsersAction) -> None:
-    """Adds ``placement paper``."""
-    p = sub.add_parser(
-        "paper",
-        help="re-run Table 1 of the paper and print it beside the paper's values",
-        description=HELP,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
-    )
-    p.add_argument("--quick", action="store_true", help="small smoke-test budget")
-    p.add_argument("--evaluator", default="batched", help=f"{' | '.join(EVALUATORS)}")
-    p.add_argument("--output", metavar="PATH", help="also write the markdown here")
-    p.add_argument("--scene", default=str(PAPER_SCENE), help=argparse.SUPPRESS)
-    p.add_argument("--rows", help="row numbers to run, e.g. 1,4 (default all)")
-    p.add_argument("--no-elitism", action="store_true", help="the paper's GA without elitism")
-    p.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
-    # Tests shrink the quick budget further.
-    p.add_argument("--budget-scale", default="1.0", help=argparse.SUPPRESS)
-    p.set_defaults(func=cmd_paper)

@@ -35,13 +35,11 @@ from typing import Any
 
 import numpy as np
 
+from placement.errors import ResultError
 from placement.files import write_text_atomic
 
 REQUIRED = ("scene", "method", "seed", "feasible", "ammvr", "q_start", "base", "nodes")
 
-
-class ResultError(ValueError):
-    """A result file is missing or malformed; the message names the file and field."""
 
 
 def save_result(path: str | Path, result: dict[str, Any]) -> None:

@@ -22,8 +22,8 @@ A scene is a YAML file (keys below; lengths in m, angles in rad unless a key end
       quat: [w, x, y, z]                    # q_s is IK at X_d(0) on `branch` (or the best)
       branch: right-up-noflip
     optimizer: {...}                        # read by `placement optimize`
-    workcell: {model: ../models/cells/x.xml, frame: robot_mount}   # see placement.sim.workcell
-    collisions: {enabled: true, samples_per_segment: 8, margin: 0.0}  # see placement.fitness.collision
+    workcell: {model: ../models/cells/x.xml, frame: robot_mount}
+    collisions: {enabled: true, samples_per_segment: 8, margin: 0.0}
 
 Errors are :class:`SceneError` with one line naming the file, the dotted field and the fix.
 """
@@ -37,14 +37,15 @@ from typing import Any
 import numpy as np
 import yaml
 
+from placement.errors import SceneError
 from placement.fitness.approximation import ApproximationOptions, Tolerance
 from placement.fitness.collision import CollisionOptions
-from placement.scene.fields import Fields
-from placement.robot.ik import BRANCHES
 from placement.fitness.mvr import MvrWeights
 from placement.path.path import Path, path_from_dict
-from placement.robot.model import Robot, RobotModelError
 from placement.path.speed_law import SpeedLaw, speed_law_from_dict
+from placement.robot.ik import BRANCHES
+from placement.robot.model import Robot, RobotModelError
+from placement.scene.fields import Fields
 
 TOP_KEYS = {
     "name",
@@ -61,9 +62,6 @@ TOP_KEYS = {
     "collisions",
 }
 
-
-class SceneError(ValueError):
-    """A scene file is wrong; the message names the file, the field and the fix."""
 
 
 @dataclass(frozen=True)

@@ -1,8 +1,7 @@
 """Base modes: how a decision vector x of the search becomes base poses and start configurations.
 
 Each mode maps a population x (P, d) to candidates (q_start (M, 6), base Pose (M,)),
-scores all of them in ONE :func:`placement.fitness.evaluators.population_fitness` call, and folds the
-scores back to one fitness per x (Eq. 25: 0 when infeasible).
+scores all of them in ONE fitness call, and folds the scores back to one fitness per x (Eq. 25: 0 when infeasible).
 
 - :class:`FreeBase` (the paper's, Fig. 2): x = q_s within the joint limits; the base follows,
   T_base = T_d(0) FK(q_s)^-1. Optional constraints from the scene's ``optimizer:`` section,
@@ -38,13 +37,18 @@ from typing import Any, ClassVar
 import numpy as np
 
 from placement.fitness.approximation import Infeasibility, free_base
-from placement.fitness.evaluation import Evaluation, evaluate_at, evaluate_with_base, start_configurations
-from placement.scene.fields import Fields
+from placement.fitness.evaluation import (
+    Evaluation,
+    evaluate_at,
+    evaluate_with_base,
+    start_configurations,
+)
 from placement.fitness.evaluators import population_fitness
-from placement.robot.ik import BRANCHES, Puma560IK
-from placement.robot.kinematics import ChainKinematics, MujocoKinematics
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import euler_to_mat, mat_to_quat, quat_mul, quat_to_mat
+from placement.robot.ik import BRANCHES, Puma560IK
+from placement.robot.kinematics import ChainKinematics, MujocoKinematics
+from placement.scene.fields import Fields
 from placement.scene.scene import Scene, SceneError
 
 MODES = ("free", "floor")

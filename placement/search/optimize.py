@@ -42,6 +42,10 @@ from typing import Any
 
 import numpy as np
 
+from placement.errors import OptionError
+from placement.fitness.evaluation import Evaluation
+from placement.fitness.evaluators import EVALUATORS
+from placement.scene.scene import Scene
 from placement.search.base_modes import (
     MODES,
     BaseMode,
@@ -52,10 +56,7 @@ from placement.search.base_modes import (
     section,
 )
 from placement.search.de import run_de
-from placement.fitness.evaluation import Evaluation
-from placement.fitness.evaluators import EVALUATORS
 from placement.search.ga import GaHistory, GaResult, GaSettings, GenerationStats, run_ga
-from placement.scene.scene import Scene
 
 METHODS = ("ga", "de")
 GA_ONLY = ("crossover", "mutation", "elitism")
@@ -63,22 +64,6 @@ ARCHIVE = 2000
 # Archive entries re-evaluated with the reference if the search's best fails there.
 REFERENCE_TRIES = 5
 
-
-class OptionError(ValueError):
-    """A keyword option of :func:`optimize` is wrong; the message names it and the fix.
-
-    Attributes:
-        option: The keyword.
-        problem: What is wrong.
-        fix: How to fix it.
-    """
-
-    def __init__(self, option: str, problem: str, fix: str) -> None:
-        super().__init__(f"{option}: {problem}; fix: {fix}")
-        self.option, self.problem, self.fix = option, problem, fix
-
-    def __reduce__(self):  # picklable, so that it crosses a process pool
-        return (OptionError, (self.option, self.problem, self.fix))
 
 
 @dataclass(frozen=True)

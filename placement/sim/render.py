@@ -30,11 +30,12 @@ from typing import Any, NamedTuple
 import mujoco
 import numpy as np
 
+from placement.errors import RenderError
 from placement.files import atomic_path
 from placement.fitness.evaluation import NodeReport
+from placement.fitness.trajectory import SplineTrajectory
 from placement.geometry.pose import Pose
 from placement.scene.scene import Scene
-from placement.fitness.trajectory import SplineTrajectory
 from placement.sim.workcell import Workcell, assemble, default_path_radius
 
 TRACE_RGBA = (1.0, 0.45, 0.05, 1.0)
@@ -56,9 +57,6 @@ GL_FIX = (
     "or set MUJOCO_GL=osmesa (apt-get install libosmesa6)"
 )
 
-
-class RenderError(ValueError):
-    """Rendering cannot run or was asked for something impossible; one line with the fix."""
 
 
 class Placed(NamedTuple):

@@ -49,16 +49,17 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from placement.errors import NoTrajectoryError
 from placement.fitness.approximation import Tolerance
 from placement.fitness.evaluation import NodeReport, evaluate
-from placement.robot.kinematics import MujocoKinematics
-from placement.geometry.pose import Pose
-from placement.sim.render import Placed, nodes_from_dicts
-from placement.scene.result import json_ready
-from placement.robot.model import Robot
-from placement.geometry.rotations import mat_angle
-from placement.scene.scene import Scene
 from placement.fitness.trajectory import SplineTrajectory
+from placement.geometry.pose import Pose
+from placement.geometry.rotations import mat_angle
+from placement.robot.kinematics import MujocoKinematics
+from placement.robot.model import Robot
+from placement.scene.result import json_ready
+from placement.scene.scene import Scene
+from placement.sim.render import Placed, nodes_from_dicts
 
 ACCEL_LIMITS_NUMERIC = "joint_accel_limits"
 """Custom numeric of the robot model with joint-acceleration limits [rad/s^2]."""
@@ -89,9 +90,6 @@ REPLAYED_FAILURES = ("joint_speed", "collision")
 NODE_Q_TOLERANCE = 1e-6
 """Largest difference between q_start and the first node's q [rad]."""
 
-
-class NoTrajectoryError(ValueError):
-    """The placement has no trajectory to replay (the path cannot be approximated)."""
 
 
 @dataclass(frozen=True)

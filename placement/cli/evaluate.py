@@ -1,0 +1,90 @@
+"""``placement evaluate``: the AMMVR, the checks and the nodes of a scene's placement."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+import numpy as np
+
+from placement.errors import UsageError
+from placement.fitness.evaluation import Evaluation, evaluate
+from placement.scene.scene import Scene, load_scene
+
+
+def _q_start(text: str | None, scene: Scene, degrees: bool) -> np.ndarray | None:
+    if text is None:
+        return None
+    try:
+        q = np.array([float(x) for x in text.replace(",", " ").split()])
+    except ValueError:
+        raise UsageError(
+            f"--q-start: {text!r} is not a list of numbers; fix: e.g. "
+            "--q-start '10 -20 30 0 45 0' (degrees)"
+        ) from None
+    if not np.all(np.isfinite(q)):
+        raise UsageError(f"--q-start: {text!r} holds a non-finite value; fix: give 6 numbers")
+    if q.shape != (scene.robot.n,):
+        raise UsageError(f"--q-start: {len(q)} values given, the arm has {scene.robot.n} joints")
+    return np.radians(q) if degrees else q
+
+
+def format_evaluation(scene: Scene, ev: Evaluation) -> str:
+    deg = np.degrees
+    lines = [
+        f"scene      {scene.name} ({scene.file})",
+        f"robot      {scene.robot.model_path.name}  site={scene.robot.site}  ik={scene.ik}",
+        f"path       length {scene.path.length:.4f} m, "
+        f"duration {scene.speed_law.duration(scene.path.length):.3f} s",
+        f"tolerance  {scene.tolerance.position * 1e3:g} mm, "
+        f"{deg(scene.tolerance.orientation):g} deg",
+        f"q_start    [{', '.join(f'{x:.3f}' for x in deg(ev.q_start))}] deg"
+        + (f"  branch {ev.branch}" if ev.branch else ""),
+        f"base pos   [{', '.join(f'{x:.4f}' for x in ev.base_pos)}] m",
+        f"base quat  [{', '.join(f'{x:.6f}' for x in ev.base_quat)}] (w, x, y, z)",
+    ]
+    if not ev.feasible:
+        lines.append(f"INFEASIBLE ({ev.failure.check}): {ev.reason}")
+        return "\n".join(lines)
+    lines += [
+        f"feasible   yes, {len(ev.nodes)} nodes",
+        f"AMMVR      {ev.ammvr:.6f}   (dense min MVR along the spline {ev.dense_min_mvr:.6f})",
+        f"deviation  max {ev.max_position_deviation * 1e3:.4f} mm, "
+        f"{deg(ev.max_orientation_deviation):.5f} deg (dense)",
+        "",
+        f"{'node':>4} {'s [m]':>8} {'MVR':>9} {'manip':>9} {'cond':>8} {'max|qdot|/lim':>13}  "
+        "q [deg]",
+    ]
+    for i, n in enumerate(ev.nodes):
+        frac = np.max(np.abs(n.qdot) / scene.robot.speed_limits)
+        lines.append(
+            f"{i:>4} {n.s:>8.4f} {n.mvr:>9.5f} {n.manipulability:>9.4f} "
+            f"{n.condition:>8.2f} {frac:>13.3f}  " + " ".join(f"{x:7.2f}" for x in deg(n.q))
+        )
+    return "\n".join(lines)
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    scene = load_scene(args.scene)
+    q = _q_start(args.q_start, scene, degrees=not args.radians)
+    if q is None and scene.placement.q_start is None and scene.placement.pos is None:
+        raise UsageError(
+            f"{args.scene}: base: the scene has no placement; fix: add base: "
+            "q_start_deg, or pass --q-start"
+        )
+    ev = evaluate(scene, q)
+    if args.json:
+        print(json.dumps({"scene": scene.name, **ev.to_dict()}, indent=2))
+    else:
+        print(format_evaluation(scene, ev))
+    return 0 if ev.feasible else 1
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Adds ``evaluate`` to the ``placement`` command line."""
+    p = sub.add_parser("evaluate", help="score the scene's placement (AMMVR, checks, nodes)")
+    p.add_argument("scene", help="scene YAML file")
+    p.add_argument("--q-start", help="start configuration q_s, 6 numbers [deg]")
+    p.add_argument("--radians", action="store_true", help="--q-start is in radians")
+    p.add_argument("--json", action="store_true", help="machine-readable output")
+    p.set_defaults(func=cmd_evaluate)

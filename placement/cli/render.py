@@ -1,0 +1,143 @@
+"""``placement render``: MP4 videos and PNG posters of placements.
+
+::
+
+    placement render RESULT.json [--compare initial|OTHER.json] [-o renders/NAME.mp4]
+                     [--width 640] [--height 480] [--fps 30] [--duration S]
+                     [--camera NAME] [--quality draft|standard|high]
+                     [--poster renders/NAME.png] [--no-video]
+    placement render SCENE.yaml ...          # the scene's own placement (evaluate)
+
+``--compare initial`` puts the best of the GA's first generation (left) beside the optimum
+(right); ``--compare OTHER.json`` puts OTHER's placement on the left. The rendering modules
+are imported only when the command runs.
+"""
+
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import numpy as np
+
+from placement.cli.sources import initial_source, load_source
+from placement.errors import UsageError
+
+
+def _check_size(args: argparse.Namespace) -> None:
+    for name in ("width", "height"):
+        v = getattr(args, name)
+        if v < 16 or v % 2:
+            raise UsageError(f"--{name}: {v}; fix: give an even number of pixels >= 16")
+    if not np.isfinite(args.fps) or args.fps <= 0:
+        raise UsageError(f"--fps: {args.fps}; fix: give a positive frame rate, e.g. 30")
+    if args.duration is not None and (not np.isfinite(args.duration) or args.duration <= 0):
+        raise UsageError(f"--duration: {args.duration}; fix: give the video length in seconds")
+    if args.output is not None and Path(args.output).suffix.lower() != ".mp4":
+        raise UsageError(f"-o: {args.output} is not an .mp4 file; fix: name it NAME.mp4")
+    if args.poster is not None and Path(args.poster).suffix.lower() != ".png":
+        raise UsageError(f"--poster: {args.poster} is not a .png file; fix: name it NAME.png")
+    if args.no_video and args.poster is None:
+        raise UsageError("--no-video: nothing left to render; fix: add --poster NAME.png")
+
+
+def cmd_render(args: argparse.Namespace) -> int:
+    """``placement render``: an MP4 (and optionally a PNG poster) of a placement."""
+    from placement.geometry.pose import Pose
+    from placement.robot.model import RobotModelError
+    from placement.scene.scene import SceneError
+    from placement.sim.render import Placed, RenderError, render_poster, render_video
+
+    _check_size(args)
+    main, scene = load_source(args.source, "render")
+    sources = [main]
+    if args.compare is not None:
+        if args.compare == "initial":
+            other = initial_source(main, scene)
+        else:
+            other, other_scene = load_source(args.compare, "compare")
+            if other_scene.file.resolve() != scene.file.resolve():
+                raise UsageError(
+                    f"--compare: {args.compare} is for scene {other_scene.file}, not "
+                    f"{scene.file}; fix: compare placements of the same scene"
+                )
+            if other.label == "optimum":
+                other.label = Path(args.compare).stem
+            if main.label == "optimum":
+                main.label = Path(args.source).stem
+        sources = [other, main]
+    placements = [
+        Placed(s.q_start, Pose.from_quat(s.base_pos, s.base_quat), s.nodes or []) for s in sources
+    ]
+    captions = [f"{s.label}: AMMVR {s.ammvr:.4f}" for s in sources]
+    stem = Path(args.source).stem + ("_compare" if args.compare is not None else "")
+    out = Path(args.output) if args.output else Path("renders") / f"{stem}.mp4"
+    options = {"width": args.width, "height": args.height, "camera": args.camera}
+    try:
+        if args.poster is not None:
+            t0 = time.perf_counter()
+            render_poster(scene, placements, args.poster, captions=captions, **options)
+            print(f"wrote {args.poster} ({time.perf_counter() - t0:.1f} s)")
+        if not args.no_video:
+            t0 = time.perf_counter()
+            render_video(
+                scene,
+                placements,
+                out,
+                fps=args.fps,
+                duration=args.duration,
+                captions=captions,
+                quality=args.quality,
+                **options,
+            )
+            wall = time.perf_counter() - t0
+            length = args.duration or float(scene.speed_law.duration(scene.path.length))
+            frames = max(2, round(length * args.fps))
+            print(
+                f"wrote {out} ({frames} frames, {args.width}x{args.height}, {args.fps:g} fps, "
+                f"{wall:.1f} s, {frames / wall:.1f} frames/s)"
+            )
+    except (SceneError, RobotModelError):
+        raise
+    except (RenderError, ValueError) as exc:
+        raise UsageError(str(exc)) from None
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Adds ``render`` to the ``placement`` command line."""
+    p = sub.add_parser(
+        "render",
+        help="MP4 video (and PNG poster) of a placement, or two side by side",
+        description="Replays the spline trajectory of a result (or a scene's placement) "
+        "in its workcell, offscreen (MUJOCO_GL=egl), and writes an H.264 MP4.",
+    )
+    p.add_argument("source", metavar="RESULT|SCENE", help="result JSON or scene YAML")
+    p.add_argument(
+        "--compare",
+        metavar="initial|PATH",
+        help="side by side: 'initial' (the GA's generation-0 best) or another result/scene "
+        "(shown on the left)",
+    )
+    p.add_argument("-o", "--output", help="video file (default renders/NAME.mp4)")
+    p.add_argument("--width", type=int, default=640, help="frame width [px] (default 640)")
+    p.add_argument("--height", type=int, default=480, help="frame height [px] (default 480)")
+    p.add_argument("--fps", type=float, default=30.0, help="frames per second (default 30)")
+    p.add_argument(
+        "--duration",
+        type=float,
+        help="video length [s]; the trajectory is time-scaled into it (default: real time)",
+    )
+    p.add_argument("--camera", help="a named camera of the workcell (default: a free camera)")
+    p.add_argument(
+        "--quality",
+        choices=("draft", "standard", "high"),
+        default="standard",
+        help="video render preset: draft (fastest), standard (shadows), high (the model's "
+        "multisampling and reflections); the poster always renders high",
+    )
+    p.add_argument("--poster", metavar="PATH", help="also write a PNG of mid-trajectory")
+    p.add_argument("--no-video", action="store_true", help="only the poster")
+    p.set_defaults(func=cmd_render)

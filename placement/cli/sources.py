@@ -1,0 +1,162 @@
+"""Reading the placement a command shows: a result file or a scene's own placement.
+
+``placement render``, ``plot`` and ``validate`` take RESULT.json or SCENE.yaml; this module
+turns either into a :class:`Source` (the scene file, q_s, the base pose, the nodes).
+"""
+
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from placement.errors import UsageError
+
+SCENE_SUFFIXES = (".yaml", ".yml")
+
+
+@dataclass
+class Source:
+    """A placement to render or plot, read from a result file or a scene file."""
+
+    label: str
+    scene_file: Path
+    q_start: np.ndarray
+    base_pos: np.ndarray
+    base_quat: np.ndarray
+    nodes: list[dict[str, Any]] | None
+    ammvr: float
+    result: dict[str, Any] | None
+    file: Path
+
+
+def result_scene_file(result_file: Path, field: Any) -> Path:
+    if not isinstance(field, str) or not field:
+        raise UsageError(f"{result_file}: scene: missing or not a path; fix: re-run optimize")
+    given = Path(field)
+    tries = [given] if given.is_absolute() else [given, result_file.parent / given]
+    for p in tries:
+        if p.is_file():
+            return p
+    raise UsageError(
+        f"{result_file}: scene: {field} not found (tried relative to the working directory "
+        "and to the result file); fix: run from the folder `placement optimize` ran in"
+    )
+
+
+def load_source(path_text: str, role: str) -> tuple[Source, Any]:
+    """Reads RESULT or SCENE; returns the source and the loaded scene."""
+    from placement.fitness.evaluation import evaluate
+    from placement.scene.result import ResultError, load_result
+    from placement.scene.scene import load_scene
+
+    path = Path(path_text)
+    if path.suffix.lower() in SCENE_SUFFIXES:
+        scene = load_scene(path)
+        if scene.placement.q_start is None and scene.placement.pos is None:
+            raise UsageError(
+                f"{path}: base: the scene has no placement to {role}; fix: add base: "
+                "q_start_deg, or give a result file"
+            )
+        ev = evaluate(scene, dense=False)
+        if not ev.feasible:
+            raise UsageError(f"{path}: base: the scene's placement is infeasible ({ev.reason})")
+        src = Source(
+            f"{scene.name}",
+            path,
+            ev.q_start,
+            ev.base_pos,
+            ev.base_quat,
+            [n.to_dict() for n in ev.nodes],
+            ev.ammvr,
+            None,
+            path,
+        )
+        return src, scene
+    if path.suffix.lower() != ".json":
+        raise UsageError(
+            f"{path}: neither a result (.json) nor a scene (.yaml); "
+            "fix: give the file `placement optimize` wrote, or a scene"
+        )
+    try:
+        result = load_result(path)
+    except ResultError as exc:
+        raise UsageError(str(exc)) from None
+    if not result.get("feasible"):
+        raise UsageError(
+            f"{path}: feasible: false, no placement to {role}; "
+            "fix: re-run `placement optimize` with a larger budget"
+        )
+    scene_file = result_scene_file(path, result.get("scene"))
+    scene = load_scene(scene_file)
+    try:
+        q = np.asarray(result["q_start"], dtype=float)
+        pos = np.asarray(result["base"]["pos"], dtype=float)
+        quat = np.asarray(result["base"]["quat"], dtype=float)
+    except (KeyError, TypeError, ValueError):
+        raise UsageError(
+            f"{path}: q_start/base: malformed (need q_start [n], base {{pos [3], quat [4]}}); "
+            "fix: re-run `placement optimize`"
+        ) from None
+    if q.shape != (scene.robot.n,) or pos.shape != (3,) or quat.shape != (4,):
+        raise UsageError(
+            f"{path}: q_start/base: wrong sizes for {scene.robot.n} joints; "
+            "fix: re-run `placement optimize`"
+        )
+    nodes = result.get("nodes")
+    if not isinstance(nodes, list):
+        raise UsageError(f"{path}: nodes: must be a list; fix: re-run `placement optimize`")
+    src = Source(
+        "optimum",
+        scene_file,
+        q,
+        pos,
+        quat / np.linalg.norm(quat),
+        nodes,
+        float(result.get("ammvr") or 0.0),
+        result,
+        path,
+    )
+    return src, scene
+
+
+def initial_source(main: Source, scene: Any) -> Source:
+    """The best of generation 0 of a result, re-evaluated for its nodes."""
+    from placement.fitness.evaluation import evaluate_at
+    from placement.geometry.pose import Pose
+
+    if main.result is None:
+        raise UsageError(
+            f"{main.file}: --compare initial needs a result file (its initial_best); "
+            "fix: give the result JSON, or --compare OTHER.json"
+        )
+    init = main.result.get("initial_best")
+    if not isinstance(init, dict) or init.get("q_start") is None or init.get("base") is None:
+        raise UsageError(f"{main.file}: initial_best: missing; fix: re-run `placement optimize`")
+    try:
+        q = np.asarray(init["q_start"], dtype=float)
+        pos = np.asarray(init["base"]["pos"], dtype=float)
+        quat = np.asarray(init["base"]["quat"], dtype=float)
+    except (KeyError, TypeError, ValueError):
+        raise UsageError(f"{main.file}: initial_best: malformed; fix: re-run optimize") from None
+    quat = quat / np.linalg.norm(quat)
+    ev = evaluate_at(scene, q, Pose.from_quat(pos, quat), dense=False)
+    if not ev.feasible:
+        raise UsageError(
+            f"{main.file}: initial_best: infeasible (AMMVR 0: {ev.reason}), nothing to show; "
+            "fix: compare with another result (--compare OTHER.json)"
+        )
+    return Source(
+        "initial best",
+        main.scene_file,
+        q,
+        pos,
+        quat,
+        [n.to_dict() for n in ev.nodes],
+        ev.ammvr,
+        None,
+        main.file,
+    )
