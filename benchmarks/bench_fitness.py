@@ -24,19 +24,16 @@ sys.path.insert(0, str(ROOT))
 from placement.fitness.approximation import Tolerance  # noqa: E402
 from placement.fitness.batched import BatchedEvaluator, MemoizedFitness, ParallelEvaluator  # noqa: E402
 from placement.fitness.evaluators import population_fitness  # noqa: E402
-from placement.search.ga import GaSettings, run_ga  # noqa: E402
 from placement.robot.kinematics import ChainKinematics  # noqa: E402
-from placement.search.optimize import config_from_scene  # noqa: E402
 from placement.scene.scene import load_scene  # noqa: E402
+from placement.search.ga import GaSettings, run_ga  # noqa: E402
 
 SCENE = ROOT / "scenes" / "paper_puma560.yaml"
 
 
 def with_tolerance(scene, position: float, orientation: float):
     tol = Tolerance(position, orientation)
-    return dataclasses.replace(
-        scene, tolerance=tol, options=dataclasses.replace(scene.options, tolerance=tol)
-    )
+    return dataclasses.replace(scene, options=dataclasses.replace(scene.options, tolerance=tol))
 
 
 def recorded_populations(scene, population: int, generations: int, seed: int) -> np.ndarray:
@@ -48,8 +45,9 @@ def recorded_populations(scene, population: int, generations: int, seed: int) ->
         seen.append(x.copy())
         return ev.evaluate(x).fitness
 
-    settings = GaSettings(population=population, generations=generations, seed=seed,
-                          mutation=0.1, stall=10**6)
+    settings = GaSettings(
+        population=population, generations=generations, seed=seed, mutation=0.1, stall=10**6
+    )
     run_ga(fitness, scene.robot.lower, scene.robot.upper, settings)
     return np.stack(seen)  # (G, P, n)
 
@@ -67,10 +65,15 @@ def rate(fn, batches) -> tuple[float, float]:
 
 def ga_run(scene, fitness, generations=500, mutation=None):
     """A GA run with the scene's optimizer settings (Table 1, simulation 1), no stall stop."""
-    cfg = config_from_scene(scene)
-    settings = GaSettings(population=cfg.population, generations=generations,
-                          crossover=cfg.crossover, mutation=mutation or cfg.mutation,
-                          seed=cfg.seed, stall=10**6)
+    cfg = scene.optimizer
+    settings = GaSettings(
+        population=cfg.population,
+        generations=generations,
+        crossover=cfg.crossover,
+        mutation=mutation or cfg.mutation,
+        seed=cfg.seed,
+        stall=10**6,
+    )
     t = time.perf_counter()
     res = run_ga(fitness, scene.robot.lower, scene.robot.upper, settings)
     return time.perf_counter() - t, res
@@ -112,9 +115,11 @@ def main() -> None:
     args = ap.parse_args()
     gens = 20 if args.quick else 500
     scene = load_scene(SCENE)
-    print(f"# bench_fitness on {SCENE.name}: tolerance {scene.tolerance.position * 1e3:g} mm / "
-          f"{np.degrees(scene.tolerance.orientation):g} deg, numpy {np.__version__}, "
-          f"mujoco {mujoco.__version__}")
+    print(
+        f"# bench_fitness on {SCENE.name}: tolerance {scene.tolerance.position * 1e3:g} mm / "
+        f"{np.degrees(scene.tolerance.orientation):g} deg, numpy {np.__version__}, "
+        f"mujoco {mujoco.__version__}"
+    )
 
     # (a) serial vs batched on the populations of a real GA run.
     pops = recorded_populations(scene, 200, 10 if args.quick else 60, seed=7)
@@ -125,24 +130,30 @@ def main() -> None:
     ev = BatchedEvaluator(scene)
     ev.evaluate(picks[0])  # warm the path cache as a GA run would
     batched_rate, _ = rate(lambda b: ev.evaluate(b), picks)
-    print("\n## (a) evaluations per second, GA-run populations of 200 "
-          f"({len(picks)} generations sampled, {100 * feas:.1f}% feasible)")
+    print(
+        "\n## (a) evaluations per second, GA-run populations of 200 "
+        f"({len(picks)} generations sampled, {100 * feas:.1f}% feasible)"
+    )
     print(f"serial (mj_jacSite per call)   {serial_rate:10.0f} /s")
     print(f"batched (one call per pop.)    {batched_rate:10.0f} /s")
     print(f"ratio batched / serial         {batched_rate / serial_rate:10.1f} x")
 
     # (b) a full 200 x 500 GA run, three ways, and the peak memory.
-    cfg = config_from_scene(scene)
-    print(f"\n## (b) full GA run {cfg.population} x {gens}, the scene's settings (p_c "
-          f"{cfg.crossover}, p_m {cfg.mutation}, seed {cfg.seed}, no stall stop), wall time")
+    cfg = scene.optimizer
+    print(
+        f"\n## (b) full GA run {cfg.population} x {gens}, the scene's settings (p_c "
+        f"{cfg.crossover}, p_m {cfg.mutation}, seed {cfg.seed}, no stall stop), wall time"
+    )
     ev = BatchedEvaluator(scene)
     t_plain, res = ga_run(scene, lambda x: ev.evaluate(x).fitness, generations=gens)
     print(f"batched                        {t_plain:8.2f} s   best AMMVR {res.best_fitness:.6f}")
     ev = BatchedEvaluator(scene)
     memo = MemoizedFitness(lambda q, b: ev.evaluate(q, b).fitness)
     t_memo, res_m = ga_run(scene, memo, generations=gens)
-    print(f"batched + memo                 {t_memo:8.2f} s   best AMMVR {res_m.best_fitness:.6f}"
-          f"   ({memo.hits} of {res_m.evaluations} looked up)")
+    print(
+        f"batched + memo                 {t_memo:8.2f} s   best AMMVR {res_m.best_fitness:.6f}"
+        f"   ({memo.hits} of {res_m.evaluations} looked up)"
+    )
     with ParallelEvaluator(scene, 2) as par:
         memo2 = MemoizedFitness(par.fitness)
         t_par, res_p = ga_run(scene, memo2, generations=gens)
@@ -152,8 +163,10 @@ def main() -> None:
     ev = BatchedEvaluator(scene)
     memo = MemoizedFitness(lambda q, b: ev.evaluate(q, b).fitness)
     t_hi, res_hi = ga_run(scene, memo, generations=gens, mutation=0.1)
-    print(f"batched + memo, p_m 0.1        {t_hi:8.2f} s   best AMMVR {res_hi.best_fitness:.6f}"
-          "   (more feasible members: more nodes to place)")
+    print(
+        f"batched + memo, p_m 0.1        {t_hi:8.2f} s   best AMMVR {res_hi.best_fitness:.6f}"
+        "   (more feasible members: more nodes to place)"
+    )
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     print(f"peak RSS                       {rss:8.0f} MiB")
 
@@ -169,8 +182,10 @@ def main() -> None:
         out = ev.evaluate(flat)
         r = len(flat) / (time.perf_counter() - t)
         nodes = out.nodes[out.feasible].mean() if out.feasible.any() else float("nan")
-        print(f"{pos_mm:>8g} mm / {ori_deg:<6g} deg {nodes:>22.1f} {r:>10.0f} "
-              f"{100 * out.feasible.mean():>8.1f}%")
+        print(
+            f"{pos_mm:>8g} mm / {ori_deg:<6g} deg {nodes:>22.1f} {r:>10.0f} "
+            f"{100 * out.feasible.mean():>8.1f}%"
+        )
     print("\n## (c2) cost vs population size (batched, random mix from (a))")
     ev = BatchedEvaluator(scene)
     ev.evaluate(flat[:200])
@@ -213,8 +228,10 @@ def main() -> None:
     n_eval = picks.shape[0] * picks.shape[1]
     per_eval = rows["n"] / n_eval
     loop, batch = c_level_cost(scene)
-    print(f"kinematic rows per evaluation  {per_eval:8.1f} ({rows['calls'] / len(picks):.1f} "
-          "vectorized calls per population)")
+    print(
+        f"kinematic rows per evaluation  {per_eval:8.1f} ({rows['calls'] / len(picks):.1f} "
+        "vectorized calls per population)"
+    )
     print(f"mj_kinematics+mj_jacSite, Python loop    {loop * 1e6:6.2f} us/row")
     print(f"mujoco.batch forward+jac, 1 thread       {batch[1] * 1e6:6.2f} us/row")
     print(f"mujoco.batch forward+jac, 2 threads      {batch[2] * 1e6:6.2f} us/row")
@@ -225,8 +242,10 @@ def main() -> None:
         chain.forward_jacobian(q)
     chain_row = (time.perf_counter() - t) / 50000
     print(f"numpy chain FK+J (5000 rows)             {chain_row * 1e6:6.2f} us/row")
-    print(f"floor at the batch C cost: {per_eval * batch[1] * 1e6:.0f} us/eval "
-          f"= {1 / (per_eval * batch[1]):.0f} evals/s on one core; measured {batched_rate:.0f}")
+    print(
+        f"floor at the batch C cost: {per_eval * batch[1] * 1e6:.0f} us/eval "
+        f"= {1 / (per_eval * batch[1]):.0f} evals/s on one core; measured {batched_rate:.0f}"
+    )
 
 
 if __name__ == "__main__":

@@ -18,8 +18,9 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from placement.search.optimize import OptimizationResult, optimize
+from placement.api import optimize
 from placement.scene.scene import load_scene
+from placement.search.optimize import OptimizationResult
 
 ROOT = Path(__file__).resolve().parents[1]
 

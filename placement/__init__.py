@@ -1,35 +1,61 @@
 """Optimal robot base placement for 6-D path following, after Nektarios & Aspragathos (2010).
 
-The public entry points: :func:`load_scene` and :func:`evaluate`.
+The library API (:mod:`placement.api`)::
+
+    import placement
+
+    scene = placement.load_scene("scenes/paper_puma560.yaml")
+    result = placement.optimize(scene, seed=1)
+    print(result.best.evaluation.ammvr, placement.validate(scene, result).passed)
+
+Names are loaded on first use, so ``import placement.geometry.rotations`` does not load
+MuJoCo. Importing the package sets no environment variable: the command line chooses the
+OpenGL backend (:mod:`placement.sim.gl`).
 """
 
 from __future__ import annotations
 
-import os
 from typing import TYPE_CHECKING, Any
 
-# MuJoCo picks its OpenGL backend at its first import: offscreen EGL unless the user chose.
-os.environ.setdefault("MUJOCO_GL", "egl")
-
 if TYPE_CHECKING:
-    from placement.fitness.evaluation import Evaluation, evaluate
-    from placement.scene.scene import Scene, SceneError, load_scene
+    from placement.api import (
+        Evaluation,
+        OptimizationResult,
+        Placed,
+        Scene,
+        ValidationReport,
+        check_options,
+        evaluate,
+        load_scene,
+        optimize,
+        placed,
+        render,
+        validate,
+    )
+    from placement.errors import PlacementError, SceneError
 
-__all__ = ["Evaluation", "Scene", "SceneError", "evaluate", "load_scene"]
-
-_HOME = {
-    "Evaluation": "placement.fitness.evaluation",
-    "evaluate": "placement.fitness.evaluation",
-    "Scene": "placement.scene.scene",
-    "SceneError": "placement.scene.scene",
-    "load_scene": "placement.scene.scene",
-}
+__all__ = [
+    "Evaluation",
+    "OptimizationResult",
+    "Placed",
+    "PlacementError",
+    "Scene",
+    "SceneError",
+    "ValidationReport",
+    "check_options",
+    "evaluate",
+    "load_scene",
+    "optimize",
+    "placed",
+    "render",
+    "validate",
+]
 
 
 def __getattr__(name: str) -> Any:
-    # Lazy, so that `import placement.geometry.rotations` does not load MuJoCo and every module.
-    if name in _HOME:
+    if name in __all__:
         import importlib
 
-        return getattr(importlib.import_module(_HOME[name]), name)
+        home = "placement.errors" if name.endswith("Error") else "placement.api"
+        return getattr(importlib.import_module(home), name)
     raise AttributeError(f"module 'placement' has no attribute {name!r}")

@@ -1,6 +1,8 @@
-"""Atomic file writes: a temporary file in the same folder, then a rename.
+"""Output files: atomic writes (a temporary file in the same folder, then a rename) and the
+one conversion of values to JSON.
 
-A reader never sees a half-written scene, result or video, even if the writer dies.
+A reader never sees a half-written scene, result or video, even if the writer dies. This
+module is a leaf: it imports nothing from the package.
 """
 
 from __future__ import annotations
@@ -10,6 +12,9 @@ import os
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
+
+import numpy as np
 
 
 @contextlib.contextmanager
@@ -48,3 +53,18 @@ def write_text_atomic(path: str | Path, text: str) -> None:
     """Writes ``text`` to ``path`` atomically (UTF-8)."""
     with atomic_path(path) as tmp:
         tmp.write_text(text, encoding="utf-8")
+
+
+def json_ready(x: Any) -> Any:
+    """numpy values to JSON-ready Python values; NaN and inf become None."""
+    if isinstance(x, dict):
+        return {str(k): json_ready(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [json_ready(v) for v in x]
+    if isinstance(x, np.ndarray):
+        return json_ready(x.tolist())
+    if isinstance(x, np.generic):
+        x = x.item()
+    if isinstance(x, float) and not np.isfinite(x):
+        return None  # JSON has no inf / nan
+    return x

@@ -20,7 +20,7 @@ STRICT = Tolerance(1e-4, np.radians(0.001))  # the paper's second case: 0.1 mm /
 
 def _with_tolerance(scene, tol: Tolerance, **options):
     opts = dataclasses.replace(scene.options, tolerance=tol, **options)
-    return dataclasses.replace(scene, tolerance=tol, options=opts)
+    return dataclasses.replace(scene, options=opts)
 
 
 @pytest.fixture(params=SCENES, ids=[p.stem for p in SCENES], scope="module")

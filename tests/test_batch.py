@@ -8,9 +8,9 @@ import sys
 
 import pytest
 
+from placement.api import optimize
 from placement.runs.batch import make_jobs, run_batch
 from placement.scene.scene import load_scene
-from placement.search.optimize import optimize
 
 from conftest import ROOT
 
@@ -29,13 +29,15 @@ def test_local_batch_equals_single_runs(local):
     jobs, rows = local
     assert [(r["method"], r["seed"]) for r in rows] == [("ga", 2), ("ga", 4), ("de", 2), ("de", 4)]
     scene = load_scene(PAPER)
+    compared = 0
     for job, row in zip(jobs, rows, strict=True):
         single = optimize(scene, method=job.method, seed=job.seed, **SMALL)
-        assert row["feasible"] == single.feasible
-        if single.feasible:
-            saved = json.loads(job.out.read_text())
-            assert saved["ammvr"] == row["ammvr"] == single.best.evaluation.ammvr
-            assert saved["q_start"] == single.to_result_dict()["q_start"]
+        assert row["feasible"] and single.feasible, "every job of this budget finds a placement"
+        saved = json.loads(job.out.read_text())
+        assert saved["ammvr"] == row["ammvr"] == single.best.evaluation.ammvr > 0
+        assert saved["q_start"] == single.to_result_dict()["q_start"]
+        compared += 1
+    assert compared == 4
 
 
 def test_dask_local_cluster_gives_the_same_results(local, tmp_path):

@@ -76,7 +76,7 @@ def test_free_base_default_matches_explicit_base():
 
 
 def test_a_ga_run_gives_the_same_result_with_either_evaluator():
-    from placement.search.optimize import optimize
+    from placement.api import optimize
 
     scene = load_scene(SCENES[0])
     runs = [

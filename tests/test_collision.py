@@ -7,11 +7,12 @@ import dataclasses
 import numpy as np
 import pytest
 
+from placement.api import optimize
+from placement.errors import SceneError
 from placement.fitness.batched import BatchedEvaluator
 from placement.fitness.evaluation import evaluate, evaluate_with_base
 from placement.geometry.pose import Pose
-from placement.scene.scene import SceneError, load_scene, scene_from_dict
-from placement.search.optimize import optimize
+from placement.scene.scene import load_scene, scene_from_dict
 
 from conftest import ROOT
 

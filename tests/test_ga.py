@@ -10,10 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from placement.search.de import de_population_size, run_de
+from placement.search.engine import Archive, GaHistory, GaResult
 from placement.search.ga import (
-    Archive,
-    GaHistory,
-    GaResult,
     GaSettings,
     crossover,
     initial_population,
@@ -271,9 +269,14 @@ def test_all_infeasible_runs_and_reports_zero():
 def test_elitism(elitism):
     s = GaSettings(population=20, generations=80, mutation=0.3, elitism=elitism, seed=1, stall=1000)
     r = run_ga(half_infeasible, LOWER, UPPER, s)
+    drops = int(np.count_nonzero(np.diff(r.history.best) < 0))
     if elitism:
-        assert np.all(np.diff(r.history.best) >= 0)
-    assert r.best_fitness == r.history.best.max()
+        assert drops == 0, "the population best never decreases with elitism"
+    else:
+        # Without elitism the heavy mutation loses the best chromosome now and then; the
+        # result still reports the best ever evaluated.
+        assert drops > 0
+    assert r.best_fitness == r.history.best.max() > 0
 
 
 def test_fixed_gene_with_equal_bounds():

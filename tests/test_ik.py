@@ -61,6 +61,7 @@ def test_newton_reproduces_the_analytic_branch_from_a_nearby_start(robot):
     kin = MujocoKinematics(robot)
     rng = np.random.default_rng(13)
     q_true, poses = _poses(robot, 30, seed=14)
+    checked = 0
     for i in range(30):
         if np.linalg.svd(kin.forward_jacobian(q_true[i])[1], compute_uv=False)[-1] < 1e-2:
             continue  # Newton's basin is tiny next to a singularity
@@ -72,3 +73,5 @@ def test_newton_reproduces_the_analytic_branch_from_a_nearby_start(robot):
         np.testing.assert_allclose(res.q, q_analytic, atol=1e-8)
         back = kin.forward(res.q)
         assert np.linalg.norm(back.pos - poses.pos[i]) <= 1e-10
+        checked += 1
+    assert checked >= 20, f"only {checked} of 30 poses were away from a singularity"

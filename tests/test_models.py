@@ -16,6 +16,8 @@ import mujoco
 import numpy as np
 import pytest
 
+from placement.geometry.pose import Pose
+
 MODELS = Path(__file__).resolve().parents[1] / "models"
 CELL_FILES = sorted(MODELS.glob("cells/*.xml"))  # workcells: no robot, see test_cells_*
 XML_FILES = sorted(p for p in MODELS.glob("*/*.xml") if p.parent.name != "cells")
@@ -412,4 +414,26 @@ def test_cells_compile_and_step_without_warnings(path):
     for _ in range(50):
         mujoco.mj_step(model, data)
     assert all(w.number == 0 for w in data.warning)
-    assert np.all(np.isfinite(data.qpos))
+    assert data.time == pytest.approx(50 * model.opt.timestep)
+    collides = (model.geom_contype > 0) | (model.geom_conaffinity > 0)
+    assert np.count_nonzero(collides) >= 1, "a cell has collision geometry to check against"
+    # A cell holds no joints of its own; step it with the robot of a scene that uses it,
+    # where qpos is the arm's and must stay finite.
+    from placement.cell.workcell import assemble
+    from placement.fitness.evaluation import evaluate
+    from placement.scene.scene import load_scene
+
+    users = [
+        sc for f in sorted(MODELS.parent.glob("scenes/*.yaml"))
+        if (sc := load_scene(f)).workcell.model == path.resolve()
+    ]  # fmt: skip
+    assert users, f"no shipped scene uses {path.name}"
+    ev = evaluate(users[0], dense=False)
+    cell = assemble(users[0], Pose.from_quat(ev.base_pos, ev.base_quat))
+    data = cell.make_data(ev.q_start)
+    data.ctrl[:] = ev.q_start  # the position servos hold the start configuration
+    for _ in range(50):
+        mujoco.mj_step(cell.model, data)
+    assert cell.model.nq >= 6 and np.all(np.isfinite(data.qpos))
+    assert all(w.number == 0 for w in data.warning)
+    assert np.abs(data.qpos[cell.qpos_adr] - ev.q_start).max() < 0.05

@@ -17,8 +17,12 @@ def test_mvr_along_a_left_singular_vector_equals_that_singular_value():
         for k in range(6):
             # Xdot_v = W_x^1/2 Xdot along u_k: Xdot = W_x^-1/2 u_k (any positive scale).
             xdot = 3.7 * u_svd[:, k] / np.sqrt(weights.wx)
-            assert mvr(jac, xdot, weights) == np.float64(mvr(jac, xdot, weights))
             np.testing.assert_allclose(mvr(jac, xdot, weights), sigma[k], rtol=1e-10)
+            # Only the direction counts: another scale, or the opposite sign, gives the same.
+            np.testing.assert_allclose(mvr(jac, -0.01 * xdot, weights), sigma[k], rtol=1e-10)
+        # Any other direction lies between the smallest and the largest singular value.
+        r = mvr(jac, rng.normal(size=6), weights)
+        assert sigma[-1] * (1 - 1e-12) <= r <= sigma[0] * (1 + 1e-12)
 
 
 def test_mvr_is_the_velocity_ratio_of_eq_3():

@@ -15,11 +15,14 @@ import numpy as np
 import pytest
 import yaml
 
+from placement.api import optimize
 from placement.cli.main import main
+from placement.errors import OptionError, SceneError
+from placement.fitness.evaluators import PopulationFitness
 from placement.geometry.rotations import mat_angle, quat_to_mat
-from placement.scene.scene import SceneError, load_scene
-from placement.search.base_modes import FloorBase, FreeBase, inside_polygon, parse_constraints
-from placement.search.optimize import OptionError, optimize, resolve_evaluator
+from placement.scene.optimizer_section import parse_constraints
+from placement.scene.scene import load_scene
+from placement.search.base_modes import FloorBase, FreeBase, inside_polygon, make_mode
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "scenes" / "paper_puma560.yaml"
@@ -227,13 +230,13 @@ def test_top_k_gives_distinct_bases_apart(tmp_path, capsys):
 def test_polygon_region_scores_outside_points_zero(tmp_path):
     floor = {"region": {"polygon": [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]}}
     scene = load_scene(write_scene(tmp_path, {"mode": "floor", "floor": floor}))
-    from placement.search.base_modes import make_mode
-
-    mode = make_mode(scene, "floor")
+    mode = make_mode(
+        scene, "floor", floor=scene.optimizer.floor, score=PopulationFitness(scene, "serial")
+    )
     assert isinstance(mode, FloorBase)
     assert np.array_equal(mode.lower[:2], [0.0, 0.0]) and np.array_equal(mode.upper[:2], [1, 1])
     x = np.array([[0.9, 0.9, 0.0], [0.2, 0.2, 0.0]])
-    assert mode.fitness(x[:1], evaluator="serial")[0] == 0.0
+    assert mode.fitness(x[:1])[0] == 0.0
     assert mode.base_reason(x[0]).check == "base" and mode.base_reason(x[1]) is None
     ev, _ = mode.reference(x[0])
     assert not ev.feasible and ev.failure.check == "base"
@@ -242,14 +245,14 @@ def test_polygon_region_scores_outside_points_zero(tmp_path):
 
 def test_free_mode_constraints_give_zero_with_a_base_reason(paper):
     cons = parse_constraints(paper.file, {"base_z": [0.0, 1.0], "max_tilt_deg": 20})
-    mode = FreeBase(paper, cons)
+    mode = FreeBase(paper, cons, PopulationFitness(paper, "serial"))
     rng = np.random.default_rng(0)
     x = mode.lower + rng.random((40, 6)) * (mode.upper - mode.lower)
     base = mode.bases(x)
     tilt = np.degrees(np.arccos(np.clip(base.rot[:, 2, 2], -1, 1)))
     ok = (base.pos[:, 2] >= 0) & (base.pos[:, 2] <= 1) & (tilt <= 20)
     assert not ok.all()
-    f = mode.fitness(x, evaluator="serial")
+    f = mode.fitness(x)
     assert np.all(f[~ok] == 0)
     bad = int(np.flatnonzero(~ok)[0])
     assert mode.base_reason(x[bad]).check == "base"
@@ -317,21 +320,6 @@ def test_bad_flags_give_one_line(capsys, flags, flag):
     assert code == 2 and err.count("\n") == 1 and err.startswith(f"placement: error: {flag}:")
 
 
-def test_batched_falls_back_only_when_missing(monkeypatch):
-    monkeypatch.setitem(sys.modules, "placement.fitness.batched", None)
-    used, note = resolve_evaluator("batched")
-    assert used == "serial" and "placement.fitness.batched" in note
-    monkeypatch.delitem(sys.modules, "placement.fitness.batched")
-
-    def broken(name: str):
-        raise ModuleNotFoundError("No module named 'numba'", name="numba")
-
-    monkeypatch.setattr("placement.search.optimize.importlib.import_module", broken)
-    with pytest.raises(ModuleNotFoundError):
-        resolve_evaluator("batched")
-    assert resolve_evaluator("serial") == ("serial", None)
-
-
 # --- progress ----------------------------------------------------------------------------
 
 
@@ -350,7 +338,9 @@ def test_progress_lines_only_on_a_tty_without_quiet(tmp_path, monkeypatch, quiet
     monkeypatch.setattr(sys, "stderr", err)
     argv = ["optimize", str(path), "--population", "4", "--generations", "3"]
     argv += ["--evaluator", "serial"] + (["--quiet"] if quiet else [])
-    main(argv)  # infeasible on purpose: quick, and progress is printed during the search
+    # Infeasible on purpose (the region is out of reach): quick, and progress is printed
+    # during the search; the run must still end as an infeasible run, exit 1.
+    assert main(argv) == 1
     progress = [ln for ln in err.getvalue().splitlines() if ln.startswith("gen ")]
     assert len(progress) == lines
     if lines:
@@ -390,7 +380,7 @@ def small_result(paper):
     ids=["flow-base", "no-base", "base-last", "flow-history", "block-history", "crlf"],
 )
 def test_scene_text_edits(tmp_path, small_result, text, entries):
-    from placement.cli.optimize import updated_scene_text
+    from placement.scene.writeback import updated_scene_text
 
     src = tmp_path / "s.yaml"
     src.write_bytes(text.encode())
@@ -422,9 +412,7 @@ def test_scene_text_edits(tmp_path, small_result, text, entries):
 def test_mounts_put_the_base_z_axis_along_the_plane_normal(tmp_path, mount, normal, pos):
     floor = {"height": 1.0, "region": FLOOR["region"], **mount}
     scene = load_scene(write_scene(tmp_path, {"mode": "floor", "floor": floor}))
-    from placement.search.base_modes import make_mode
-
-    p, q = make_mode(scene, "floor").poses(np.array([[0.3, 0.2, 0.7]]))
+    p, q = make_mode(scene, "floor", floor=scene.optimizer.floor).poses(np.array([[0.3, 0.2, 0.7]]))
     rot = quat_to_mat(q[0] / np.linalg.norm(q[0]))
     assert np.allclose(rot[:, 2], normal, atol=1e-12)
     assert np.allclose(p[0], pos, atol=1e-12)

@@ -1,4 +1,4 @@
-"""Tests of placement.path.path (curves, orientation laws, Path, path_from_dict) and speed laws."""
+"""Tests of placement.path (curves, orientation laws, Path, speed laws) and their scene readers."""
 
 from __future__ import annotations
 
@@ -10,23 +10,23 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
+from placement.errors import SceneError
 from placement.geometry.rotations import euler_to_mat, mat_to_quat, quat_to_mat, so3_log
-from placement.path.path import (
-    Arc,
-    Composite,
-    Curve,
+from placement.path.curves import Arc, Composite, Curve, Helix, Line, SplineCurve
+from placement.path.orientation import (
     EulerOrientation,
     FixedOrientation,
-    Helix,
-    Line,
     OrientationLaw,
-    Path,
     SlerpOrientation,
-    SplineCurve,
     TangentOrientation,
-    path_from_dict,
 )
-from placement.path.speed_law import ConstantSpeed, Trapezoidal, speed_law_from_dict
+from placement.path.path import Path
+from placement.path.speed_law import ConstantSpeed, Trapezoidal
+from placement.scene.path_section import path_from_dict
+from placement.scene.scene import load_scene
+from placement.scene.speed_section import speed_law_from_dict
+
+from conftest import ROOT
 
 S_CURVE = [[0, 0, 0], [0.25, 0.1, 0], [0.5, 0, 0], [0.75, -0.1, 0], [1.0, 0, 0]]
 
@@ -537,7 +537,7 @@ BAD = [
             },
             "orientation": {"type": "fixed", "quat": [1, 0, 0, 0]},
         },
-        r"path\.curve\.segments\[1\]\.(strat: unknown key.*did you mean 'start'|start: missing)",
+        r"path\.curve\.segments\[1\]\.strat: unknown key for type line; fix: did you mean 'start'",
     ),
     (
         {
@@ -557,7 +557,8 @@ BAD = [
             },
             "orientation": {"type": "fixed", "quat": [1, 0, 0, 0]},
         },
-        r"path\.curve\.segments\[1\]\.angle: given as both 'angle' \[rad\] or 'angle_deg'.*fix:",
+        r"path\.curve\.segments\[1\]\.angle_deg: given together with 'angle'; "
+        r"fix: keep one: 'angle' \[rad\] or 'angle_deg' \[deg\]",
     ),
     (
         {
@@ -598,14 +599,15 @@ BAD = [
             "curve": {"type": "line", "start": [0, 0], "end": [1, 0, 0]},
             "orientation": {"type": "fixed", "quat": [1, 0, 0, 0]},
         },
-        r"path\.curve\.start: expected \[x, y, z\]",
+        r"path\.curve\.start: must be \[x, y, z\] of finite numbers, got \[0, 0\]",
     ),
     (
         {
             "curve": {"type": "line", "start": [0, 0, 0], "end": [1, 0, 0]},
             "orientation": {"type": "fixed", "euler_deg": [0, 0, 0], "convention": "zxz"},
         },
-        r"path\.orientation\.convention: unknown value 'zxz'; fix: use one of zyz, xyz, zyx",
+        r"path\.orientation\.convention: unknown value 'zxz'; "
+        r"fix: did you mean 'zyz'\? \(use one of zyz, xyz, zyx\)",
     ),
     (
         {
@@ -633,7 +635,7 @@ BAD = [
             "curve": {"type": "line", "start": [0, 0, 0], "end": [1, 0, 0]},
             "orientation": {"type": "tangent", "tilt_degs": 10},
         },
-        r"path\.orientation\.tilt_degs: unknown key; fix: did you mean 'tilt_deg'",
+        r"path\.orientation\.tilt_degs: unknown key for type tangent; fix: did you mean 'tilt_deg'",
     ),
     (
         {
@@ -659,7 +661,7 @@ BAD = [
             "curve": {"type": "spline", "waypoints": [[0, 0, 0], [1, 0, 0]], "closed": "yes"},
             "orientation": {"type": "fixed", "quat": [1, 0, 0, 0]},
         },
-        r"path\.curve\.closed: expected true or false",
+        r"path\.curve\.closed: must be true or false, got 'yes'",
     ),
     (
         {
@@ -677,6 +679,50 @@ def test_bad_dicts_name_the_field_and_the_fix(d: dict, pattern: str) -> None:
     with pytest.raises(ValueError, match=pattern) as info:
         path_from_dict(d)
     assert "fix:" in str(info.value)
+
+
+def test_misspelled_curve_key_gives_one_line_with_did_you_mean() -> None:
+    d = {
+        "curve": {
+            "type": "composite",
+            "segments": [
+                {"type": "line", "start": [0, 0, 0], "end": [1, 0, 0]},
+                {
+                    "type": "arc",
+                    "center": [1, 1, 0],
+                    "normal": [0, 0, 1],
+                    "strat_mm": [1000, 0, 0],
+                    "angle_deg": 90,
+                },
+            ],
+        },
+        "orientation": {"type": "fixed", "quat": [1, 0, 0, 0]},
+    }
+    with pytest.raises(ValueError) as info:
+        path_from_dict(d)
+    msg = str(info.value)
+    assert "\n" not in msg
+    field, problem = msg.split(": ", 1)
+    assert field == "path.curve.segments[1].strat_mm"
+    assert problem == (
+        "unknown key for type arc; fix: did you mean 'start_mm'? (valid keys: angle, "
+        "angle_deg, center, center_mm, normal, start, start_mm, type)"
+    )
+
+
+def test_misspelled_curve_key_in_a_scene_file_names_the_file(tmp_path) -> None:
+    text = (ROOT / "scenes" / "paper_puma560.yaml").read_text()
+    text = text.replace("../models/", f"{ROOT}/models/").replace("radius: 1.5", "raduis: 1.5")
+    assert "raduis: 1.5" in text  # the shipped scene still has the helix this test edits
+    scene = tmp_path / "typo.yaml"
+    scene.write_text(text)
+    with pytest.raises(SceneError) as info:
+        load_scene(scene)
+    msg = str(info.value)
+    assert "\n" not in msg
+    assert msg.startswith(
+        f"{scene}: path.curve.raduis: unknown key for type helix; fix: did you mean 'radius'?"
+    )
 
 
 # ----------------------------------------------------------------------------- speed laws
@@ -726,15 +772,15 @@ def test_speed_law_from_dict() -> None:
     cases = [
         ({"type": "constant"}, r"speed_law: type constant needs exactly one"),
         ({"type": "constant", "speed": 1, "duration": 2}, r"exactly one.*fix:"),
-        ({"type": "constant", "speed": "fast"}, r"speed_law\.speed: expected a finite number"),
+        ({"type": "constant", "speed": "fast"}, r"speed_law\.speed: must be a number, got 'fast'"),
         ({"type": "trapezoidal", "duration": 6.0}, r"speed_law\.accel_fraction: missing"),
         (
             {"type": "trapezoidal", "duration": 6.0, "accel_fraction": 0.7},
             r"speed_law\.accel_fraction: must be <= 0\.5",
         ),
         ({"type": "constant", "speed": 1.0, "sped": 2}, r"speed_law\.sped: unknown key"),
-        ({"type": "cubic"}, r"speed_law\.type: unknown type 'cubic'; fix: use one of"),
-        ("constant", r"speed_law: expected a mapping"),
+        ({"type": "cubic"}, r"speed_law\.type: unknown value 'cubic'; fix: use one of"),
+        ("constant", r"speed_law: must be a mapping, got str"),
     ]
     for d, pattern in cases:
         with pytest.raises(ValueError, match=pattern):

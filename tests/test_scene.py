@@ -7,7 +7,7 @@ import pytest
 import yaml
 
 from placement import load_scene
-from placement.scene.scene import SceneError
+from placement.errors import SceneError
 
 from conftest import ROOT, SCENES
 

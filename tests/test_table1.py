@@ -8,6 +8,7 @@ import pytest
 from placement.cli.main import main
 from placement.runs.paper import COLUMNS, PAPER_ROWS, PAPER_SCENE, budget, row_scene
 from placement.scene.scene import load_scene
+from placement.search.optimize import OptimizerConfig
 
 
 def test_rows_follow_the_paper():
@@ -28,7 +29,7 @@ def test_row_scene_sets_the_row_tolerance_everywhere():
     assert strict.tolerance.position == pytest.approx(1e-4)
     assert strict.tolerance.orientation == pytest.approx(np.radians(0.001))
     assert strict.options.tolerance == strict.tolerance
-    assert strict.optimizer == {}  # free, unconstrained, whatever the scene says
+    assert strict.optimizer == OptimizerConfig()  # free, unconstrained, whatever the scene says
 
 
 def test_quick_table_has_ten_rows_beside_the_paper(tmp_path, capsys):
@@ -42,12 +43,25 @@ def test_quick_table_has_ten_rows_beside_the_paper(tmp_path, capsys):
     assert "QUICK RUN" in text and "`placement paper --quick --budget-scale 0.4" in text
     rows = [ln for ln in text.splitlines() if ln.startswith("| ") and ln[2].isdigit()]
     assert len(rows) == 10
+    feasible = 0
     for i, row in enumerate(rows, start=1):
         cells = [c.strip() for c in row.strip("|").split("|")]
         assert len(cells) == len(COLUMNS)
         assert cells[0] == str(i)
         ours, paper = cells[7].split(" / ")
-        assert float(paper) == PAPER_ROWS[i - 1].final and float(ours) >= 0.0
+        initial = float(cells[6].split(" / ")[0])
+        ratio = cells[8].split(" / ")[0]
+        assert float(paper) == PAPER_ROWS[i - 1].final
+        # With elitism the final is never below the best of generation 0, and the ratio
+        # column is final / initial (a dash when generation 0 had nothing feasible).
+        assert float(ours) >= initial
+        if initial > 0:
+            assert float(ratio) == pytest.approx(float(ours) / initial, abs=1e-3)
+        else:
+            assert ratio == "-"
+        feasible += float(ours) > 0
+    # Even the tiny quick budget finds a placement on most rows (8 of 10 here).
+    assert feasible >= 6
 
 
 def test_bad_rows_give_one_line(capsys):

@@ -9,11 +9,12 @@ import numpy as np
 import pytest
 import yaml
 
+from placement.cell.workcell import PATH_GROUP, assemble
+from placement.errors import SceneError
 from placement.fitness.evaluation import evaluate
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import quat_to_mat
-from placement.scene.scene import SceneError, load_scene, scene_from_dict
-from placement.sim.workcell import PATH_GROUP, assemble, workcell_config
+from placement.scene.scene import load_scene, scene_from_dict
 
 ROOT = Path(__file__).resolve().parents[1]
 SHIPPED = ["pipe_weld_puma560.yaml", "paper_puma560.yaml"]
@@ -47,7 +48,7 @@ def _assert_tcp_on_path_start(scene, cell, q_start):
 @pytest.mark.parametrize("name", SHIPPED)
 def test_shipped_cells_compile_and_tcp_starts_on_the_path(name):
     scene = load_scene(ROOT / "scenes" / name)
-    assert workcell_config(scene).model is not None, "shipped scenes name their workcell"
+    assert scene.workcell.model is not None, "shipped scenes name their workcell"
     ev, base = _placement(scene)
     cell = assemble(scene, base, nodes=ev.nodes)
     assert cell.model.nq == scene.robot.n  # the cell itself has no joints
@@ -115,7 +116,7 @@ def test_path_is_visual_only_and_nodes_are_marked():
 
 def test_default_world_without_workcell(tmp_path):
     scene = _scene_with("paper_puma560.yaml", tmp_path, workcell=None)
-    assert workcell_config(scene).model is None
+    assert scene.workcell.model is None
     ev, base = _placement(scene)
     cell = assemble(scene, base, nodes=ev.nodes)
     assert cell.cell_file is None and cell.cameras == []

@@ -8,8 +8,8 @@ import statistics
 import sys
 from typing import Any
 
-from placement.errors import UsageError
-from placement.runs.batch import BatchError, make_jobs, parse_seeds, run_batch
+from placement.errors import BatchError, UsageError
+from placement.runs.batch import make_jobs, parse_seeds, run_batch
 
 HELP = """\
 Runs `placement optimize` for every scene x method x seed and writes one result file per

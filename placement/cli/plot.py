@@ -7,7 +7,6 @@
 matplotlib is imported only when the command runs.
 """
 
-
 from __future__ import annotations
 
 import argparse
@@ -19,8 +18,7 @@ from placement.errors import UsageError
 
 def cmd_plot(args: argparse.Namespace) -> int:
     """``placement plot``: the figures of Section 6 for a result or a scene's placement."""
-    from placement.robot.model import RobotModelError
-    from placement.scene.scene import SceneError
+    from placement.errors import RobotModelError, SceneError
     from placement.sim.plots import plot_result, plot_scene
 
     main, scene = load_source(args.source, "plot")

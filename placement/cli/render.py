@@ -13,7 +13,6 @@
 are imported only when the command runs.
 """
 
-
 from __future__ import annotations
 
 import argparse
@@ -45,10 +44,10 @@ def _check_size(args: argparse.Namespace) -> None:
 
 def cmd_render(args: argparse.Namespace) -> int:
     """``placement render``: an MP4 (and optionally a PNG poster) of a placement."""
+    from placement.errors import RenderError, RobotModelError, SceneError
+    from placement.fitness.trajectory import Placed
     from placement.geometry.pose import Pose
-    from placement.robot.model import RobotModelError
-    from placement.scene.scene import SceneError
-    from placement.sim.render import Placed, RenderError, render_poster, render_video
+    from placement.sim.render import render_poster, render_video
 
     _check_size(args)
     main, scene = load_source(args.source, "render")

@@ -4,7 +4,6 @@
 turns either into a :class:`Source` (the scene file, q_s, the base pose, the nodes).
 """
 
-
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -49,8 +48,9 @@ def result_scene_file(result_file: Path, field: Any) -> Path:
 
 def load_source(path_text: str, role: str) -> tuple[Source, Any]:
     """Reads RESULT or SCENE; returns the source and the loaded scene."""
+    from placement.errors import ResultError
     from placement.fitness.evaluation import evaluate
-    from placement.scene.result import ResultError, load_result
+    from placement.scene.result import load_result
     from placement.scene.scene import load_scene
 
     path = Path(path_text)

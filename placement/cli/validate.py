@@ -45,10 +45,11 @@ def _load(path_text: str) -> tuple[Any, Any, str | None]:
     then says why.
     """
     from placement.cli.sources import SCENE_SUFFIXES, load_source
+    from placement.errors import NoTrajectoryError
+    from placement.fitness.trajectory import Placed, nodes_from_dicts
     from placement.geometry.pose import Pose
     from placement.scene.scene import load_scene
-    from placement.sim.render import Placed, nodes_from_dicts
-    from placement.sim.validate import NoTrajectoryError, scene_placement
+    from placement.sim.validate import scene_placement
 
     path = Path(path_text)
     if path.suffix.lower() in SCENE_SUFFIXES:

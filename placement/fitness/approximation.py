@@ -144,7 +144,6 @@ class Approximation:
         return self.failure is None
 
 
-
 def hermite_segments(
     h: np.ndarray,
     q0: np.ndarray,

@@ -15,7 +15,8 @@ run by :func:`placement.fitness.evaluation.evaluate_at`), reorganized for throug
 - the path is evaluated once per distinct arc length (all candidates share the dyadic
   grid of s values bisection produces) and cached across generations.
 
-Scenes with ``ik: newton`` fall back to the serial reference per candidate.
+Problems with ``ik: newton`` are scored by the serial reference instead
+(:class:`placement.fitness.evaluators.PopulationFitness` chooses).
 """
 
 from __future__ import annotations
@@ -25,12 +26,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from placement.fitness.approximation import MIN_SEGMENT, hermite_segments, march_schedule
+from placement.fitness.collision import CollisionChecker, spline_samples
 from placement.fitness.mvr import mvr
+from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import mat_angle, quat_to_mat
 from placement.robot.ik import Puma560IK
 from placement.robot.kinematics import ChainKinematics
-from placement.scene.scene import Scene
 
 
 class PathCache:
@@ -84,16 +86,19 @@ def _take(seg: dict[str, np.ndarray], mask: np.ndarray) -> dict[str, np.ndarray]
 
 
 class BatchedEvaluator:
-    """Fitness of many candidates per call, for one scene (reuse it across generations).
+    """Fitness of many candidates per call, for one problem (reuse it across generations).
 
     Args:
-        scene: The scene (analytic IK); its path cache grows with use.
+        scene: The problem (analytic IK); its path cache grows with use.
+        checker: The collision checker to use when the problem checks collisions (default:
+            one is built on first use and kept).
     """
 
-    def __init__(self, scene: Scene):
+    def __init__(self, scene: Problem, checker: CollisionChecker | None = None):
         if scene.ik != "analytic":
             raise ValueError("the batched evaluator needs the closed-form IK (ik: analytic)")
         self.scene = scene
+        self._checker = checker
         self.robot = scene.robot
         self.kin = ChainKinematics(scene.robot)
         self.ik = Puma560IK.from_robot(scene.robot)
@@ -102,6 +107,13 @@ class BatchedEvaluator:
         self.is_node, self.s_march = march_schedule(scene.path, self.opt.march_samples)
         self.t_check = self.opt.check_points()
         self.length = scene.path.length
+
+    @property
+    def checker(self) -> CollisionChecker:
+        """The collision checker of this evaluator (built on first use)."""
+        if self._checker is None:
+            self._checker = CollisionChecker(self.scene)
+        return self._checker
 
     def _targets(self, inv: Pose, s: np.ndarray) -> Pose:
         """Path poses X_d(s) in each candidate's base frame (inv: world -> base, (M,))."""
@@ -220,7 +232,7 @@ class BatchedEvaluator:
         ammvr = rv.reshape(npop, n0).min(axis=1)
         count = np.full(npop, n0)
         # Every node created belongs to the final set: keep them for the collision check.
-        collide = self.scene.collisions is not None and self.scene.collisions.enabled
+        collide = self.scene.collision_checked
         kept = [(cand, s_flat, q0.reshape(-1, q_start.shape[1]), dq)] if collide else []
         dq = dq.reshape(npop, n0, -1)
 
@@ -291,9 +303,7 @@ class BatchedEvaluator:
 
     def _reject_collisions(self, alive: np.ndarray, base: Pose, kept: list) -> None:
         """Marks dead the feasible candidates whose spline touches the cell or itself."""
-        from placement.fitness.collision import checker_for, spline_samples
-
-        checker = checker_for(self.scene)
+        checker = self.checker
         c = np.concatenate([k[0] for k in kept])
         s = np.concatenate([k[1] for k in kept])
         q = np.concatenate([k[2] for k in kept])
@@ -351,29 +361,10 @@ class MemoizedFitness:
         return out
 
 
-_EVALUATORS: dict[int, tuple[Scene, MemoizedFitness]] = {}
-
-
-def batched_fitness(scene: Scene, q_start: np.ndarray, base: Pose | None = None) -> np.ndarray:
-    """Fitness (P,) of a population; one memoized evaluator (and path cache) per scene."""
-    if scene.ik != "analytic":
-        from placement.fitness.evaluators import population_fitness
-
-        return population_fitness(scene, q_start, base, evaluator="serial")
-    entry = _EVALUATORS.get(id(scene))
-    if entry is None or entry[0] is not scene:
-        ev = BatchedEvaluator(scene)
-        entry = _EVALUATORS[id(scene)] = (
-            scene,
-            MemoizedFitness(lambda q, b: ev.evaluate(q, b).fitness),
-        )
-    return entry[1](q_start, base)
-
-
 _WORKER: BatchedEvaluator | None = None
 
 
-def _worker_init(scene: Scene) -> None:
+def _worker_init(scene: Problem) -> None:
     global _WORKER
     _WORKER = BatchedEvaluator(scene)
 
@@ -394,7 +385,7 @@ class ParallelEvaluator:
         workers: Worker processes (>= 2; use :class:`BatchedEvaluator` for one).
     """
 
-    def __init__(self, scene: Scene, workers: int = 2):
+    def __init__(self, scene: Problem, workers: int = 2):
         import multiprocessing as mp
 
         if workers < 2:

@@ -9,7 +9,7 @@ than ``margin``: robot vs cell, and robot vs itself (parent-child pairs, i.e. ad
 links, are excluded by MuJoCo). Contacts among the cell's own geoms do not count, nor
 the robot's base body resting on a floor plane.
 
-Scene section (opt-in; without it the fitness is collision-blind, as in the paper)::
+Scene section (see :class:`placement.fitness.problem.CollisionOptions`)::
 
     collisions: {enabled: true, samples_per_segment: 8, margin: 0.0}
 """
@@ -22,24 +22,11 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from placement.cell.workcell import assemble
 from placement.fitness.approximation import hermite
+from placement.fitness.problem import CollisionOptions, Problem
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import mat_to_quat
-
-
-@dataclass(frozen=True)
-class CollisionOptions:
-    """The scene's ``collisions:`` section.
-
-    Attributes:
-        enabled: Reject placements whose motion touches the cell or the robot itself.
-        samples_per_segment: Configurations checked between two nodes (nodes included).
-        margin: Penetration depth tolerated [m] (0: any touching contact counts).
-    """
-
-    enabled: bool = False
-    samples_per_segment: int = 8
-    margin: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -89,13 +76,14 @@ def spline_samples(
 class CollisionChecker:
     """Robot-vs-cell and robot-vs-robot contacts for any base pose and configurations.
 
+    Assembling the cell is the expensive part (tens of ms): build one checker per run and
+    reuse it for every candidate (the evaluators own theirs).
+
     Args:
-        scene: The scene (its workcell, robot and ``collisions`` options).
+        scene: The problem (its workcell, robot, path and ``collisions`` options).
     """
 
-    def __init__(self, scene: Any):
-        from placement.sim.workcell import assemble  # rendering-side module, loaded on demand
-
+    def __init__(self, scene: Problem):
         self.scene = scene
         self.options: CollisionOptions = scene.collisions or CollisionOptions()
         cell = assemble(scene, Pose.identity(), path_samples=2)
@@ -193,14 +181,3 @@ class CollisionChecker:
             self.options.samples_per_segment,
         )
         return self.first_contact(base, q, s)
-
-
-_CHECKERS: dict[int, tuple[Any, CollisionChecker]] = {}
-
-
-def checker_for(scene: Any) -> CollisionChecker:
-    """One checker per scene object (assembling the cell is the expensive part)."""
-    entry = _CHECKERS.get(id(scene))
-    if entry is None or entry[0] is not scene:
-        entry = _CHECKERS[id(scene)] = (scene, CollisionChecker(scene))
-    return entry[1]

@@ -1,7 +1,7 @@
 """Scoring one placement: the AMMVR (Eq. 7, 23) under the checks of Eq. (25).
 
-``evaluate(scene, q_start)`` is the serial reference of the fitness function; the
-genetic algorithm calls :func:`fitness` on whole populations.
+``evaluate(problem, q_start)`` is the serial reference of the fitness function; the
+search scores whole populations through :mod:`placement.fitness.evaluators`.
 """
 
 from __future__ import annotations
@@ -21,7 +21,9 @@ from placement.fitness.approximation import (
     hermite,
     node_mvr,
 )
+from placement.fitness.collision import CollisionChecker
 from placement.fitness.mvr import condition_number, manipulability, mvr
+from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import mat_angle
 from placement.robot.ik import (
@@ -33,7 +35,6 @@ from placement.robot.ik import (
     wrap_into,
 )
 from placement.robot.kinematics import Kinematics, MujocoKinematics
-from placement.scene.scene import Scene
 
 
 @dataclass(frozen=True)
@@ -165,14 +166,14 @@ def _finite_or_none(x: float) -> float | None:
     return x if np.isfinite(x) else None
 
 
-def make_solver(scene: Scene, kinematics: Kinematics, branch: int | None) -> BranchSolver:
+def make_solver(scene: Problem, kinematics: Kinematics, branch: int | None) -> BranchSolver:
     """The IK the scene asks for, on ``branch`` (analytic) or by continuity (Newton)."""
     if scene.ik == "analytic":
         return AnalyticBranch(Puma560IK.from_robot(scene.robot), int(branch or 0))
     return NewtonBranch(kinematics)
 
 
-def node_reports(scene: Scene, nodes: list[Node]) -> list[NodeReport]:
+def node_reports(scene: Problem, nodes: list[Node]) -> list[NodeReport]:
     """MVR (Eq. 22, see :func:`placement.fitness.approximation.node_mvr`), manipulability and
     condition number at each node."""
     if not nodes:
@@ -195,7 +196,7 @@ def node_reports(scene: Scene, nodes: list[Node]) -> list[NodeReport]:
 
 
 def dense_profile(
-    scene: Scene,
+    scene: Problem,
     kinematics: Kinematics,
     base: Pose,
     nodes: list[Node] | list[NodeReport],
@@ -225,15 +226,27 @@ def dense_profile(
 
 
 def evaluate_at(
-    scene: Scene,
+    scene: Problem,
     q_start: np.ndarray,
     base: Pose,
     *,
     kinematics: Kinematics | None = None,
     branch: int | None = None,
     dense: bool = True,
+    checker: CollisionChecker | None = None,
 ) -> Evaluation:
-    """Evaluates one candidate given its start configuration and base pose."""
+    """Evaluates one candidate given its start configuration and base pose.
+
+    Args:
+        scene: The problem.
+        q_start: Start configuration q_s [rad].
+        base: Base pose in the world.
+        kinematics: Kinematics to use (default: the MuJoCo reference).
+        branch: Analytic IK branch index (default: the branch of q_s).
+        dense: Also sample the spline densely (max deviations, dense MVR).
+        checker: The collision checker to reuse when the problem checks collisions
+            (default: one is built for this call).
+    """
     kin = kinematics or MujocoKinematics(scene.robot)
     q_start = np.asarray(q_start, dtype=float)
     if scene.ik == "analytic" and branch is None:
@@ -247,10 +260,8 @@ def evaluate_at(
     if not approx.feasible:
         f = approx.failure
         return Evaluation(False, 0.0, f.message, f, base.pos, base.quat, q_start, name, [])
-    if scene.collisions is not None and scene.collisions.enabled:
-        from placement.fitness.collision import checker_for
-
-        contact = checker_for(scene).check_nodes(base, approx.nodes)
+    if scene.collision_checked:
+        contact = (checker or CollisionChecker(scene)).check_nodes(base, approx.nodes)
         if contact is not None:
             f = Infeasibility(
                 "collision", contact.s, -1, contact.depth, scene.collisions.margin,
@@ -266,13 +277,14 @@ def evaluate_at(
 
 
 def evaluate(
-    scene: Scene,
+    scene: Problem,
     q_start: np.ndarray | None = None,
     *,
     kinematics: Kinematics | None = None,
     dense: bool = True,
+    checker: CollisionChecker | None = None,
 ) -> Evaluation:
-    """Evaluates the scene's placement, or the free-base placement of ``q_start``.
+    """Evaluates the problem's placement, or the free-base placement of ``q_start``.
 
     With ``q_start`` (or the scene's ``base.q_start``) the base follows from Fig. 2. With
     only a base pose in the scene, q_s is IK at X_d(0) on the scene's branch, or on every
@@ -283,9 +295,10 @@ def evaluate(
         q_start: Start configuration q_s [rad]; overrides the scene's placement.
         kinematics: Kinematics to use (default: the MuJoCo reference).
         dense: Also sample the spline densely (max deviations, dense MVR).
+        checker: Collision checker to reuse (see :func:`evaluate_at`).
 
     Returns:
-        The evaluation. A scene with no placement raises ValueError.
+        The evaluation. A problem with no placement raises ValueError.
     """
     kin = kinematics or MujocoKinematics(scene.robot)
     p = scene.placement
@@ -293,17 +306,18 @@ def evaluate(
         q_start = p.q_start
     if q_start is not None:
         q_start = np.asarray(q_start, dtype=float)
-        return evaluate_at(
-            scene, q_start, free_base(scene.path, kin, q_start), kinematics=kin, dense=dense
-        )
+        base = free_base(scene.path, kin, q_start)
+        return evaluate_at(scene, q_start, base, kinematics=kin, dense=dense, checker=checker)
     if p.pos is None:
         raise ValueError(f"{scene.file}: base: no placement; give base.q_start_deg or --q-start")
     base = Pose.from_quat(p.pos, p.quat)
-    return evaluate_with_base(scene, base, kinematics=kin, branch=p.branch, dense=dense)
+    return evaluate_with_base(
+        scene, base, kinematics=kin, branch=p.branch, dense=dense, checker=checker
+    )
 
 
 def start_configurations(
-    scene: Scene, base: Pose, kinematics: Kinematics, branch: str | None = None
+    scene: Problem, base: Pose, kinematics: Kinematics, branch: str | None = None
 ) -> list[tuple[int | None, np.ndarray]]:
     """q_s candidates for a fixed base: IK at X_d(0) on one or all branches."""
     pos, quat = scene.path.pose(0.0)
@@ -321,18 +335,21 @@ def start_configurations(
 
 
 def evaluate_with_base(
-    scene: Scene,
+    scene: Problem,
     base: Pose,
     *,
     kinematics: Kinematics | None = None,
     branch: str | None = None,
     dense: bool = True,
+    checker: CollisionChecker | None = None,
 ) -> Evaluation:
     """Evaluates a fixed base pose: the best feasible IK branch at the path start."""
     kin = kinematics or MujocoKinematics(scene.robot)
+    if checker is None and scene.collision_checked:
+        checker = CollisionChecker(scene)  # one for all branches
     best: Evaluation | None = None
     for b, q in start_configurations(scene, base, kin, branch):
-        ev = evaluate_at(scene, q, base, kinematics=kin, branch=b, dense=dense)
+        ev = evaluate_at(scene, q, base, kinematics=kin, branch=b, dense=dense, checker=checker)
         if best is None or ev.fitness > best.fitness or (not best.feasible and ev.feasible):
             best = ev
     if best is None:

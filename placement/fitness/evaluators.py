@@ -1,9 +1,15 @@
 """The fitness of Eq. (25) for a population of candidates, in one call.
 
-``population_fitness`` is what the optimizers call. Two evaluators share it:
-``serial`` (the reference: :func:`placement.fitness.evaluation.evaluate_at` per candidate, MuJoCo
-kinematics) and ``batched`` (all candidates advance together, see
-:mod:`placement.fitness.batched`); a test holds them equal.
+:class:`PopulationFitness` is what the search calls. It holds the caches of one run (the
+batched evaluator's path cache, the memo of candidates already scored, the collision
+checker's assembled cell) and is dropped with the run. Two evaluators stand behind it:
+
+- ``serial``: the reference, :func:`placement.fitness.evaluation.evaluate_at` per
+  candidate with MuJoCo kinematics;
+- ``batched``: all candidates advance together (:mod:`placement.fitness.batched`); a test
+  holds it equal to the serial one. It needs the closed-form IK; a problem with
+  ``ik: newton`` is scored by the serial evaluator, and :attr:`PopulationFitness.kind`
+  says so.
 """
 
 from __future__ import annotations
@@ -11,43 +17,94 @@ from __future__ import annotations
 import numpy as np
 
 from placement.fitness.approximation import free_base
+from placement.fitness.batched import BatchedEvaluator, MemoizedFitness
+from placement.fitness.collision import CollisionChecker
 from placement.fitness.evaluation import evaluate_at
+from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
 from placement.robot.kinematics import MujocoKinematics
-from placement.scene.scene import Scene
 
 EVALUATORS = ("serial", "batched")
 
 
+class PopulationFitness:
+    """AMMVR, or 0 when infeasible, of each candidate (Eq. 25), with one run's caches.
+
+    Args:
+        problem: The problem.
+        evaluator: 'batched' (the default; 'serial' for ``ik: newton``) or 'serial'.
+
+    Attributes:
+        problem: The problem.
+        kind: The evaluator actually used ('serial' or 'batched').
+    """
+
+    def __init__(self, problem: Problem, evaluator: str = "batched") -> None:
+        if evaluator not in EVALUATORS:
+            raise ValueError(f"evaluator: unknown {evaluator!r}; fix: use one of {EVALUATORS}")
+        self.problem = problem
+        self.kind = "batched" if evaluator == "batched" and problem.ik == "analytic" else "serial"
+        self._checker: CollisionChecker | None = None
+        self._kin = MujocoKinematics(problem.robot)
+        self._batched: BatchedEvaluator | None = None
+        self._score = self._serial
+        if self.kind == "batched":
+            self._batched = BatchedEvaluator(problem)
+            batched = self._batched
+            self._score = MemoizedFitness(lambda q, b: batched.evaluate(q, b).fitness)
+
+    @property
+    def checker(self) -> CollisionChecker | None:
+        """The run's collision checker (None when the problem checks no collisions); the
+        serial reference evaluations of the same run reuse it."""
+        if not self.problem.collision_checked:
+            return None
+        if self._batched is not None:
+            return self._batched.checker
+        if self._checker is None:
+            self._checker = CollisionChecker(self.problem)
+        return self._checker
+
+    def __call__(self, q_start: np.ndarray, base: Pose | None = None) -> np.ndarray:
+        """Fitness (P,) of candidates.
+
+        Args:
+            q_start: Start configurations (P, n) [rad].
+            base: Per-candidate base poses (pos (P, 3), rot (P, 3, 3)), or None for the
+                free base of Fig. 2 (T_base = T_d(0) FK(q_s)^-1).
+        """
+        return self._score(np.atleast_2d(np.asarray(q_start, dtype=float)), base)
+
+    def _serial(self, q_start: np.ndarray, base: Pose | None) -> np.ndarray:
+        out = np.zeros(len(q_start))
+        for i, q in enumerate(q_start):
+            b = free_base(self.problem.path, self._kin, q) if base is None else base[i]
+            ev = evaluate_at(
+                self.problem, q, b, kinematics=self._kin, dense=False, checker=self.checker
+            )
+            out[i] = ev.fitness
+        return out
+
+
 def population_fitness(
-    scene: Scene,
+    problem: Problem,
     q_start: np.ndarray,
     base: Pose | None = None,
     *,
     evaluator: str = "batched",
 ) -> np.ndarray:
-    """AMMVR, or 0 when infeasible, of each candidate (Eq. 25).
+    """AMMVR, or 0 when infeasible, of each candidate (Eq. 25), in one call.
+
+    A one-off: it builds a :class:`PopulationFitness` for this call alone. A search that
+    scores many populations keeps one :class:`PopulationFitness` for the run instead.
 
     Args:
-        scene: The scene.
+        problem: The problem.
         q_start: Start configurations (P, n) [rad].
-        base: Per-candidate base poses (pos (P, 3), rot (P, 3, 3)), or None for the free
-            base of Fig. 2 (T_base = T_d(0) FK(q_s)^-1).
+        base: Per-candidate base poses, or None for the free base of Fig. 2.
         evaluator: 'serial' or 'batched'.
 
     Returns:
         Fitness (P,).
     """
-    if evaluator not in EVALUATORS:
-        raise ValueError(f"evaluator: unknown {evaluator!r}; fix: use one of {EVALUATORS}")
-    q_start = np.atleast_2d(np.asarray(q_start, dtype=float))
-    if evaluator == "batched":
-        from placement.fitness.batched import batched_fitness
-
-        return batched_fitness(scene, q_start, base)
-    kin = MujocoKinematics(scene.robot)
-    out = np.zeros(len(q_start))
-    for i, q in enumerate(q_start):
-        b = free_base(scene.path, kin, q) if base is None else base[i]
-        out[i] = evaluate_at(scene, q, b, kinematics=kin, dense=False).fitness
-    return out
+    return PopulationFitness(problem, evaluator)(q_start, base)

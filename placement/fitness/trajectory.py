@@ -1,14 +1,71 @@
-"""The approximated trajectory as a function of time: the node splines under s(t)."""
+"""The approximated trajectory: a placement with its spline nodes, and the node splines in
+time under s(t)."""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any, NamedTuple
 
 import numpy as np
 
 from placement.fitness.approximation import hermite
 from placement.fitness.evaluation import NodeReport
+from placement.geometry.pose import Pose
 from placement.path.speed_law import SpeedLaw
+
+
+class Placed(NamedTuple):
+    """One placement to render.
+
+    Attributes:
+        q_start: Start configuration q_s [rad] (n,).
+        base: Base pose in the world [m, rotation matrix].
+        nodes: The trajectory's nodes, sorted by s (NodeReport, or dicts as in a result
+            file), at least two.
+    """
+
+    q_start: np.ndarray
+    base: Pose
+    nodes: Sequence[Any]
+
+
+def nodes_from_dicts(nodes: Sequence[dict[str, Any]], *, where: str = "nodes") -> list[NodeReport]:
+    """Nodes of a result file (``{s, q, dq_ds, qdot, mvr, ...}``) as NodeReport objects.
+
+    Raises:
+        ValueError: Naming the node and the missing or malformed field.
+    """
+    out = []
+    for i, d in enumerate(nodes):
+        if isinstance(d, NodeReport):
+            out.append(d)
+            continue
+        if not isinstance(d, dict):
+            raise ValueError(f"{where}[{i}]: must be a mapping, got {type(d).__name__}")
+        try:
+            out.append(
+                NodeReport(
+                    s=float(d["s"]),
+                    q=np.asarray(d["q"], dtype=float),
+                    dq_ds=np.asarray(d["dq_ds"], dtype=float),
+                    qdot=np.asarray(d.get("qdot", np.zeros_like(d["q"])), dtype=float),
+                    mvr=float(d["mvr"]) if d.get("mvr") is not None else float("nan"),
+                    manipulability=float(d.get("manipulability") or float("nan")),
+                    condition=float(d.get("condition") or float("nan")),
+                    sigma_min=float(d.get("sigma_min") or float("nan")),
+                )
+            )
+        except KeyError as exc:
+            raise ValueError(f"{where}[{i}].{exc.args[0]}: missing") from None
+        except (TypeError, ValueError):
+            raise ValueError(f"{where}[{i}]: malformed numbers") from None
+    return out
+
+
+def ammvr_of(nodes: Sequence[NodeReport]) -> float:
+    """min of the node MVRs (Eq. 23), NaN when the nodes carry none."""
+    values = [n.mvr for n in nodes if np.isfinite(n.mvr)]
+    return float(min(values)) if values else float("nan")
 
 
 class SplineTrajectory:

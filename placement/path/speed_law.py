@@ -3,30 +3,28 @@
 A speed law maps time t in [0, T] [s] to arc length s in [0, L] [m]. The joint-speed check
 (Eq. 16 of the paper) needs sdot(s) = ds/dt at the nodes, since q_dot = dq/ds * sdot.
 
-The paper uses s(t) = t over 5 s, i.e. ``ConstantSpeed(speed=1.0)``. Scene files describe a
-law as a mapping (YAML)::
-
-    speed_law: {type: constant, duration: 5.0}            # T [s], speed L/T
-    speed_law: {type: constant, speed: 1.0}               # sdot [m/s], T = L/speed
-    speed_law: {type: trapezoidal, duration: 6.0, accel_fraction: 0.2}
-
-``trapezoidal`` accelerates uniformly over ``accel_fraction * duration``, cruises, and
+The paper uses s(t) = t over 5 s, i.e. ``ConstantSpeed(speed=1.0)``. :class:`ConstantSpeed`
+is given either as a duration T [s] (speed L/T) or as a speed sdot [m/s] (T = L/speed).
+:class:`Trapezoidal` accelerates uniformly over ``accel_fraction * duration``, cruises, and
 decelerates symmetrically; accel_fraction in (0, 0.5], 0.5 being a triangular profile.
 Note that its speed is 0 at s=0 and s=L, so the twist vanishes at both ends: use
 ``Path.dpose_ds`` (not the twist) where a direction of motion is needed, e.g. for the MVR.
+
+Scene files give a law as a mapping in their ``speed:`` section, read by
+:func:`placement.scene.speed_section.speed_law_from_dict` (the schema is documented there);
+:meth:`SpeedLaw.to_dict` writes that mapping back.
 """
 
 from __future__ import annotations
 
 import math
 from abc import ABC, abstractmethod
-from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-__all__ = ["ConstantSpeed", "SpeedLaw", "Trapezoidal", "speed_law_from_dict"]
+__all__ = ["ConstantSpeed", "SpeedLaw", "Trapezoidal"]
 
 
 def _out(x: np.ndarray) -> np.ndarray:
@@ -62,7 +60,7 @@ class SpeedLaw(ABC):
 
     @abstractmethod
     def to_dict(self) -> dict[str, Any]:
-        """The scene-file mapping that ``speed_law_from_dict`` turns back into this law."""
+        """The scene-file mapping that the scene's ``speed:`` reader turns back into this law."""
 
 
 class ConstantSpeed(SpeedLaw):
@@ -173,71 +171,3 @@ class Trapezoidal(SpeedLaw):
 
     def to_dict(self) -> dict[str, Any]:
         return {"type": "trapezoidal", "duration": self._T, "accel_fraction": self._f}
-
-
-_FIELDS = {
-    "constant": ("duration", "speed"),
-    "trapezoidal": ("duration", "accel_fraction"),
-}
-
-
-def _number(d: Mapping[str, Any], key: str, where: str, fix: str) -> float:
-    v = d[key]
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-        raise ValueError(f"{where}.{key}: expected a finite number, got {v!r}; fix: {fix}")
-    if v <= 0:
-        raise ValueError(f"{where}.{key}: must be > 0, got {v!r}; fix: {fix}")
-    return float(v)
-
-
-def speed_law_from_dict(d: Mapping[str, Any], where: str = "speed_law") -> SpeedLaw:
-    """Builds a speed law from a scene-file mapping (see the module docstring).
-
-    Args:
-        d: Mapping with ``type`` and the fields of that type.
-        where: Dotted name of the mapping in the scene, used in error messages.
-
-    Raises:
-        ValueError: Naming the offending field, the problem and the fix.
-    """
-    if not isinstance(d, Mapping):
-        raise ValueError(
-            f"{where}: expected a mapping, got {type(d).__name__}; "
-            "fix: write e.g. {type: constant, duration: 5.0}"
-        )
-    kind = d.get("type")
-    if kind not in _FIELDS:
-        raise ValueError(
-            f"{where}.type: {'missing' if kind is None else f'unknown type {kind!r}'}; "
-            f"fix: use one of {', '.join(_FIELDS)}"
-        )
-    allowed = ("type", *_FIELDS[kind])
-    for key in d:
-        if key not in allowed:
-            raise ValueError(
-                f"{where}.{key}: unknown key for type {kind}; fix: use only {', '.join(allowed)}"
-            )
-    if kind == "constant":
-        given = [k for k in ("duration", "speed") if k in d]
-        if len(given) != 1:
-            raise ValueError(
-                f"{where}: type constant needs exactly one of duration [s] or speed [m/s], "
-                f"got {given or 'neither'}; fix: keep one, e.g. speed: 1.0 (the paper's s(t)=t)"
-            )
-        key = given[0]
-        value = _number(d, key, where, "give a positive number, duration in s, speed in m/s")
-        return ConstantSpeed(**{key: value})
-    for key in ("duration", "accel_fraction"):
-        if key not in d:
-            raise ValueError(
-                f"{where}.{key}: missing for type trapezoidal; "
-                "fix: add it, e.g. {type: trapezoidal, duration: 6.0, accel_fraction: 0.2}"
-            )
-    duration = _number(d, "duration", where, "give the traversal time in s, e.g. 6.0")
-    frac = _number(d, "accel_fraction", where, "give a value in (0, 0.5], e.g. 0.2")
-    if frac > 0.5:
-        raise ValueError(
-            f"{where}.accel_fraction: must be <= 0.5 (ramp up and down share the duration), "
-            f"got {frac}; fix: give a value in (0, 0.5], 0.5 being a triangular profile"
-        )
-    return Trapezoidal(duration, frac)

@@ -25,10 +25,11 @@ from typing import Protocol
 
 import numpy as np
 
+from placement.errors import RobotModelError
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import so3_log
 from placement.robot.kinematics import Kinematics
-from placement.robot.model import Robot, RobotModelError
+from placement.robot.model import Robot
 
 BRANCHES: tuple[str, ...] = tuple(
     f"{a}-{e}-{w}"

@@ -13,7 +13,6 @@ from placement.errors import RobotModelError
 SPEED_LIMITS_NUMERIC = "joint_speed_limits"
 
 
-
 @dataclass(frozen=True)
 class Robot:
     """A serial arm loaded from MJCF, with the limits the placement checks use.

@@ -23,7 +23,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from placement.errors import BatchError
+from placement.api import check_options, load_scene, optimize
+from placement.errors import BatchError, OptionError, SceneError
+from placement.scene.result import save_result
 from placement.search.optimize import METHODS
 
 
@@ -75,9 +77,6 @@ def make_jobs(
     out = Path(out_dir)
     extra = tuple(sorted((overrides or {}).items()))
     # Check every scene and option here, where an error is one line, not in a worker.
-    from placement.scene.scene import SceneError, load_scene
-    from placement.search.optimize import OptionError, check_options
-
     for p in paths:
         for m in methods:
             try:
@@ -92,10 +91,6 @@ def make_jobs(
 
 def run_job(job: Job) -> dict[str, Any]:
     """Runs one job (in a worker): optimize, write the result file, return a summary."""
-    from placement.scene.result import save_result
-    from placement.scene.scene import load_scene
-    from placement.search.optimize import optimize
-
     res = optimize(load_scene(job.scene), method=job.method, seed=job.seed, **dict(job.overrides))
     result = {**res.to_result_dict(), "scene": str(job.scene)}
     if res.feasible:

@@ -28,10 +28,12 @@ from pathlib import Path
 
 import numpy as np
 
+from placement.api import optimize
+from placement.errors import OptionError
 from placement.fitness.approximation import Tolerance
 from placement.fitness.evaluation import Evaluation
 from placement.scene.scene import Scene
-from placement.search.optimize import OptimizationResult, OptionError, optimize
+from placement.search.optimize import OptimizationResult, OptimizerConfig
 
 PAPER_SCENE = Path(__file__).resolve().parents[2] / "scenes" / "paper_puma560.yaml"
 QUICK_POPULATION = 30
@@ -112,7 +114,7 @@ def row_scene(scene: Scene, row: PaperRow) -> Scene:
     """The scene with the row's tolerances and no optimizer section (free, unconstrained)."""
     tol = Tolerance(row.position_mm * 1e-3, np.radians(row.orientation_deg))
     options = dataclasses.replace(scene.options, tolerance=tol)
-    return dataclasses.replace(scene, tolerance=tol, options=options, optimizer={})
+    return dataclasses.replace(scene, options=options, optimizer=OptimizerConfig())
 
 
 def budget(row: PaperRow, *, quick: bool, scale: float) -> tuple[int, int, int]:

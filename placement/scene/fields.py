@@ -1,58 +1,133 @@
 """Reading one mapping of a YAML file with one-line errors naming the file and the field.
 
-Every section reader of the scene (``robot``, ``tolerance``, ``optimizer.floor`` ...) is a
-:class:`Fields`; a mistake raises :class:`placement.scene.scene.SceneError`-style errors
-``<file>: <section>.<key>: <what is wrong>; fix: <what to do>``.
+Every section reader of the scene (``robot``, ``path``, ``speed``, ``tolerance``,
+``optimizer.floor`` ...) is a :class:`Fields`; a mistake raises an error (by default
+:class:`~placement.errors.SceneError`, a ``ValueError``) whose message is one line
+``<file>: <section>.<key>: <what is wrong>; fix: <what to do>``. With ``file=None`` the
+message starts at the dotted field, for a caller that adds the file itself.
+
+A quantity may have unit-suffixed spellings (:data:`LENGTH`: ``start`` [m] or ``start_mm``
+[mm]; :data:`ANGLE`: ``angle`` [rad] or ``angle_deg`` [deg]); exactly one spelling may be
+given, and the readers return SI values. An unknown key is an error with a ``did you mean``
+hint when it is close to an allowed one.
 """
 
 from __future__ import annotations
 
+import difflib
+import math
 import numbers
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from pathlib import Path as FilePath
-from typing import Any, NoReturn
+from typing import Any, NoReturn, TypeVar
 
 import numpy as np
 
+from placement.errors import SceneError
 
-class FieldError(ValueError):
-    """A field of a YAML file is wrong; the message is one line with the fix."""
+__all__ = ["ANGLE", "LENGTH", "PLAIN", "Fields", "Units", "spellings"]
+
+T = TypeVar("T")
+
+Units = tuple[tuple[str, float, str], ...]
+"""Spellings of one quantity: (key suffix, factor to SI, unit name) for each."""
+
+PLAIN: Units = (("", 1.0, ""),)
+"""A key without unit spellings."""
+
+LENGTH: Units = (("", 1.0, "m"), ("_mm", 1e-3, "mm"))
+"""A length: ``key`` [m] or ``key_mm`` [mm]."""
+
+ANGLE: Units = (("", 1.0, "rad"), ("_deg", math.pi / 180.0, "deg"))
+"""An angle: ``key`` [rad] or ``key_deg`` [deg]."""
 
 
 def _is_number(x: Any) -> bool:
     return not isinstance(x, bool) and isinstance(x, numbers.Real) and bool(np.isfinite(x))
 
 
+def spellings(key: str, units: Units = PLAIN) -> list[str]:
+    """The keys that spell ``key`` in ``units`` (``['start', 'start_mm']`` for LENGTH)."""
+    return [key + suffix for suffix, _, _ in units]
+
+
 class Fields:
     """The keys of one mapping, checked against the allowed ones.
 
     Args:
-        file: The file, for messages.
+        file: The file, for messages; None leaves it out (the caller adds it).
         prefix: Dotted name of the mapping (``optimizer.floor``), '' for the top level.
         data: The parsed mapping.
-        allowed: The keys it may hold (any other is a typo: an error).
+        allowed: The keys it may hold (any other is a typo: an error). None defers the
+            check to :meth:`check_keys`, for mappings whose keys depend on a ``type``.
         error: The exception type raised.
+        example: A short example of the mapping, for the fix when it is not a mapping.
     """
 
     def __init__(
         self,
-        file: FilePath,
+        file: FilePath | None,
         prefix: str,
         data: Any,
-        allowed: set[str],
-        error: type[ValueError] = FieldError,
+        allowed: Iterable[str] | None = None,
+        error: type[ValueError] = SceneError,
+        *,
+        example: str | None = None,
     ) -> None:
         self.file, self.prefix, self.error = file, prefix, error
-        if not isinstance(data, dict):
-            self.fail("", f"must be a mapping, got {type(data).__name__}", "write key: value pairs")
-        unknown = sorted(set(data) - allowed)
-        if unknown:
-            self.fail(unknown[0], "unknown key", f"use one of {sorted(allowed)}")
+        self.example = example
+        self.allowed: set[str] | None = None
+        if not isinstance(data, Mapping):
+            fix = "write key: value pairs" + (f", e.g. {example}" if example else "")
+            self.fail("", f"must be a mapping, got {type(data).__name__}", fix)
         self.data = data
+        if allowed is not None:
+            self.check_keys(allowed)
+
+    # ----------------------------------------------------------------------- messages
+
+    def where(self, key: str = "") -> str:
+        """The dotted name of ``key`` ('' for the mapping itself)."""
+        return f"{self.prefix}.{key}" if self.prefix and key else (self.prefix or key)
+
+    def _raise(self, message: str) -> NoReturn:
+        raise self.error(message if self.file is None else f"{self.file}: {message}")
 
     def fail(self, key: str, problem: str, fix: str) -> NoReturn:
         """Raises the one-line error for ``key`` ('' for the mapping itself)."""
-        where = f"{self.prefix}.{key}" if self.prefix and key else (self.prefix or key)
-        raise self.error(f"{self.file}: {where}: {problem}; fix: {fix}")
+        where = self.where(key)
+        self._raise(f"{where}: {problem}; fix: {fix}" if where else f"{problem}; fix: {fix}")
+
+    def construct(self, fn: Callable[..., T], *args: Any, **kwargs: Any) -> T:
+        """``fn(*args, **kwargs)``, its ValueError re-raised under this mapping's name.
+
+        The constructors of the package word their errors ``<parameter>: <problem>; fix:
+        ...``; this prefixes the dotted name, giving ``path.curve.radius: must be > 0 ...``.
+        """
+        try:
+            return fn(*args, **kwargs)
+        except ValueError as exc:
+            message = f"{self.prefix}.{exc}" if self.prefix else str(exc)
+        self._raise(message)
+
+    # --------------------------------------------------------------------------- keys
+
+    def check_keys(self, allowed: Iterable[str], *, context: str = "") -> None:
+        """Fails on the first key (sorted) not in ``allowed``, suggesting the closest one.
+
+        Args:
+            allowed: The keys the mapping may hold.
+            context: What decides the keys, for the message (``type line``).
+        """
+        self.allowed = set(allowed)
+        unknown = sorted((k for k in self.data if k not in self.allowed), key=str)
+        if not unknown:
+            return
+        key, valid = str(unknown[0]), sorted(self.allowed)
+        close = difflib.get_close_matches(key, valid, n=1)
+        hint = f"did you mean '{close[0]}'?" if close else "remove it"
+        problem = f"unknown key for {context}" if context else "unknown key"
+        self.fail(key, problem, f"{hint} (valid keys: {', '.join(valid)})")
 
     def one_of(self, *keys: str) -> str | None:
         """The one of ``keys`` that is present (an error if several are), or None."""
@@ -60,6 +135,20 @@ class Fields:
         if len(present) > 1:
             self.fail(present[1], f"given together with '{present[0]}'", "keep one")
         return present[0] if present else None
+
+    def _spelling(self, key: str, units: Units, required: bool) -> tuple[str | None, float]:
+        """The present spelling of ``key`` in ``units`` and its factor to SI, or (None, 1)."""
+        names = " or ".join(f"'{key + s}' [{u}]" if u else f"'{key + s}'" for s, _, u in units)
+        present = [k for k in spellings(key, units) if k in self.data]
+        if len(present) > 1:
+            self.fail(present[1], f"given together with '{present[0]}'", f"keep one: {names}")
+        if not present:
+            if required:
+                self.fail(key, "missing", f"add {names}")
+            return None, 1.0
+        return present[0], next(f for s, f, _ in units if key + s == present[0])
+
+    # ------------------------------------------------------------------------- values
 
     def number(
         self,
@@ -69,28 +158,38 @@ class Fields:
         positive: bool = False,
         minimum: float | None = None,
         scale: dict[str, float] | None = None,
+        units: Units | None = None,
+        required: bool = False,
+        fix: str | None = None,
     ) -> float | None:
-        """A number under ``key`` or one of its unit-suffixed spellings.
+        """A number under ``key`` or one of its unit-suffixed spellings, in SI units.
 
         Args:
             key: The key.
-            default: Returned when no spelling is present.
+            default: Returned when no spelling is present (and not ``required``).
             positive: Require > 0.
             minimum: Require >= minimum.
             scale: Unit suffixes and their factors to SI, e.g. {'_mm': 1e-3}.
+            units: The spellings instead of ``scale``, e.g. :data:`LENGTH`.
+            required: Fail when no spelling is present.
+            fix: The fix for a wrong value, instead of the generic one.
         """
-        scale = scale or {}
-        k = self.one_of(key, *(key + suffix for suffix in scale))
+        if units is None:
+            units = PLAIN + tuple((suffix, f, "") for suffix, f in (scale or {}).items())
+        elif scale is not None:
+            raise TypeError("Fields.number: give units or scale, not both")
+        k, factor = self._spelling(key, units, required)
         if k is None:
             return default
         v = self.data[k]
         if not _is_number(v):
-            self.fail(k, f"must be a number, got {v!r}", "write a plain number")
+            finite = "" if isinstance(v, bool) or not isinstance(v, numbers.Real) else "finite "
+            self.fail(k, f"must be a {finite}number, got {v!r}", fix or "write a plain number")
         if positive and v <= 0:
-            self.fail(k, f"must be > 0, got {v}", "use a positive value")
+            self.fail(k, f"must be > 0, got {v}", fix or "use a positive value")
         if minimum is not None and v < minimum:
-            self.fail(k, f"must be >= {minimum:g}, got {v}", f"use a value >= {minimum:g}")
-        return float(v) * scale.get(k[len(key) :], 1.0)
+            self.fail(k, f"must be >= {minimum:g}, got {v}", fix or f"use a value >= {minimum:g}")
+        return float(v) * factor
 
     def vector(
         self, key: str, size: int, *, scale: float = 1.0, positive: bool = False
@@ -105,12 +204,69 @@ class Fields:
             self.fail(key, "entries must be > 0", "use positive values")
         return arr * scale
 
+    def array(
+        self,
+        key: str,
+        shape: tuple[int, ...] = (3,),
+        *,
+        units: Units = PLAIN,
+        required: bool = True,
+    ) -> np.ndarray | None:
+        """An array of finite numbers under ``key`` or a unit-suffixed spelling, in SI units.
+
+        Args:
+            key: The key.
+            shape: The shape; -1 lets that axis have any length (``(-1, 3)``: points).
+            units: The spellings, e.g. :data:`LENGTH`.
+            required: Fail when no spelling is present; else None is returned.
+        """
+        k, factor = self._spelling(key, units, required)
+        if k is None:
+            return None
+        v = self.data[k]
+        want = {(3,): "[x, y, z]", (4,): "[w, x, y, z]", (-1, 3): "a list of [x, y, z]"}
+        hint = want.get(shape, f"an array of shape {shape}")
+        try:
+            a = np.asarray(v, dtype=float)
+        except (TypeError, ValueError):
+            a = None
+        if a is None:
+            self.fail(k, f"must be numbers, got {v!r}", f"give {hint}")
+        ok = a.ndim == len(shape) and all(
+            w in (-1, n) for w, n in zip(shape, a.shape, strict=False)
+        )
+        if not ok or not np.all(np.isfinite(a)):
+            self.fail(k, f"must be {hint} of finite numbers, got {v!r}", f"give {hint}")
+        return a * factor
+
     def integer(self, key: str, default: int, *, minimum: int = 1) -> int:
         """An integer >= minimum under ``key``, or ``default``."""
         v = self.data.get(key, default)
         if isinstance(v, bool) or not isinstance(v, numbers.Integral) or v < minimum:
             self.fail(key, f"must be an integer >= {minimum}, got {v!r}", "write e.g. 3")
         return int(v)
+
+    def boolean(self, key: str, default: bool) -> bool:
+        """true or false under ``key``, or ``default``."""
+        v = self.data.get(key, default)
+        if not isinstance(v, bool):
+            self.fail(key, f"must be true or false, got {v!r}", "write true or false")
+        return v
+
+    def choice(self, key: str, choices: Sequence[str], default: str | None = None) -> str:
+        """One of ``choices`` under ``key``, or ``default`` (None: the key is required)."""
+        v = self.data.get(key, default)
+        if v not in choices:
+            valid = f"use one of {', '.join(choices)}"
+            if v is None:
+                self.fail(key, "missing", valid)
+            close = difflib.get_close_matches(str(v), list(choices), n=1)
+            self.fail(
+                key,
+                f"unknown value {v!r}",
+                f"did you mean '{close[0]}'? ({valid})" if close else valid,
+            )
+        return v
 
     def interval(self, key: str) -> tuple[float, float]:
         """[lo, hi] under ``key`` with lo <= hi."""
@@ -121,8 +277,7 @@ class Fields:
 
     def _angle_key(self, key: str) -> tuple[str | None, float]:
         """The present spelling of ``key`` [rad] or ``key_deg`` [deg] and its scale to rad."""
-        k = self.one_of(key, key + "_deg")
-        return k, (np.pi / 180.0 if k and k.endswith("_deg") else 1.0)
+        return self._spelling(key, ANGLE, required=False)
 
     def angle(self, key: str) -> float | None:
         """An angle [rad] given as ``key`` [rad] or ``key_deg``, or None."""
@@ -141,3 +296,41 @@ class Fields:
             return None
         lo, hi = self.interval(k)
         return lo * scale, hi * scale
+
+    # -------------------------------------------------------------------- sub-mappings
+
+    def child(
+        self,
+        key: str,
+        data: Any,
+        allowed: Iterable[str] | None = None,
+        *,
+        example: str | None = None,
+    ) -> Fields:
+        """A :class:`Fields` for ``data``, nested under ``key`` (same file and error)."""
+        return Fields(self.file, self.where(key), data, allowed, self.error, example=example)
+
+    def sub(
+        self, key: str, allowed: Iterable[str] | None = None, *, example: str | None = None
+    ) -> Fields:
+        """The mapping under ``key`` (required), as a :class:`Fields`; see :meth:`child`."""
+        if key not in self.data:
+            self.fail(key, "missing", f"add '{key}'" + (f", e.g. {example}" if example else ""))
+        return self.child(key, self.data[key], allowed, example=example)
+
+    def sequence(self, key: str, *, min_size: int = 1, what: str, example: str) -> list[Any]:
+        """The list under ``key`` (required), of at least ``min_size`` entries.
+
+        Args:
+            key: The key.
+            min_size: Fewest entries.
+            what: What the entries are, for the message (``curves``).
+            example: A short example list, for the fix.
+        """
+        if key not in self.data:
+            self.fail(key, "missing", f"add '{key}', e.g. {example}")
+        v = self.data[key]
+        if not isinstance(v, (list, tuple)) or len(v) < min_size:
+            size = "a non-empty list of" if min_size == 1 else f"a list of at least {min_size}"
+            self.fail(key, f"must be {size} {what}, got {v!r}", f"give e.g. {example}")
+        return list(v)

@@ -33,13 +33,10 @@ import json
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from placement.errors import ResultError
-from placement.files import write_text_atomic
+from placement.files import json_ready, write_text_atomic
 
 REQUIRED = ("scene", "method", "seed", "feasible", "ammvr", "q_start", "base", "nodes")
-
 
 
 def save_result(path: str | Path, result: dict[str, Any]) -> None:
@@ -71,18 +68,3 @@ def load_result(path: str | Path) -> dict[str, Any]:
         if key not in data:
             raise ResultError(f"{path}: {key}: missing; fix: re-run `placement optimize`")
     return data
-
-
-def json_ready(x: Any) -> Any:
-    """numpy values to JSON-ready Python values; NaN and inf become None."""
-    if isinstance(x, dict):
-        return {str(k): json_ready(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [json_ready(v) for v in x]
-    if isinstance(x, np.ndarray):
-        return json_ready(x.tolist())
-    if isinstance(x, np.generic):
-        x = x.item()
-    if isinstance(x, float) and not np.isfinite(x):
-        return None  # JSON has no inf / nan
-    return x

@@ -9,8 +9,8 @@ A scene is a YAML file (keys below; lengths in m, angles in rad unless a key end
       site: tcp                             # TCP site (default tcp)
       base_body: base                       # body whose pose is the base (default base)
       ik: analytic                          # analytic (PUMA 560) | newton (any 6-joint arm)
-    path: {curve: {...}, orientation: {...}}    # see placement.path.path
-    speed: {type: constant, duration: 5.0}      # see placement.path.speed_law
+    path: {curve: {...}, orientation: {...}}    # see placement.scene.path_section
+    speed: {type: constant, duration: 5.0}      # see placement.scene.speed_section
     tolerance: {position_mm: 1.0, orientation_deg: 0.1}
     mvr: {wx: [1, 1, 1, 1, 1, 1], wq: [1, 1, 1, 1, 1, 1]}   # diagonal W_x, W_q
     checks: {sigma_min: 0.001, max_nodes: 128, deviation_checks: 5, deviation_margin: 0.9,
@@ -37,15 +37,18 @@ from typing import Any
 import numpy as np
 import yaml
 
-from placement.errors import SceneError
+from placement.errors import RobotModelError, SceneError
 from placement.fitness.approximation import ApproximationOptions, Tolerance
-from placement.fitness.collision import CollisionOptions
 from placement.fitness.mvr import MvrWeights
-from placement.path.path import Path, path_from_dict
-from placement.path.speed_law import SpeedLaw, speed_law_from_dict
+from placement.fitness.problem import IK_SOLVERS, CollisionOptions, Placement, Problem
 from placement.robot.ik import BRANCHES
-from placement.robot.model import Robot, RobotModelError
+from placement.robot.model import Robot
+from placement.scene.cell_section import workcell_from_dict
 from placement.scene.fields import Fields
+from placement.scene.optimizer_section import optimizer_from_dict
+from placement.scene.path_section import path_from_dict
+from placement.scene.speed_section import speed_law_from_dict
+from placement.search.optimize import OptimizerConfig
 
 TOP_KEYS = {
     "name",
@@ -63,41 +66,19 @@ TOP_KEYS = {
 }
 
 
-
 @dataclass(frozen=True)
-class Placement:
-    """A base placement given in the scene.
+class Scene(Problem):
+    """A loaded, validated scene file: the :class:`~placement.fitness.problem.Problem` it
+    describes, plus the sections only the tool's commands read.
 
     Attributes:
-        q_start: Start configuration q_s [rad], or None.
-        pos: Base position [m], or None.
-        quat: Base orientation (w, x, y, z), or None.
-        branch: IK branch name used with a pose and no q_s, or None for the best.
+        optimizer: The search settings of the ``optimizer:`` section (defaults where the
+            section is silent).
+        raw: The parsed YAML (the write-back edits the file's text, not this).
     """
 
-    q_start: np.ndarray | None = None
-    pos: np.ndarray | None = None
-    quat: np.ndarray | None = None
-    branch: str | None = None
-
-
-@dataclass(frozen=True)
-class Scene:
-    """A loaded, validated scene."""
-
-    name: str
-    file: FilePath
-    robot: Robot
-    ik: str
-    path: Path
-    speed_law: SpeedLaw
-    tolerance: Tolerance
-    weights: MvrWeights
-    options: ApproximationOptions
-    placement: Placement
-    optimizer: dict[str, Any] = field(default_factory=dict)
+    optimizer: OptimizerConfig = field(default_factory=OptimizerConfig)
     raw: dict[str, Any] = field(default_factory=dict, repr=False)
-    collisions: CollisionOptions | None = None
 
 
 def _fields(file: FilePath, prefix: str, data: Any, allowed: set[str]) -> Fields:
@@ -147,8 +128,8 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
     except RobotModelError as exc:
         rf.fail("model", str(exc), "fix the model or the robot.site / robot.base_body keys")
     ik = str(rf.data.get("ik", "analytic" if robot.numeric("puma_dh") is not None else "newton"))
-    if ik not in ("analytic", "newton"):
-        rf.fail("ik", f"unknown solver {ik!r}", "use analytic or newton")
+    if ik not in IK_SOLVERS:
+        rf.fail("ik", f"unknown solver {ik!r}", f"use one of {list(IK_SOLVERS)}")
     if ik == "analytic" and robot.numeric("puma_dh") is None:
         rf.fail("ik", "analytic IK needs the model's 'puma_dh' numeric", "use ik: newton")
     if robot.n != 6:
@@ -256,9 +237,7 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
             "must be a list of earlier base: sections",
             "leave it to `placement optimize`, or write - {base: {...}} entries",
         )
-    optimizer = raw.get("optimizer") or {}
-    if not isinstance(optimizer, dict):
-        top.fail("optimizer", "must be a mapping", "write key: value pairs")
+    optimizer = optimizer_from_dict(raw.get("optimizer"), file)
     collisions = None
     if raw.get("collisions") is not None:
         kf = _fields(
@@ -276,13 +255,18 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
             margin=kf.number("margin", 0.0, minimum=0.0, scale={"_mm": 1e-3}),
         )
 
-    name = str(raw.get("name", file.stem))
-    scene = Scene(
-        name, file, robot, ik, path, speed_law, tolerance, weights, options, placement,
-        optimizer, raw, collisions,
-    )  # fmt: skip
-    if raw.get("workcell") is not None:
-        from placement.sim.workcell import workcell_config  # it imports this module
-
-        workcell_config(scene)  # a typo under workcell: fails at load, not at render time
-    return scene
+    return Scene(
+        name=str(raw.get("name", file.stem)),
+        file=file,
+        robot=robot,
+        ik=ik,
+        path=path,
+        speed_law=speed_law,
+        weights=weights,
+        options=options,
+        placement=placement,
+        collisions=collisions,
+        workcell=workcell_from_dict(raw.get("workcell"), file),
+        optimizer=optimizer,
+        raw=raw,
+    )

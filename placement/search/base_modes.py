@@ -1,7 +1,8 @@
 """Base modes: how a decision vector x of the search becomes base poses and start configurations.
 
 Each mode maps a population x (P, d) to candidates (q_start (M, 6), base Pose (M,)),
-scores all of them in ONE fitness call, and folds the scores back to one fitness per x (Eq. 25: 0 when infeasible).
+scores all of them in ONE fitness call, and folds the scores back to one fitness per x
+(Eq. 25: 0 when infeasible).
 
 - :class:`FreeBase` (the paper's, Fig. 2): x = q_s within the joint limits; the base follows,
   T_base = T_d(0) FK(q_s)^-1. Optional constraints from the scene's ``optimizer:`` section,
@@ -31,8 +32,7 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
-from pathlib import Path as FilePath
-from typing import Any, ClassVar
+from typing import ClassVar
 
 import numpy as np
 
@@ -43,13 +43,12 @@ from placement.fitness.evaluation import (
     evaluate_with_base,
     start_configurations,
 )
-from placement.fitness.evaluators import population_fitness
+from placement.fitness.evaluators import PopulationFitness
+from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
-from placement.geometry.rotations import euler_to_mat, mat_to_quat, quat_mul, quat_to_mat
+from placement.geometry.rotations import mat_to_quat, quat_mul, quat_to_mat
 from placement.robot.ik import BRANCHES, Puma560IK
 from placement.robot.kinematics import ChainKinematics, MujocoKinematics
-from placement.scene.fields import Fields
-from placement.scene.scene import Scene, SceneError
 
 MODES = ("free", "floor")
 MOUNTS = {
@@ -57,14 +56,6 @@ MOUNTS = {
     "ceiling": np.diag([1.0, -1.0, -1.0]),
     "wall": np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]]),
 }
-
-
-# --- reading the optimizer section -------------------------------------------------------
-
-
-def section(file: FilePath, prefix: str, data: Any, allowed: set[str]) -> Fields:
-    """A reader of one mapping of the ``optimizer:`` section; errors name its fields."""
-    return Fields(file, prefix, data, allowed, error=SceneError)
 
 
 @dataclass(frozen=True)
@@ -99,75 +90,6 @@ class FloorSpec:
     box: tuple[tuple[float, float], tuple[float, float]]
     polygon: np.ndarray | None
     yaw: tuple[float, float]
-
-
-def parse_constraints(file: FilePath, data: Any) -> FreeConstraints:
-    """Reads ``optimizer.constraints`` (free mode)."""
-    if data is None:
-        return FreeConstraints()
-    sec = section(file, "optimizer.constraints", data, {"base_z", "max_tilt", "max_tilt_deg"})
-    base_z = sec.interval("base_z") if "base_z" in sec.data else None
-    tilt = sec.angle("max_tilt")
-    if tilt is not None and not 0.0 <= tilt <= np.pi:
-        sec.fail(sec.one_of("max_tilt", "max_tilt_deg"), "must be in [0, 180] deg", "e.g. 20")
-    return FreeConstraints(base_z, tilt)
-
-
-def parse_floor(file: FilePath, data: Any) -> FloorSpec:
-    """Reads ``optimizer.floor`` (floor mode)."""
-    if data is None:
-        raise SceneError(
-            f"{file}: optimizer.floor: missing for mode floor; fix: add floor: "
-            "{height: 0.0, region: {box: {x: [lo, hi], y: [lo, hi]}}} [m]"
-        )
-    allowed = {"height", "mount", "mount_rpy", "mount_rpy_deg", "region", "yaw", "yaw_deg"}
-    sec = section(file, "optimizer.floor", data, allowed)
-    height = sec.number("height") if "height" in sec.data else 0.0
-    rpy_key = sec.one_of("mount_rpy", "mount_rpy_deg")
-    if "mount" in sec.data and rpy_key:
-        sec.fail(rpy_key, "given together with 'mount'", "keep one")
-    rpy = sec.angles("mount_rpy", 3)
-    if rpy is not None:
-        mount, name = euler_to_mat(rpy, "xyz"), "rpy"
-    else:
-        name = sec.data.get("mount", "floor")
-        if not isinstance(name, str) or name not in MOUNTS:
-            sec.fail("mount", f"unknown mount {name!r}", f"use one of {sorted(MOUNTS)}")
-        mount = MOUNTS[name]
-    yaw = sec.angle_interval("yaw") or (-np.pi, np.pi)
-    if "region" not in sec.data:
-        sec.fail("region", "missing", "give region: {box: {x: [lo, hi], y: [lo, hi]}} [m]")
-    reg = section(file, "optimizer.floor.region", sec.data["region"], {"box", "polygon"})
-    if reg.one_of("box", "polygon") is None:
-        reg.fail("box", "missing", "give box: {x: [lo, hi], y: [lo, hi]} or polygon: [[x, y], ...]")
-    polygon = None
-    if "box" in reg.data:
-        bx = section(file, "optimizer.floor.region.box", reg.data["box"], {"x", "y"})
-        for k in ("x", "y"):
-            if k not in bx.data:
-                bx.fail(k, "missing", f"give {k}: [lo, hi] [m]")
-        box = (bx.interval("x"), bx.interval("y"))
-    else:
-        polygon = _polygon(reg, reg.data["polygon"])
-        box = tuple((float(polygon[:, i].min()), float(polygon[:, i].max())) for i in (0, 1))
-    return FloorSpec(height, np.asarray(mount, dtype=float), name, box, polygon, yaw)
-
-
-def _polygon(reg: Fields, v: Any) -> np.ndarray:
-    try:
-        poly = np.asarray(v, dtype=float)
-    except (TypeError, ValueError):
-        poly = np.zeros(0)
-    if poly.ndim != 2 or poly.shape[1] != 2 or len(poly) < 3 or not np.all(np.isfinite(poly)):
-        reg.fail(
-            "polygon",
-            f"must be a list of >= 3 [x, y] points, got {v!r}",
-            "e.g. [[0, 0], [1, 0], [0, 1]] [m]",
-        )
-    x, y = poly[:, 0], poly[:, 1]
-    if abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))) < 1e-12:
-        reg.fail("polygon", "has zero area", "give at least 3 points not on one line")
-    return poly
 
 
 def inside_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
@@ -245,8 +167,9 @@ class BaseMode(ABC):
     lower: np.ndarray
     upper: np.ndarray
 
-    def __init__(self, scene: Scene) -> None:
+    def __init__(self, scene: Problem, score: PopulationFitness | None = None) -> None:
         self.scene = scene
+        self.score = score if score is not None else PopulationFitness(scene)
         self.candidate_evaluations = 0
 
     @abstractmethod
@@ -265,13 +188,13 @@ class BaseMode(ABC):
     def reference(self, x: np.ndarray, *, dense: bool = True) -> tuple[Evaluation, Stored]:
         """Serial reference evaluation of one x (d,) and the values to write back."""
 
-    def fitness(self, x: np.ndarray, *, evaluator: str) -> np.ndarray:
+    def fitness(self, x: np.ndarray) -> np.ndarray:
         """Eq. (25) per row of x (P, d): the best candidate's AMMVR, 0 if none is feasible."""
         x = np.atleast_2d(np.asarray(x, dtype=float))
         out = np.zeros(len(x))
         c = self.candidates(x)
         if len(c.owner):
-            f = population_fitness(self.scene, c.q_start, c.base, evaluator=evaluator)
+            f = self.score(c.q_start, c.base)
             self.candidate_evaluations += len(c.owner)
             np.maximum.at(out, c.owner, f)
         return out
@@ -282,8 +205,13 @@ class FreeBase(BaseMode):
 
     name = "free"
 
-    def __init__(self, scene: Scene, constraints: FreeConstraints | None = None) -> None:
-        super().__init__(scene)
+    def __init__(
+        self,
+        scene: Problem,
+        constraints: FreeConstraints | None = None,
+        score: PopulationFitness | None = None,
+    ) -> None:
+        super().__init__(scene, score)
         self.constraints = constraints or FreeConstraints()
         self.genes = tuple(f"q{i + 1} [rad]" for i in range(scene.robot.n))
         self.lower, self.upper = scene.robot.lower.copy(), scene.robot.upper.copy()
@@ -348,7 +276,9 @@ class FreeBase(BaseMode):
         if fail is not None:
             ev = _infeasible(fail, base, q)
         else:
-            ev = evaluate_at(self.scene, q, base, kinematics=kin, dense=dense)
+            ev = evaluate_at(
+                self.scene, q, base, kinematics=kin, dense=dense, checker=self.score.checker
+            )
         branch = ev.branch
         if branch is None and self.scene.ik == "analytic":
             branch = BRANCHES[int(Puma560IK.from_robot(self.scene.robot).branch_of(q))]
@@ -360,8 +290,10 @@ class FloorBase(BaseMode):
 
     name = "floor"
 
-    def __init__(self, scene: Scene, spec: FloorSpec) -> None:
-        super().__init__(scene)
+    def __init__(
+        self, scene: Problem, spec: FloorSpec, score: PopulationFitness | None = None
+    ) -> None:
+        super().__init__(scene, score)
         self.spec = spec
         self.genes = ("u [m]", "v [m]", "yaw [rad]")
         (u0, u1), (v0, v1) = spec.box
@@ -441,15 +373,31 @@ class FloorBase(BaseMode):
         if fail is not None:
             ev = _infeasible(fail, base, np.zeros(self.scene.robot.n))
         else:
-            ev = evaluate_with_base(self.scene, base, dense=dense)
+            ev = evaluate_with_base(self.scene, base, dense=dense, checker=self.score.checker)
         return ev, Stored(pos, quat, None, ev.branch)
 
 
-def make_mode(scene: Scene, mode: str) -> BaseMode:
-    """The base mode ``mode`` configured from the scene's ``optimizer:`` section."""
-    opt = scene.optimizer or {}
+def make_mode(
+    scene: Problem,
+    mode: str,
+    *,
+    constraints: FreeConstraints | None = None,
+    floor: FloorSpec | None = None,
+    score: PopulationFitness | None = None,
+) -> BaseMode:
+    """The base mode ``mode``.
+
+    Args:
+        scene: The problem.
+        mode: 'free' or 'floor'.
+        constraints: The free mode's base constraints (default none).
+        floor: The floor mode's plane and region (required for 'floor').
+        score: The run's population fitness (default: a batched one of its own).
+    """
     if mode == "free":
-        return FreeBase(scene, parse_constraints(scene.file, opt.get("constraints")))
+        return FreeBase(scene, constraints, score)
     if mode == "floor":
-        return FloorBase(scene, parse_floor(scene.file, opt.get("floor")))
+        if floor is None:
+            raise ValueError("floor: the floor mode needs a FloorSpec (optimizer.floor)")
+        return FloorBase(scene, floor, score)
     raise ValueError(f"mode: unknown {mode!r}; fix: use one of {MODES}")

@@ -9,23 +9,21 @@ from __future__ import annotations
 
 import inspect
 import math
-import time
 from collections.abc import Callable
 
 import numpy as np
 from scipy.optimize import OptimizeResult, differential_evolution
 
-from placement.search.ga import (
-    Archive,
+from placement.search.engine import (
+    ARCHIVE,
     Fitness,
-    GaHistory,
     GaResult,
     GenerationStats,
+    SearchRecord,
     _check_bounds,
     _check_init,
     _check_int,
     _evaluate,
-    _frozen,
 )
 
 # scipy >= 1.15 names the seed `rng`; older releases only know `seed`.
@@ -62,7 +60,7 @@ def run_de(
     progress: Callable[[GenerationStats], None] | None = None,
     init: np.ndarray | None = None,
     stall: int | None = None,
-    archive: int = 2000,
+    archive: int = ARCHIVE,
 ) -> GaResult:
     """Maximise a non-negative batch fitness over a box by differential evolution.
 
@@ -115,55 +113,28 @@ def run_de(
         start = np.clip(lo + rng.random((size, lo.size)) * (hi - lo), lo, hi)
         start[: len(seeds)] = seeds
 
-    t0 = time.perf_counter()
-    kept = Archive(archive, lo.size)
-    hist_best: list[float] = []
-    hist_mean: list[float] = []
-    hist_feas: list[float] = []
-    initial: list[tuple[np.ndarray, float]] = []
-    best_x, best_f, best_gen = np.empty(lo.size), -1.0, 0
-    generation, evaluations, stop_reason = 0, 0, "max_generations"
-
-    def record(f: np.ndarray) -> None:
-        hist_best.append(float(f.max()))
-        hist_mean.append(float(f.mean()))
-        hist_feas.append(float(np.count_nonzero(f > 0)) / len(f))
-        if progress is not None:
-            progress(
-                GenerationStats(
-                    generation,
-                    hist_best[-1],
-                    best_f,
-                    hist_mean[-1],
-                    hist_feas[-1],
-                    evaluations,
-                    time.perf_counter() - t0,
-                )
-            )
+    rec = SearchRecord(lo.size, archive, progress)
+    generation, stop_reason = 0, "max_generations"
 
     def energy(xT: np.ndarray) -> np.ndarray:
-        nonlocal best_x, best_f, best_gen, evaluations
         # scipy's vectorised call passes the batch as columns, (d, S).
         x = np.ascontiguousarray(xT.T)
         f = _evaluate(fitness, x)
-        evaluations += len(f)
-        kept.add(x, f)
-        i = int(np.argmax(f))
-        if f[i] > best_f:
-            best_x, best_f, best_gen = x[i].copy(), float(f[i]), generation
-        if not initial:
+        first = rec.initial is None
+        rec.scored(x, f)
+        rec.improve(x, f, generation)
+        if first:
             # The first call is the initial population, generation 0; later generations
             # are recorded after scipy's selection, in the callback.
-            initial.append((x[i].copy(), float(f[i])))
-            record(f)
+            rec.record(f, generation)
         return -f
 
     def callback(intermediate_result: OptimizeResult) -> None:
         nonlocal generation, stop_reason
         generation += 1
-        record(-np.asarray(intermediate_result.population_energies))
+        rec.record(-np.asarray(intermediate_result.population_energies), generation)
         # As in run_ga, the generation budget wins a tie with the stall test.
-        if stall is not None and generation < maxiter and generation - best_gen >= stall:
+        if stall is not None and generation < maxiter and generation - rec.best_generation >= stall:
             stop_reason = "stall"
             raise StopIteration
 
@@ -182,20 +153,4 @@ def run_de(
         **{_SEED_KEYWORD: seed},
     )
 
-    ax, af = kept.arrays()
-    return GaResult(
-        best_x=_frozen(best_x),
-        best_fitness=best_f,
-        initial_best_x=_frozen(initial[0][0]),
-        initial_best_fitness=initial[0][1],
-        best_generation=best_gen,
-        generations=len(hist_best),
-        evaluations=evaluations,
-        wall_time_s=time.perf_counter() - t0,
-        history=GaHistory(
-            _frozen(np.array(hist_best)), _frozen(np.array(hist_mean)), _frozen(np.array(hist_feas))
-        ),
-        stop_reason=stop_reason,
-        archive_x=ax,
-        archive_fitness=af,
-    )
+    return rec.result(stop_reason)

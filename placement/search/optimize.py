@@ -1,7 +1,8 @@
-"""The optimal location search (Section 4): a GA (or DE) over a base mode, one call per scene.
+"""The optimal location search (Section 4): a GA (or DE) over a base mode, one call per problem.
 
-:func:`optimize` reads the scene's ``optimizer:`` section, lets keyword options override it,
-runs the search with the population fitness of Eq. (25) and re-evaluates the best candidate
+:func:`optimize` runs the search of an :class:`OptimizerConfig` (a scene's ``optimizer:``
+section, :mod:`placement.scene.optimizer_section`, with keyword options applied by
+:func:`with_options`) with the population fitness of Eq. (25) and re-evaluates the best candidate
 with the serial reference (:func:`placement.fitness.evaluation.evaluate_at`, dense), so the reported
 AMMVR, nodes and deviations are those ``placement evaluate`` reproduces from the written
 scene. The scene section (all keys optional)::
@@ -25,15 +26,15 @@ scene. The scene section (all keys optional)::
       floor: {height: 0.0, mount: floor, region: {box: {x: [lo, hi], y: [lo, hi]}},
               yaw_deg: [-180, 180]}                               # floor mode
 
-Errors in the section are :class:`placement.scene.scene.SceneError` naming ``optimizer.<field>``;
-bad keyword options are :class:`OptionError` naming the keyword.
+Errors in the section are :class:`~placement.errors.SceneError` naming ``optimizer.<field>``
+(raised when the scene is read); bad keyword options are :class:`OptionError` naming the
+keyword.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import datetime
-import importlib
 import numbers
 import time
 from collections.abc import Callable
@@ -44,26 +45,24 @@ import numpy as np
 
 from placement.errors import OptionError
 from placement.fitness.evaluation import Evaluation
-from placement.fitness.evaluators import EVALUATORS
-from placement.scene.scene import Scene
+from placement.fitness.evaluators import EVALUATORS, PopulationFitness
+from placement.fitness.problem import Problem
 from placement.search.base_modes import (
     MODES,
     BaseMode,
+    FloorSpec,
+    FreeConstraints,
     Stored,
     make_mode,
-    parse_constraints,
-    parse_floor,
-    section,
 )
 from placement.search.de import run_de
-from placement.search.ga import GaHistory, GaResult, GaSettings, GenerationStats, run_ga
+from placement.search.engine import ARCHIVE, GaHistory, GaResult, GenerationStats
+from placement.search.ga import GaSettings, run_ga
 
 METHODS = ("ga", "de")
 GA_ONLY = ("crossover", "mutation", "elitism")
-ARCHIVE = 2000
 # Archive entries re-evaluated with the reference if the search's best fails there.
 REFERENCE_TRIES = 5
-
 
 
 @dataclass(frozen=True)
@@ -86,28 +85,35 @@ class OptimizerConfig:
             ``init_rounds`` rounds of ``population`` draws, evaluations counted) or
             'random' (the paper's plain random generation 0).
         init_rounds: Redraw rounds for init 'feasible'.
+        constraints: Base constraints of the free mode.
+        floor: Plane and region of the floor mode (required by mode 'floor').
     """
 
     method: str = "ga"
     mode: str = "free"
-    population: int = 200
-    generations: int = 500
-    crossover: float = 0.7
-    mutation: float = 0.03
-    stall: int = 100
-    seed: int = 0
-    elitism: bool = True
+    population: int = GaSettings.population
+    generations: int = GaSettings.generations
+    crossover: float = GaSettings.crossover
+    mutation: float = GaSettings.mutation
+    stall: int = GaSettings.stall
+    seed: int = GaSettings.seed
+    elitism: bool = GaSettings.elitism
     top: int = 1
     min_distance: float = 0.1
     init: str = "feasible"
     init_rounds: int = 10
+    constraints: FreeConstraints = field(default_factory=FreeConstraints)
+    floor: FloorSpec | None = None
 
 
 INITS = ("feasible", "random")
-SECTION_KEYS = {f.name for f in dataclasses.fields(OptimizerConfig)} | {"constraints", "floor"}
+OPTIONS = tuple(
+    f.name for f in dataclasses.fields(OptimizerConfig) if f.name not in ("constraints", "floor")
+)
+"""The settings a keyword option (or a command-line flag) may override."""
 
 
-def _problem(name: str, v: Any) -> tuple[str, str] | None:
+def option_problem(name: str, v: Any) -> tuple[str, str] | None:
     """(problem, fix) when ``v`` is not a valid value of setting ``name``, else None."""
 
     def is_int(x: Any) -> bool:
@@ -132,45 +138,6 @@ def _problem(name: str, v: Any) -> tuple[str, str] | None:
     if name == "min_distance" and (not is_num(v) or v < 0):
         return f"must be a distance >= 0 [m], got {v!r}", "use e.g. 0.1"
     return None
-
-
-def config_from_scene(scene: Scene) -> OptimizerConfig:
-    """The validated ``optimizer:`` section (constraints and floor checked too).
-
-    Raises:
-        SceneError: One line naming ``optimizer.<field>`` and the fix.
-    """
-    sec = section(scene.file, "optimizer", scene.optimizer or {}, SECTION_KEYS)
-    values = {}
-    for key, v in sec.data.items():
-        if key in ("constraints", "floor"):
-            continue
-        bad = _problem(key, v)
-        if bad:
-            sec.fail(key, *bad)
-        values[key] = float(v) if key == "min_distance" else v
-    parse_constraints(scene.file, sec.data.get("constraints"))
-    if values.get("mode") == "floor" or "floor" in sec.data:
-        parse_floor(scene.file, sec.data.get("floor"))
-    return OptimizerConfig(**values)
-
-
-def resolve_evaluator(name: str) -> tuple[str, str | None]:
-    """The evaluator to use and a note when 'batched' falls back to 'serial'.
-
-    The fallback happens only while the module ``placement.fitness.batched`` does not exist; any
-    other import error inside it propagates.
-    """
-    if name not in EVALUATORS:
-        raise OptionError("evaluator", f"unknown {name!r}", f"use one of {list(EVALUATORS)}")
-    if name == "batched":
-        try:
-            importlib.import_module("placement.fitness.batched")
-        except ModuleNotFoundError as exc:
-            if exc.name != "placement.fitness.batched":
-                raise
-            return "serial", "placement.fitness.batched is not available yet: using the serial evaluator"
-    return name, None
 
 
 @dataclass(frozen=True)
@@ -201,7 +168,7 @@ class OptimizationResult:
     """Outcome of :func:`optimize`.
 
     Attributes:
-        scene: The scene optimized.
+        scene: The problem optimized (a :class:`~placement.scene.scene.Scene` from a file).
         config: The settings used (scene section merged with the keyword options).
         evaluator: The evaluator actually used.
         best: The best placement (first of ``candidates``), reference-evaluated (dense).
@@ -220,7 +187,7 @@ class OptimizationResult:
         notes: One-line remarks for the user (evaluator fallback, fewer distinct placements).
     """
 
-    scene: Scene = field(repr=False)
+    scene: Problem = field(repr=False)
     config: OptimizerConfig
     evaluator: str
     best: Candidate
@@ -285,46 +252,42 @@ def _finite_or_none(x: float) -> float | None:
     return float(x) if np.isfinite(x) else None
 
 
-def _merge(scene: Scene, overrides: dict[str, Any]) -> OptimizerConfig:
-    cfg = config_from_scene(scene)
-    given = {k: v for k, v in overrides.items() if v is not None}
+def with_options(config: OptimizerConfig, **options: Any) -> OptimizerConfig:
+    """``config`` with keyword options applied (an option left at None keeps its value).
+
+    Raises:
+        OptionError: An unknown option, a bad value, or a GA-only option with method 'de'.
+    """
+    unknown = sorted(set(options) - set(OPTIONS))
+    if unknown:
+        raise OptionError(unknown[0], "not an option of optimize", "drop it")
+    given = {k: v for k, v in options.items() if v is not None}
     for key, v in given.items():
-        bad = _problem(key, v)
+        bad = option_problem(key, v)
         if bad:
             raise OptionError(key, *bad)
-    method = given.get("method", cfg.method)
+    method = given.get("method", config.method)
     ga_only = [k for k in GA_ONLY if k in given]
     if method == "de" and ga_only:
         raise OptionError(ga_only[0], "applies to method 'ga' only", "drop it, or use method 'ga'")
     if "min_distance" in given:
         given["min_distance"] = float(given["min_distance"])
-    return dataclasses.replace(cfg, **given)
-
-
-def check_options(scene: Scene, *, evaluator: str = "batched", **options: Any) -> OptimizerConfig:
-    """The settings :func:`optimize` would run with; raises what it would raise.
-
-    Raises:
-        SceneError: The scene's optimizer section is wrong.
-        OptionError: A keyword option is wrong.
-    """
-    if evaluator not in EVALUATORS:
-        raise OptionError("evaluator", f"unknown {evaluator!r}", f"use one of {list(EVALUATORS)}")
-    unknown = sorted(set(options) - {f.name for f in dataclasses.fields(OptimizerConfig)})
-    if unknown:
-        raise OptionError(unknown[0], "not an option of optimize", "drop it")
-    return _merge(scene, options)
+    out = dataclasses.replace(config, **given)
+    if out.mode == "floor" and out.floor is None:
+        raise OptionError(
+            "mode",
+            "the floor mode needs the scene's optimizer.floor section (plane and region)",
+            "add optimizer.floor: {height: 0.0, region: {box: {x: [lo, hi], y: [lo, hi]}}}",
+        )
+    return out
 
 
 def _search(
     mode: BaseMode,
     cfg: OptimizerConfig,
-    evaluator: str,
     progress: Callable[[GenerationStats], None] | None,
 ) -> GaResult:
-    def fitness(x: np.ndarray) -> np.ndarray:
-        return mode.fitness(x, evaluator=evaluator)
-
+    fitness = mode.fitness
     init, extra = _initial_population(mode, cfg, fitness)
     if cfg.method == "de":
         res = run_de(
@@ -426,75 +389,41 @@ def _distinct(
 
 
 def optimize(
-    scene: Scene,
+    problem: Problem,
+    config: OptimizerConfig | None = None,
     *,
-    method: str | None = None,
-    mode: str | None = None,
-    population: int | None = None,
-    generations: int | None = None,
-    crossover: float | None = None,
-    mutation: float | None = None,
-    stall: int | None = None,
-    seed: int | None = None,
-    elitism: bool | None = None,
     evaluator: str = "batched",
-    top: int | None = None,
-    min_distance: float | None = None,
-    init: str | None = None,
     progress: Callable[[GenerationStats], None] | None = None,
 ) -> OptimizationResult:
-    """Searches the base placement that maximizes the AMMVR (Eq. 24) of the scene's path.
-
-    Options left at None come from the scene's ``optimizer:`` section, then from
-    :class:`OptimizerConfig`.
+    """Searches the base placement that maximizes the AMMVR (Eq. 24) of the problem's path.
 
     Args:
-        scene: The scene.
-        method: 'ga' (the paper's) or 'de'.
-        mode: 'free' or 'floor' (see :mod:`placement.search.base_modes`).
-        population: Members per generation.
-        generations: Maximum generations, generation 0 included.
-        crossover: p_c (GA only).
-        mutation: p_m per gene (GA only).
-        stall: Generations without improvement before stopping.
-        seed: Seed; the same seed gives a bit-identical result (wall time and date aside).
-        elitism: Keep the best chromosome (GA only).
-        evaluator: 'batched' (falls back to 'serial' while placement.fitness.batched is missing)
-            or 'serial'.
-        top: Number of distinct placements to report.
-        min_distance: Least distance between their base positions [m].
-        init: 'feasible' or 'random' generation 0 (see :class:`OptimizerConfig`).
+        problem: The problem.
+        config: The search settings (default :class:`OptimizerConfig`); see
+            :func:`with_options` to apply keyword options to a scene's section.
+        evaluator: 'batched' (the default; problems with ``ik: newton`` are scored by the
+            serial reference) or 'serial'.
         progress: Called once per generation with the search's statistics.
 
     Returns:
-        The result; ``result.feasible`` is False when every candidate scored 0.
+        The result; ``result.feasible`` is False when every candidate scored 0. The same
+        seed gives a bit-identical result (wall time and date aside).
 
     Raises:
-        SceneError: The scene's optimizer section is wrong.
-        OptionError: A keyword option is wrong.
+        OptionError: A bad evaluator, or mode 'floor' without a floor spec.
     """
     t0 = time.perf_counter()
-    cfg = _merge(
-        scene,
-        {
-            "method": method,
-            "mode": mode,
-            "population": population,
-            "generations": generations,
-            "crossover": crossover,
-            "mutation": mutation,
-            "stall": stall,
-            "seed": seed,
-            "elitism": elitism,
-            "top": top,
-            "min_distance": min_distance,
-            "init": init,
-        },
+    cfg = with_options(config if config is not None else OptimizerConfig())
+    if evaluator not in EVALUATORS:
+        raise OptionError("evaluator", f"unknown {evaluator!r}", f"use one of {list(EVALUATORS)}")
+    score = PopulationFitness(problem, evaluator)
+    notes = []
+    if score.kind != evaluator:
+        notes.append(f"ik: {problem.ik} has no batched evaluator yet: the serial one scored")
+    base_mode = make_mode(
+        problem, cfg.mode, constraints=cfg.constraints, floor=cfg.floor, score=score
     )
-    used, note = resolve_evaluator(evaluator)
-    notes = [note] if note else []
-    base_mode = make_mode(scene, cfg.mode)
-    res = _search(base_mode, cfg, used, progress)
+    res = _search(base_mode, cfg, progress)
     best = _best(base_mode, res)
     initial = _reference(base_mode, res.initial_best_x, dense=True)
     candidates = _distinct(base_mode, res, best, cfg.top, cfg.min_distance)
@@ -504,9 +433,9 @@ def optimize(
             "among the feasible candidates seen; fix: lower --min-distance or raise the budget"
         )
     return OptimizationResult(
-        scene=scene,
+        scene=problem,
         config=cfg,
-        evaluator=used,
+        evaluator=score.kind,
         best=best,
         initial_best=initial,
         candidates=candidates,

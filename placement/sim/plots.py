@@ -36,8 +36,8 @@ from matplotlib.figure import Figure
 
 from placement.files import atomic_path
 from placement.fitness.evaluation import Evaluation, evaluate, evaluate_at
+from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
-from placement.scene.scene import Scene
 
 COLORS = ("#d1495b", "#00798c", "#edae49", "#30638e")
 """Series colours: the first placement (e.g. the initial best) red, the second teal."""
@@ -63,11 +63,11 @@ def _title(label: str, ev: Evaluation) -> str:
     return f"{label} (AMMVR = {ev.ammvr:.5f})"
 
 
-def _time(scene: Scene, s: np.ndarray) -> np.ndarray:
+def _time(scene: Problem, s: np.ndarray) -> np.ndarray:
     return np.asarray(scene.speed_law.time(s, scene.path.length), dtype=float)
 
 
-def plot_deviation(scene: Scene, evals: Mapping[str, Evaluation], out: Path) -> Path:
+def plot_deviation(scene: Problem, evals: Mapping[str, Evaluation], out: Path) -> Path:
     """Fig. 6: position and orientation deviations along the path, with the tolerances."""
     fig = Figure(figsize=(8, 5.5), layout="constrained")
     ax_p, ax_o = fig.subplots(2, 1, sharex=True)
@@ -91,7 +91,7 @@ def plot_deviation(scene: Scene, evals: Mapping[str, Evaluation], out: Path) -> 
     return _save(fig, out / "deviation.png")
 
 
-def plot_mvr(scene: Scene, label: str, ev: Evaluation, out: Path, color: str) -> Path:
+def plot_mvr(scene: Problem, label: str, ev: Evaluation, out: Path, color: str) -> Path:
     """Figs. 7-8: MVR along the path (dense spline), the node MVRs and the AMMVR line."""
     fig = Figure(figsize=(8, 4.2), layout="constrained")
     ax = fig.subplots()
@@ -150,7 +150,7 @@ def plot_convergence(history: Mapping[str, Any], out: Path, title: str = "") -> 
 
 
 def _joint_grid(
-    scene: Scene,
+    scene: Problem,
     evals: Mapping[str, Evaluation],
     key: str,
     ylabel: str,
@@ -183,12 +183,12 @@ def _joint_grid(
     return _save(fig, file)
 
 
-def plot_joint_angles(scene: Scene, evals: Mapping[str, Evaluation], out: Path) -> Path:
+def plot_joint_angles(scene: Problem, evals: Mapping[str, Evaluation], out: Path) -> Path:
     """Fig. 11: joint angles along the trajectory, placements overlaid."""
     return _joint_grid(scene, evals, "q", "[deg]", "joint angles", out / "joint_angles.png")
 
 
-def plot_joint_speeds(scene: Scene, evals: Mapping[str, Evaluation], out: Path) -> Path:
+def plot_joint_speeds(scene: Problem, evals: Mapping[str, Evaluation], out: Path) -> Path:
     """Fig. 12: joint speeds along the trajectory, with each one's share of its limit."""
     return _joint_grid(
         scene,
@@ -201,7 +201,7 @@ def plot_joint_speeds(scene: Scene, evals: Mapping[str, Evaluation], out: Path) 
     )
 
 
-def plot_max_min_variation(scene: Scene, evals: Mapping[str, Evaluation], out: Path) -> Path:
+def plot_max_min_variation(scene: Problem, evals: Mapping[str, Evaluation], out: Path) -> Path:
     """Fig. 13: max - min of each joint's angle and speed, and the sums over the joints."""
     n = scene.robot.n
     fig = Figure(figsize=(9, 4.2), layout="constrained")
@@ -227,7 +227,7 @@ def plot_max_min_variation(scene: Scene, evals: Mapping[str, Evaluation], out: P
     return _save(fig, out / "max_min_variation.png")
 
 
-def plot_tcp_speed(scene: Scene, evals: Mapping[str, Evaluation], out: Path) -> Path:
+def plot_tcp_speed(scene: Problem, evals: Mapping[str, Evaluation], out: Path) -> Path:
     """Fig. 14: magnitudes of the TCP's linear and angular velocity, J q_dot."""
     fig = Figure(figsize=(8, 5.5), layout="constrained")
     ax_v, ax_w = fig.subplots(2, 1, sharex=True)
@@ -246,7 +246,7 @@ def plot_tcp_speed(scene: Scene, evals: Mapping[str, Evaluation], out: Path) -> 
     return _save(fig, out / "tcp_speed.png")
 
 
-def plot_twist(scene: Scene, evals: Mapping[str, Evaluation], out: Path) -> Path:
+def plot_twist(scene: Problem, evals: Mapping[str, Evaluation], out: Path) -> Path:
     """Fig. 15: the six twist coordinates [v; omega] of the TCP in the world frame."""
     fig = Figure(figsize=(9, 6.8), layout="constrained")
     axes = fig.subplots(3, 2, sharex=True)
@@ -269,7 +269,7 @@ def plot_twist(scene: Scene, evals: Mapping[str, Evaluation], out: Path) -> Path
 
 
 def plot_placements(
-    scene: Scene,
+    scene: Problem,
     evaluations: Mapping[str, Evaluation],
     out_dir: str | Path,
     *,
@@ -348,7 +348,7 @@ def _q_and_base(d: Mapping[str, Any], where: str) -> tuple[np.ndarray, Pose]:
     return q, Pose.from_quat(pos, quat / np.linalg.norm(quat))
 
 
-def plot_result(scene: Scene, result: Mapping[str, Any], out_dir: str | Path) -> list[Path]:
+def plot_result(scene: Problem, result: Mapping[str, Any], out_dir: str | Path) -> list[Path]:
     """All figures of a result file: the optimum against the initial generation's best.
 
     Both placements are re-evaluated densely with :func:`evaluate_at`.
@@ -370,6 +370,8 @@ def plot_result(scene: Scene, result: Mapping[str, Any], out_dir: str | Path) ->
     return plot_placements(scene, evals, out_dir, history=history)
 
 
-def plot_scene(scene: Scene, out_dir: str | Path, *, label: str = "scene placement") -> list[Path]:
+def plot_scene(
+    scene: Problem, out_dir: str | Path, *, label: str = "scene placement"
+) -> list[Path]:
     """All figures of the scene's own placement (no history, a single series)."""
     return plot_placements(scene, {label: evaluate(scene, dense=True)}, out_dir)

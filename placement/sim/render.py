@@ -1,42 +1,42 @@
 """Offscreen videos and posters of placements: the spline trajectory replayed in MuJoCo.
 
 Each placement is a ``(q_start, base, nodes)`` triple (:class:`Placed`): the robot is
-attached at ``base`` in the scene's workcell (:func:`placement.sim.workcell.assemble`), the
+attached at ``base`` in the scene's workcell (:func:`placement.cell.workcell.assemble`), the
 desired path and the nodes are drawn, and the joint-space spline through the nodes
 (:class:`placement.fitness.trajectory.SplineTrajectory`) is played under the scene's speed law.
 A TCP trace grows behind the tool. With two placements the two views are rendered side by
 side into one frame (each with its own model and renderer), e.g. the best of the GA's
 first generation against the optimum, each captioned with its AMMVR.
 
-Rendering is offscreen through ``mujoco.Renderer`` with ``MUJOCO_GL=egl`` (Mesa's EGL runs
-on the CPU; no GPU or display needed). Videos are H.264 MP4 written by ``mediapy`` with the
-ffmpeg of the ``imageio-ffmpeg`` wheel; frames are streamed, so memory stays flat with the
-video's length. Files are written to a temporary name and renamed.
+Rendering is offscreen through ``mujoco.Renderer``, by default with EGL on Linux (Mesa's EGL
+runs on the CPU; no GPU or display needed); a ``MUJOCO_GL`` you set wins, and importing this
+module changes no environment variable (:mod:`placement.sim.gl` chooses the backend). Videos
+are H.264 MP4 written by ``mediapy`` with the ffmpeg of the ``imageio-ffmpeg`` wheel; frames
+are streamed, so memory stays flat with the video's length. Files are written to a temporary
+name and renamed.
 """
 
 from __future__ import annotations
 
-import os
-
-os.environ.setdefault("MUJOCO_GL", "egl")
-
 import itertools
 import numbers
+import os
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, NamedTuple
+from typing import Any
 
 import mujoco
 import numpy as np
 
+from placement.cell.workcell import Workcell, assemble, default_path_radius
 from placement.errors import RenderError
 from placement.files import atomic_path
-from placement.fitness.evaluation import NodeReport
-from placement.fitness.trajectory import SplineTrajectory
+from placement.fitness.problem import Problem
+from placement.fitness.trajectory import Placed, SplineTrajectory, ammvr_of, nodes_from_dicts
 from placement.geometry.pose import Pose
-from placement.scene.scene import Scene
-from placement.sim.workcell import Workcell, assemble, default_path_radius
+from placement.sim import gl
+from placement.sim.gl import GL_FIX
 
 TRACE_RGBA = (1.0, 0.45, 0.05, 1.0)
 """Colour of the TCP trace (orange)."""
@@ -52,65 +52,6 @@ QUALITY = {
 """Render presets. On Mesa's CPU rasterizer (640x480, 2 cores) a frame takes about 30 ms
 with neither shadows nor multisampling (draft), 100 ms with shadows (standard) and 300 ms
 or more with the model's multisampling and floor reflections too (high)."""
-GL_FIX = (
-    "fix: install the EGL and Mesa libraries (apt-get install libegl1 libgl1-mesa-dri), "
-    "or set MUJOCO_GL=osmesa (apt-get install libosmesa6)"
-)
-
-
-
-class Placed(NamedTuple):
-    """One placement to render.
-
-    Attributes:
-        q_start: Start configuration q_s [rad] (n,).
-        base: Base pose in the world [m, rotation matrix].
-        nodes: The trajectory's nodes, sorted by s (NodeReport, or dicts as in a result
-            file), at least two.
-    """
-
-    q_start: np.ndarray
-    base: Pose
-    nodes: Sequence[Any]
-
-
-def nodes_from_dicts(nodes: Sequence[dict[str, Any]], *, where: str = "nodes") -> list[NodeReport]:
-    """Nodes of a result file (``{s, q, dq_ds, qdot, mvr, ...}``) as NodeReport objects.
-
-    Raises:
-        ValueError: Naming the node and the missing or malformed field.
-    """
-    out = []
-    for i, d in enumerate(nodes):
-        if isinstance(d, NodeReport):
-            out.append(d)
-            continue
-        if not isinstance(d, dict):
-            raise ValueError(f"{where}[{i}]: must be a mapping, got {type(d).__name__}")
-        try:
-            out.append(
-                NodeReport(
-                    s=float(d["s"]),
-                    q=np.asarray(d["q"], dtype=float),
-                    dq_ds=np.asarray(d["dq_ds"], dtype=float),
-                    qdot=np.asarray(d.get("qdot", np.zeros_like(d["q"])), dtype=float),
-                    mvr=float(d["mvr"]) if d.get("mvr") is not None else float("nan"),
-                    manipulability=float(d.get("manipulability") or float("nan")),
-                    condition=float(d.get("condition") or float("nan")),
-                    sigma_min=float(d.get("sigma_min") or float("nan")),
-                )
-            )
-        except KeyError as exc:
-            raise ValueError(f"{where}[{i}].{exc.args[0]}: missing") from None
-        except (TypeError, ValueError):
-            raise ValueError(f"{where}[{i}]: malformed numbers") from None
-    return out
-
-
-def ammvr_of(nodes: Sequence[NodeReport]) -> float:
-    """min of the node MVRs (Eq. 23), NaN when the nodes carry none."""
-    values = [n.mvr for n in nodes if np.isfinite(n.mvr)]
-    return float(min(values)) if values else float("nan")
 
 
 # ----------------------------------------------------------------------------- validation
@@ -137,7 +78,7 @@ def _positive_float(name: str, value: Any) -> float:
     return float(value)
 
 
-def _check_placements(scene: Scene, placements: Any) -> list[Placed]:
+def _check_placements(scene: Problem, placements: Any) -> list[Placed]:
     if isinstance(placements, Placed) or (
         isinstance(placements, tuple) and len(placements) == 3 and isinstance(placements[1], Pose)
     ):
@@ -191,32 +132,6 @@ def _check_camera(camera: Any) -> str | None:
 # ------------------------------------------------------------------------------ rendering
 
 
-def _gl_context_class() -> None:
-    """Makes ``mujoco.Renderer`` use the context that MUJOCO_GL names now.
-
-    MuJoCo picks its OpenGL backend when ``mujoco`` is first imported; the placement
-    modules import it before this one, so a MUJOCO_GL set here would come too late.
-    """
-    from mujoco.rendering.classic import gl_context
-
-    wanted = os.environ.get("MUJOCO_GL", "").lower().strip()
-    if getattr(gl_context, "_MUJOCO_GL", wanted) == wanted:
-        return
-    try:
-        if wanted == "egl":
-            from mujoco.egl import GLContext
-        elif wanted == "osmesa":
-            from mujoco.osmesa import GLContext
-        else:
-            return
-    except Exception as exc:
-        raise RenderError(
-            f"offscreen OpenGL (MUJOCO_GL={wanted}) is unavailable: {_first_line(exc)}; {GL_FIX}"
-        ) from None
-    gl_context.GLContext = GLContext
-    gl_context._MUJOCO_GL = wanted
-
-
 def _umask_permissions(path: Path) -> None:
     """Gives a finished temporary file the usual permissions (mkstemp makes it 0600)."""
     mask = os.umask(0)
@@ -243,21 +158,26 @@ def make_renderer(
     The model's offscreen buffer is enlarged to fit, and its multisampling set by
     ``quality`` (see :data:`QUALITY`).
 
+    The OpenGL backend is :func:`placement.sim.gl.requested_backend`: ``MUJOCO_GL`` if set,
+    else EGL on Linux (MuJoCo's default elsewhere), even if MuJoCo was imported first.
+
     Raises:
         RenderError: When no offscreen OpenGL context can be made (names the remedy).
     """
     samples = QUALITY[_check_quality(quality)][0]
     if samples is not None:
         model.vis.quality.offsamples = samples
-    _gl_context_class()
+    backend = gl.requested_backend()
+    if backend is not None:
+        gl.use_renderer_backend(backend)
     model.vis.global_.offwidth = max(int(model.vis.global_.offwidth), width)
     model.vis.global_.offheight = max(int(model.vis.global_.offheight), height)
     try:
         return mujoco.Renderer(model, height=height, width=width, max_geom=20000)
     except Exception as exc:
-        backend = os.environ.get("MUJOCO_GL", "")
+        which = "MuJoCo's default" if backend is None else f"MUJOCO_GL={backend}"
         raise RenderError(
-            f"offscreen OpenGL (MUJOCO_GL={backend}) failed: {_first_line(exc)}; {GL_FIX}"
+            f"offscreen OpenGL ({which}) failed: {_first_line(exc)}; {GL_FIX}"
         ) from None
 
 
@@ -273,7 +193,9 @@ class _Side:
     ammvr: float
 
 
-def _free_camera(sides: Sequence[_Side], scene: Scene, width: int, height: int) -> mujoco.MjvCamera:
+def _free_camera(
+    sides: Sequence[_Side], scene: Problem, width: int, height: int
+) -> mujoco.MjvCamera:
     """A free camera that frames the path and the robot over the whole trajectory.
 
     The camera looks at the centre of the bounding box of the path and of the robot's
@@ -418,7 +340,7 @@ class _Stage:
 
     def __init__(
         self,
-        scene: Scene,
+        scene: Problem,
         placements: list[Placed],
         width: int,
         height: int,
@@ -538,7 +460,7 @@ def _times(duration_video: float, fps: float, duration_traj: float) -> np.ndarra
 
 
 def iter_frames(
-    scene: Scene,
+    scene: Problem,
     placements: Sequence[Placed] | Placed,
     *,
     width: int = 640,
@@ -571,7 +493,7 @@ def iter_frames(
 
 
 def render_video(
-    scene: Scene,
+    scene: Problem,
     placements: Sequence[Placed] | Placed,
     out_path: str | Path,
     *,
@@ -648,7 +570,7 @@ def render_video(
 
 
 def render_poster(
-    scene: Scene,
+    scene: Problem,
     placements: Sequence[Placed] | Placed,
     out_path: str | Path,
     *,

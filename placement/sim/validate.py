@@ -50,16 +50,16 @@ import mujoco
 import numpy as np
 
 from placement.errors import NoTrajectoryError
+from placement.files import json_ready
 from placement.fitness.approximation import Tolerance
+from placement.fitness.collision import CollisionChecker
 from placement.fitness.evaluation import NodeReport, evaluate
-from placement.fitness.trajectory import SplineTrajectory
+from placement.fitness.problem import Problem
+from placement.fitness.trajectory import Placed, SplineTrajectory, nodes_from_dicts
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import mat_angle
 from placement.robot.kinematics import MujocoKinematics
 from placement.robot.model import Robot
-from placement.scene.result import json_ready
-from placement.scene.scene import Scene
-from placement.sim.render import Placed, nodes_from_dicts
 
 ACCEL_LIMITS_NUMERIC = "joint_accel_limits"
 """Custom numeric of the robot model with joint-acceleration limits [rad/s^2]."""
@@ -89,7 +89,6 @@ REPLAYED_FAILURES = ("joint_speed", "collision")
 """Fitness verdicts that the replay checks itself (a placement rejected so is replayed)."""
 NODE_Q_TOLERANCE = 1e-6
 """Largest difference between q_start and the first node's q [rad]."""
-
 
 
 @dataclass(frozen=True)
@@ -185,7 +184,7 @@ class ValidationReport:
 # ------------------------------------------------------------------------------ inputs
 
 
-def scene_placement(scene: Scene) -> tuple[Placed, str | None]:
+def scene_placement(scene: Problem) -> tuple[Placed, str | None]:
     """The scene's own placement and the nodes of its spline, as ``validate`` replays it.
 
     The nodes come from :func:`placement.fitness.evaluation.evaluate`. When the fitness rejects
@@ -229,8 +228,10 @@ def scene_placement(scene: Scene) -> tuple[Placed, str | None]:
 def _check_inputs(
     scene: Any, q_start: Any, base: Any, nodes: Any, dt: Any, tracking_tolerance: Any
 ) -> tuple[np.ndarray, Pose, list[NodeReport], float, Tolerance]:
-    if not isinstance(scene, Scene):
-        raise TypeError(f"scene: must be a placement.scene.scene.Scene, got {type(scene).__name__}")
+    if not isinstance(scene, Problem):
+        raise TypeError(
+            f"scene: must be a placement.fitness.problem.Problem, got {type(scene).__name__}"
+        )
     n = scene.robot.n
     try:
         q = np.asarray(q_start, dtype=float)
@@ -388,7 +389,7 @@ def _fraction_check(
 
 
 def _path_deviation(
-    scene: Scene, kin: MujocoKinematics, base: Pose, times: np.ndarray, q: np.ndarray
+    scene: Problem, kin: MujocoKinematics, base: Pose, times: np.ndarray, q: np.ndarray
 ) -> CheckResult:
     s = scene.speed_law.arc_length(times, scene.path.length)
     actual = kin.forward(q, base)
@@ -442,15 +443,13 @@ def _joint_limits(robot: Robot, times: np.ndarray, q: np.ndarray) -> CheckResult
     return CheckResult("joint_limits", passed, figures, message)
 
 
-def _collisions(scene: Scene, base: Pose, times: np.ndarray, q: np.ndarray) -> CheckResult:
-    from placement.fitness.collision import checker_for
-
+def _collisions(scene: Problem, base: Pose, times: np.ndarray, q: np.ndarray) -> CheckResult:
     spacing = float(times[1] - times[0])
     stride = max(1, math.floor(COLLISION_STEP / spacing + 1e-9))
     idx = np.arange(0, len(times), stride)
     if idx[-1] != len(times) - 1:
         idx = np.append(idx, len(times) - 1)
-    checker = checker_for(scene)
+    checker = CollisionChecker(scene)
     s = scene.speed_law.arc_length(times[idx], scene.path.length)
     contact = checker.first_contact(base, q[idx], np.atleast_1d(s))
     figures: dict[str, Any] = {
@@ -513,7 +512,7 @@ def _servos(model: mujoco.MjModel, robot: Robot) -> tuple[np.ndarray, np.ndarray
 
 
 def _closed_loop(
-    scene: Scene,
+    scene: Problem,
     kin: MujocoKinematics,
     base: Pose,
     traj: SplineTrajectory,
@@ -613,7 +612,7 @@ def _closed_loop(
 
 
 def validate(
-    scene: Scene,
+    scene: Problem,
     q_start: np.ndarray,
     base: Pose,
     nodes: Sequence[Any],

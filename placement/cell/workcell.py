@@ -1,4 +1,4 @@
-"""Scene assembly: the robot at a base pose inside a workcell, with the desired path drawn.
+"""Workcell assembly: the robot at a base pose inside a cell, with the desired path drawn.
 
 A scene may name an MJCF workcell (a top-level key of the scene file)::
 
@@ -27,16 +27,17 @@ import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path as FilePath
-from typing import Any
+from typing import Any, Protocol
 
 import mujoco
 import numpy as np
 
+from placement.errors import SceneError
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import mat_to_quat, quat_to_mat
-from placement.scene.scene import Scene, SceneError
+from placement.path.path import Path
+from placement.robot.model import Robot
 
-WORKCELL_KEYS = {"model", "frame"}
 ROBOT_PREFIX = "robot/"
 PATH_BODY = "path"
 PATH_GROUP = 1
@@ -84,6 +85,17 @@ class WorkcellConfig:
 
     model: FilePath | None = None
     frame: str | None = None
+
+
+class CellProblem(Protocol):
+    """What assembling a cell reads of a problem (:class:`placement.fitness.problem.Problem`
+    has these attributes; the cell layer sits below it, so it names them here)."""
+
+    name: str
+    file: FilePath
+    robot: Robot
+    path: Path
+    workcell: WorkcellConfig
 
 
 @dataclass
@@ -167,49 +179,6 @@ def _kinematics(model: mujoco.MjModel, data: mujoco.MjData) -> None:
     mujoco.mj_camlight(model, data)
 
 
-def workcell_config(scene: Scene) -> WorkcellConfig:
-    """Reads and validates the scene's ``workcell:`` section.
-
-    Raises:
-        SceneError: One line naming the scene file, the field and the fix.
-    """
-    raw = scene.raw.get("workcell") if isinstance(scene.raw, dict) else None
-    if raw is None:
-        return WorkcellConfig()
-    where = f"{scene.file}: workcell"
-    if not isinstance(raw, dict):
-        raise SceneError(
-            f"{where}: must be a mapping, got {type(raw).__name__}; "
-            "fix: write workcell: {model: ../models/cells/NAME.xml, frame: SITE}"
-        )
-    unknown = sorted(set(raw) - WORKCELL_KEYS)
-    if unknown:
-        raise SceneError(
-            f"{where}.{unknown[0]}: unknown key; fix: use one of {sorted(WORKCELL_KEYS)}"
-        )
-    if "model" not in raw:
-        raise SceneError(
-            f"{where}.model: missing; fix: give the cell's MJCF file, relative to the scene file"
-        )
-    if not isinstance(raw["model"], str) or not raw["model"].strip():
-        raise SceneError(
-            f"{where}.model: must be a file name, got {raw['model']!r}; "
-            "fix: e.g. model: ../models/cells/pipe_cell.xml"
-        )
-    model = (scene.file.parent / raw["model"]).resolve()
-    if not model.is_file():
-        raise SceneError(
-            f"{where}.model: file {model} not found; fix: give the path relative to the scene"
-        )
-    frame = raw.get("frame")
-    if frame is not None and (not isinstance(frame, str) or not frame.strip()):
-        raise SceneError(
-            f"{where}.frame: must be the name of a site or frame of the cell, got {frame!r}; "
-            "fix: e.g. frame: robot_mount, or drop the key to attach at the world origin"
-        )
-    return WorkcellConfig(model, frame)
-
-
 def _node_arc_lengths(nodes: Sequence[Any] | None, length: float) -> np.ndarray:
     """Arc lengths of nodes given as NodeReport-like objects, dicts with 's', or numbers."""
     if nodes is None:
@@ -257,7 +226,7 @@ def _check_options(base: Pose, path_samples: Any, path_radius: Any, prefix: Any)
         raise ValueError(f"prefix: must be a non-empty string, got {prefix!r}")
 
 
-def default_path_radius(scene: Scene, bases: Sequence[Pose]) -> float:
+def default_path_radius(scene: CellProblem, bases: Sequence[Pose]) -> float:
     """A path-capsule radius [m] visible at the scale of the path and the robot bases."""
     pts = scene.path.position(np.linspace(0.0, scene.path.length, 64))
     pts = np.vstack([pts, *[np.asarray(b.pos)[None] for b in bases]])
@@ -265,7 +234,7 @@ def default_path_radius(scene: Scene, bases: Sequence[Pose]) -> float:
     return max(0.0025 * extent, 5e-4)
 
 
-def _load_spec(file: FilePath, scene: Scene, field_name: str) -> mujoco.MjSpec:
+def _load_spec(file: FilePath, scene: CellProblem, field_name: str) -> mujoco.MjSpec:
     try:
         return mujoco.MjSpec.from_file(str(file))
     except Exception as exc:  # MuJoCo raises ValueError with a multi-line text
@@ -275,7 +244,7 @@ def _load_spec(file: FilePath, scene: Scene, field_name: str) -> mujoco.MjSpec:
         ) from None
 
 
-def _compile(spec: mujoco.MjSpec, scene: Scene, what: str) -> mujoco.MjModel:
+def _compile(spec: mujoco.MjSpec, scene: CellProblem, what: str) -> mujoco.MjModel:
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # attach conflicts are reported by MuJoCo itself
@@ -288,7 +257,7 @@ def _compile(spec: mujoco.MjSpec, scene: Scene, what: str) -> mujoco.MjModel:
         ) from None
 
 
-def _default_world(scene: Scene, base: Pose) -> mujoco.MjSpec:
+def _default_world(scene: CellProblem, base: Pose) -> mujoco.MjSpec:
     """Sky, a ground plane below the path and the base, and lights, sized to the scene."""
     pts = scene.path.position(np.linspace(0.0, scene.path.length, 64))
     pts = np.vstack([pts, base.pos[None]])
@@ -313,7 +282,9 @@ def _body_world_pose(model: mujoco.MjModel, body_id: int) -> Pose:
     return Pose(data.xpos[body_id].copy(), data.xmat[body_id].reshape(3, 3).copy())
 
 
-def _mount(cell: mujoco.MjSpec, config: WorkcellConfig, scene: Scene) -> tuple[Any, Pose, Pose]:
+def _mount(
+    cell: mujoco.MjSpec, config: WorkcellConfig, scene: CellProblem
+) -> tuple[Any, Pose, Pose]:
     """The spec element to attach under, its world pose and the mount's world pose."""
     if config.frame is None:
         return cell.worldbody, Pose.identity(), Pose.identity()
@@ -347,7 +318,7 @@ def _mount(cell: mujoco.MjSpec, config: WorkcellConfig, scene: Scene) -> tuple[A
 
 def _add_path(
     cell: mujoco.MjSpec,
-    scene: Scene,
+    scene: CellProblem,
     node_s: np.ndarray,
     samples: int,
     radius: float,
@@ -404,7 +375,7 @@ def _add_path(
 
 
 def assemble(
-    scene: Scene,
+    scene: CellProblem,
     base: Pose,
     *,
     nodes: Sequence[Any] | None = None,
@@ -436,7 +407,7 @@ def assemble(
     base = Pose(np.asarray(base.pos, dtype=float), np.asarray(base.rot, dtype=float))
     node_s = _node_arc_lengths(nodes, scene.path.length)
     radius = float(path_radius) if path_radius is not None else default_path_radius(scene, [base])
-    config = workcell_config(scene)
+    config = scene.workcell
     if config.model is not None:
         cell = _load_spec(config.model, scene, "workcell.model")
     else:

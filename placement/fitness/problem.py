@@ -1,0 +1,106 @@
+"""The path-following problem a base placement is scored on.
+
+A :class:`Problem` gathers what the fitness of Eq. (25) needs: the robot and its IK, the
+6-D path X_d(s) with its speed law s(t), the tolerances and checks of the approximation
+(Fig. 4, Eq. 10-16), the MVR weights (Eq. 22), the collision settings and the workcell the
+robot stands in, and the placement under study. The scene file is one way to build it
+(:class:`placement.scene.scene.Scene` extends it with the file's other sections); scripts
+may build one directly. Everything in the fitness, search and simulation layers reads a
+problem, never a file.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path as FilePath
+
+import numpy as np
+
+from placement.cell.workcell import WorkcellConfig
+from placement.fitness.approximation import ApproximationOptions, Tolerance
+from placement.fitness.mvr import MvrWeights
+from placement.path.path import Path
+from placement.path.speed_law import SpeedLaw
+from placement.robot.model import Robot
+
+IK_SOLVERS = ("analytic", "newton")
+"""``analytic``: the closed form of the arm's family; ``newton``: damped Newton, any arm."""
+
+
+@dataclass(frozen=True)
+class Placement:
+    """A base placement under study.
+
+    Attributes:
+        q_start: Start configuration q_s [rad] (the free base of Fig. 2 follows), or None.
+        pos: Base position [m], or None.
+        quat: Base orientation (w, x, y, z), or None.
+        branch: IK branch name used with a pose and no q_s, or None for the best.
+    """
+
+    q_start: np.ndarray | None = None
+    pos: np.ndarray | None = None
+    quat: np.ndarray | None = None
+    branch: str | None = None
+
+    @property
+    def given(self) -> bool:
+        """Whether a q_s or a base pose is set."""
+        return self.q_start is not None or self.pos is not None
+
+
+@dataclass(frozen=True)
+class CollisionOptions:
+    """How the motion is checked for contacts (robot vs cell, robot vs itself).
+
+    Attributes:
+        enabled: Reject placements whose motion touches the cell or the robot itself.
+        samples_per_segment: Configurations checked between two nodes (nodes included).
+        margin: Penetration depth tolerated [m] (0: any touching contact counts).
+    """
+
+    enabled: bool = False
+    samples_per_segment: int = 8
+    margin: float = 0.0
+
+
+@dataclass(frozen=True)
+class Problem:
+    """A robot, a path and the rules its placement is scored by.
+
+    Attributes:
+        name: A short name (reports, file names).
+        file: The file it was read from (messages; relative paths), or a stand-in.
+        robot: The arm.
+        ik: 'analytic' or 'newton' (:data:`IK_SOLVERS`).
+        path: The desired 6-D path X_d(s).
+        speed_law: s(t) along the path.
+        weights: W_x and W_q of the MVR (Eq. 22).
+        options: The approximation's tolerances and checks; ``options.tolerance`` is the
+            one tolerance of the problem.
+        placement: The placement under study (may be empty).
+        collisions: Collision settings, or None (collision-blind, as in the paper).
+        workcell: The cell the robot stands in (default: a plain world).
+    """
+
+    name: str
+    file: FilePath
+    robot: Robot
+    ik: str
+    path: Path
+    speed_law: SpeedLaw
+    weights: MvrWeights
+    options: ApproximationOptions
+    placement: Placement = field(default_factory=Placement)
+    collisions: CollisionOptions | None = None
+    workcell: WorkcellConfig = field(default_factory=WorkcellConfig)
+
+    @property
+    def tolerance(self) -> Tolerance:
+        """Delta P_max [m] and Delta O_max [rad] (Eq. 10-12), i.e. ``options.tolerance``."""
+        return self.options.tolerance
+
+    @property
+    def collision_checked(self) -> bool:
+        """Whether the fitness checks contacts."""
+        return self.collisions is not None and self.collisions.enabled

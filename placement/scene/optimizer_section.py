@@ -1,0 +1,117 @@
+"""The ``optimizer:`` section of a scene file, read into the search's settings.
+
+The keys and their meaning are those of :class:`placement.search.optimize.OptimizerConfig`
+(its defaults stand for every key left out); ``constraints`` (free mode) and ``floor``
+(floor mode) are read into :class:`~placement.search.base_modes.FreeConstraints` and
+:class:`~placement.search.base_modes.FloorSpec`. Errors name ``optimizer.<field>``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path as FilePath
+from typing import Any
+
+import numpy as np
+
+from placement.errors import SceneError
+from placement.geometry.rotations import euler_to_mat
+from placement.scene.fields import Fields
+from placement.search.base_modes import MOUNTS, FloorSpec, FreeConstraints
+from placement.search.optimize import OPTIONS, OptimizerConfig, option_problem
+
+SECTION_KEYS = {*OPTIONS, "constraints", "floor"}
+
+
+def section(file: FilePath, prefix: str, data: Any, allowed: set[str]) -> Fields:
+    """A reader of one mapping of the ``optimizer:`` section; errors name its fields."""
+    return Fields(file, prefix, data, allowed, error=SceneError)
+
+
+def optimizer_from_dict(data: Any, file: FilePath) -> OptimizerConfig:
+    """The validated ``optimizer:`` section (None or empty: every default).
+
+    Raises:
+        SceneError: One line naming ``optimizer.<field>`` and the fix.
+    """
+    sec = section(file, "optimizer", data if data is not None else {}, SECTION_KEYS)
+    values: dict[str, Any] = {}
+    for key, v in sec.data.items():
+        if key in ("constraints", "floor"):
+            continue
+        bad = option_problem(key, v)
+        if bad:
+            sec.fail(key, *bad)
+        values[key] = float(v) if key == "min_distance" else v
+    values["constraints"] = parse_constraints(file, sec.data.get("constraints"))
+    if values.get("mode") == "floor" or "floor" in sec.data:
+        values["floor"] = parse_floor(file, sec.data.get("floor"))
+    return OptimizerConfig(**values)
+
+
+def parse_constraints(file: FilePath, data: Any) -> FreeConstraints:
+    """Reads ``optimizer.constraints`` (free mode)."""
+    if data is None:
+        return FreeConstraints()
+    sec = section(file, "optimizer.constraints", data, {"base_z", "max_tilt", "max_tilt_deg"})
+    base_z = sec.interval("base_z") if "base_z" in sec.data else None
+    tilt = sec.angle("max_tilt")
+    if tilt is not None and not 0.0 <= tilt <= np.pi:
+        sec.fail(sec.one_of("max_tilt", "max_tilt_deg"), "must be in [0, 180] deg", "e.g. 20")
+    return FreeConstraints(base_z, tilt)
+
+
+def parse_floor(file: FilePath, data: Any) -> FloorSpec:
+    """Reads ``optimizer.floor`` (floor mode)."""
+    if data is None:
+        raise SceneError(
+            f"{file}: optimizer.floor: missing for mode floor; fix: add floor: "
+            "{height: 0.0, region: {box: {x: [lo, hi], y: [lo, hi]}}} [m]"
+        )
+    allowed = {"height", "mount", "mount_rpy", "mount_rpy_deg", "region", "yaw", "yaw_deg"}
+    sec = section(file, "optimizer.floor", data, allowed)
+    height = sec.number("height") if "height" in sec.data else 0.0
+    rpy_key = sec.one_of("mount_rpy", "mount_rpy_deg")
+    if "mount" in sec.data and rpy_key:
+        sec.fail(rpy_key, "given together with 'mount'", "keep one")
+    rpy = sec.angles("mount_rpy", 3)
+    if rpy is not None:
+        mount, name = euler_to_mat(rpy, "xyz"), "rpy"
+    else:
+        name = sec.data.get("mount", "floor")
+        if not isinstance(name, str) or name not in MOUNTS:
+            sec.fail("mount", f"unknown mount {name!r}", f"use one of {sorted(MOUNTS)}")
+        mount = MOUNTS[name]
+    yaw = sec.angle_interval("yaw") or (-np.pi, np.pi)
+    if "region" not in sec.data:
+        sec.fail("region", "missing", "give region: {box: {x: [lo, hi], y: [lo, hi]}} [m]")
+    reg = section(file, "optimizer.floor.region", sec.data["region"], {"box", "polygon"})
+    if reg.one_of("box", "polygon") is None:
+        reg.fail("box", "missing", "give box: {x: [lo, hi], y: [lo, hi]} or polygon: [[x, y], ...]")
+    polygon = None
+    if "box" in reg.data:
+        bx = section(file, "optimizer.floor.region.box", reg.data["box"], {"x", "y"})
+        for k in ("x", "y"):
+            if k not in bx.data:
+                bx.fail(k, "missing", f"give {k}: [lo, hi] [m]")
+        box = (bx.interval("x"), bx.interval("y"))
+    else:
+        polygon = _polygon(reg, reg.data["polygon"])
+        box = tuple((float(polygon[:, i].min()), float(polygon[:, i].max())) for i in (0, 1))
+    return FloorSpec(height, np.asarray(mount, dtype=float), name, box, polygon, yaw)
+
+
+def _polygon(reg: Fields, v: Any) -> np.ndarray:
+    try:
+        poly = np.asarray(v, dtype=float)
+    except (TypeError, ValueError):
+        poly = np.zeros(0)
+    if poly.ndim != 2 or poly.shape[1] != 2 or len(poly) < 3 or not np.all(np.isfinite(poly)):
+        reg.fail(
+            "polygon",
+            f"must be a list of >= 3 [x, y] points, got {v!r}",
+            "e.g. [[0, 0], [1, 0], [0, 1]] [m]",
+        )
+    x, y = poly[:, 0], poly[:, 1]
+    if abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))) < 1e-12:
+        reg.fail("polygon", "has zero area", "give at least 3 points not on one line")
+    return poly

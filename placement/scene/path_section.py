@@ -1,0 +1,277 @@
+"""The ``path:`` section of a scene file: a 6-D tool path, read into a :class:`Path`.
+
+Schema (YAML)::
+
+    path:
+      curve:                                   # one of the curve types below
+        type: composite
+        segments:                              # consecutive segments must meet (1e-9 m)
+          - {type: line, start: [x, y, z], end: [x, y, z]}
+          - {type: arc, center: [..], normal: [..], start: [..], angle_deg: 90}
+      # curve types and their keys ([m] unless stated; *_mm keys give the same in mm):
+      #   line:      start, end
+      #   arc:       center, normal, start, angle | angle_deg   (right-handed about normal)
+      #   helix:     center, axis, radius, pitch (per turn), turns,
+      #              [start_angle | start_angle_deg], [reference]
+      #   spline:    waypoints (list of >= 3 points), [closed: false]
+      #   composite: segments (list of curves)
+      orientation:                             # one of:
+        {type: fixed, quat: [w, x, y, z]}
+        {type: fixed, euler_deg: [a, b, c], convention: zyz}     # or euler: [rad]
+        {type: euler, convention: zyz, start_deg: [..], end_deg: [..]}
+        {type: euler, convention: zyz, coefficients_deg: [[c0..], [c1..], ...]}
+                                               # angle(s) = sum_k c_k (s/L)^k, one row per k
+        {type: slerp, convention: zyz,         # default convention of euler keys
+         keys: [{at: 0.0, euler_deg: [..]}, {at: 0.5, quat: [..]}, {at: 1.0, euler: [..]}]}
+        {type: tangent, reference_normal: [0, 0, 1], tilt_deg: 10, travel_deg: 5,
+         use_frenet: false}
+      speed_law: {type: constant, speed: 1.0}  # optional, see placement.scene.speed_section
+
+Angles are radians unless the key ends in ``_deg``; lengths are metres unless the key ends
+in ``_mm``; for each quantity give exactly one spelling. Unknown keys are errors (with a
+``did you mean`` hint). Errors read
+``path.curve.segments[1].angle: <what is wrong>; fix: <what to do>``. The curves, the
+orientation laws and their math are in :mod:`placement.path`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from placement.geometry.rotations import EULER_CONVENTIONS, euler_to_mat, mat_to_quat
+from placement.path.curves import Arc, Composite, Curve, Helix, Line, SplineCurve
+from placement.path.orientation import (
+    EulerOrientation,
+    FixedOrientation,
+    OrientationLaw,
+    SlerpOrientation,
+    TangentOrientation,
+)
+from placement.path.path import Path
+from placement.path.speed_law import SpeedLaw
+from placement.scene.fields import ANGLE, LENGTH, Fields, spellings
+from placement.scene.speed_section import SPEED_EXAMPLE, speed_law_from_fields
+
+__all__ = ["path_from_dict", "path_from_fields"]
+
+PATH_EXAMPLE = "{curve: {type: line, ...}, orientation: {type: fixed, ...}}"
+CURVE_EXAMPLE = "{type: line, start: [0, 0, 0], end: [0.5, 0, 0]}"
+ORIENTATION_EXAMPLE = "{type: fixed, quat: [1, 0, 0, 0]}"
+_KEY_EXAMPLE = "{at: 0.0, quat: [1, 0, 0, 0]}"
+
+_ROTATION_KEYS = {"quat", *spellings("euler", ANGLE)}
+
+_CURVE_KEYS: dict[str, set[str]] = {
+    "line": {*spellings("start", LENGTH), *spellings("end", LENGTH)},
+    "arc": {
+        *spellings("center", LENGTH),
+        "normal",
+        *spellings("start", LENGTH),
+        *spellings("angle", ANGLE),
+    },
+    "helix": {
+        *spellings("center", LENGTH),
+        "axis",
+        *spellings("radius", LENGTH),
+        *spellings("pitch", LENGTH),
+        "turns",
+        *spellings("start_angle", ANGLE),
+        "reference",
+    },
+    "spline": {*spellings("waypoints", LENGTH), "closed"},
+    "composite": {"segments"},
+}
+
+_ORIENTATION_KEYS: dict[str, set[str]] = {
+    "fixed": {"convention", *_ROTATION_KEYS},
+    "euler": {
+        "convention",
+        *spellings("coefficients", ANGLE),
+        *spellings("start", ANGLE),
+        *spellings("end", ANGLE),
+    },
+    "slerp": {"convention", "keys"},
+    "tangent": {
+        "reference_normal",
+        *spellings("tilt", ANGLE),
+        *spellings("travel", ANGLE),
+        "use_frenet",
+    },
+}
+
+_SLERP_KEY_KEYS = {"at", "convention", *_ROTATION_KEYS}
+
+
+def _typed(f: Fields, keys: dict[str, set[str]]) -> str:
+    """The mapping's ``type`` (one of ``keys``), after checking its keys against that type."""
+    kind = f.choice("type", tuple(keys))
+    f.check_keys({"type", *keys[kind]}, context=f"type {kind}")
+    return kind
+
+
+def _curve(f: Fields) -> Curve:
+    """The curve of mapping ``f`` (one of :data:`_CURVE_KEYS`)."""
+    kind = _typed(f, _CURVE_KEYS)
+    if kind == "line":
+        return f.construct(Line, f.array("start", units=LENGTH), f.array("end", units=LENGTH))
+    if kind == "arc":
+        return f.construct(
+            Arc,
+            center=f.array("center", units=LENGTH),
+            normal=f.array("normal"),
+            start=f.array("start", units=LENGTH),
+            angle=f.number("angle", units=ANGLE, required=True),
+        )
+    if kind == "helix":
+        return f.construct(
+            Helix,
+            center=f.array("center", units=LENGTH),
+            axis=f.array("axis"),
+            radius=f.number("radius", units=LENGTH, required=True),
+            pitch=f.number("pitch", units=LENGTH, required=True),
+            turns=f.number("turns", required=True),
+            start_angle=f.number("start_angle", 0.0, units=ANGLE),
+            reference=f.array("reference", required=False),
+        )
+    if kind == "spline":
+        pts = f.array("waypoints", (-1, 3), units=LENGTH)
+        return f.construct(SplineCurve, pts, closed=f.boolean("closed", False))
+    segments = f.sequence(
+        "segments",
+        what="curves",
+        example="[{type: line, ...}, {type: arc, ...}]",
+    )
+    curves = [
+        _curve(f.child(f"segments[{i}]", c, example=CURVE_EXAMPLE)) for i, c in enumerate(segments)
+    ]
+    return f.construct(Composite, curves)
+
+
+def _rotation_spec(f: Fields, convention: str, required: bool = True) -> np.ndarray | None:
+    """A quaternion from exactly one of quat / euler / euler_deg (+ convention)."""
+    q = f.array("quat", (4,), required=False)
+    e = f.array("euler", units=ANGLE, required=False)
+    given = [k for k, v in (("quat", q), ("euler", e)) if v is not None]
+    if len(given) > 1:
+        f.fail("quat", "given together with euler angles", "keep only one of them")
+    if not given:
+        if required:
+            f.fail(
+                "quat",
+                "missing orientation",
+                "add 'quat: [w, x, y, z]' or 'euler_deg: [a, b, c]' (or 'euler' [rad])",
+            )
+        return None
+    if q is not None:
+        if np.linalg.norm(q) < 1e-12:
+            f.fail("quat", "zero quaternion", "give a unit quaternion [w, x, y, z]")
+        return q / np.linalg.norm(q)
+    return mat_to_quat(euler_to_mat(e, convention))
+
+
+def _orientation(f: Fields) -> OrientationLaw:
+    """The orientation law of mapping ``f`` (one of :data:`_ORIENTATION_KEYS`)."""
+    kind = _typed(f, _ORIENTATION_KEYS)
+    if kind == "fixed":
+        conv = f.choice("convention", EULER_CONVENTIONS, "zyz")
+        return f.construct(FixedOrientation, _rotation_spec(f, conv))
+    if kind == "euler":
+        conv = f.choice("convention", EULER_CONVENTIONS, "zyz")
+        C = f.array("coefficients", (-1, 3), units=ANGLE, required=False)
+        a0 = f.array("start", units=ANGLE, required=C is None)
+        a1 = f.array("end", units=ANGLE, required=C is None)
+        if C is not None and (a0 is not None or a1 is not None):
+            f.fail(
+                "coefficients",
+                "given together with start/end",
+                "give either start and end, or coefficients",
+            )
+        if C is not None and C.shape[0] == 0:
+            f.fail("coefficients", "empty", "give at least one row of 3 angles")
+        return f.construct(EulerOrientation, a0, a1, conv, C)
+    if kind == "slerp":
+        conv = f.choice("convention", EULER_CONVENTIONS, "zyz")
+        keys = f.sequence(
+            "keys",
+            min_size=2,
+            what="keys",
+            example="[{at: 0.0, quat: [1,0,0,0]}, {at: 1.0, euler_deg: [0,90,0]}]",
+        )
+        parsed = []
+        for i, kd in enumerate(keys):
+            kf = f.child(f"keys[{i}]", kd, _SLERP_KEY_KEYS, example=_KEY_EXAMPLE)
+            kconv = kf.choice("convention", EULER_CONVENTIONS, conv)
+            at = kf.number("at", required=True)
+            q = _rotation_spec(kf, kconv)
+            if not 0.0 <= at <= 1.0:
+                kf.fail(
+                    "at",
+                    f"must lie in [0, 1] (a fraction of the length), got {at}",
+                    "give the key's position as a fraction of the path length",
+                )
+            parsed.append((at, q))
+        fr = [a for a, _ in parsed]
+        if fr[0] != 0.0 or fr[-1] != 1.0:
+            bad = 0 if fr[0] != 0.0 else len(fr) - 1
+            f.fail(
+                f"keys[{bad}].at",
+                f"the first key must be at 0.0 and the last at 1.0, got {fr}",
+                "add or move keys to the path ends",
+            )
+        for i in range(1, len(fr)):
+            if fr[i] <= fr[i - 1]:
+                f.fail(
+                    f"keys[{i}].at",
+                    f"{fr[i]} does not increase over {fr[i - 1]}",
+                    "sort the keys by 'at', without repeats",
+                )
+        return f.construct(SlerpOrientation, parsed)
+    ref = f.array("reference_normal", required=False)
+    tilt = f.number("tilt", 0.0, units=ANGLE)
+    travel = f.number("travel", 0.0, units=ANGLE)
+    frenet = f.boolean("use_frenet", False)
+    ref = (0.0, 0.0, 1.0) if ref is None else ref
+    return f.construct(TangentOrientation, ref, tilt, travel, frenet)
+
+
+def path_from_fields(f: Fields, speed_law: SpeedLaw | None = None) -> Path:
+    """Builds a :class:`Path` from the ``path:`` mapping ``f`` (schema in the module docstring).
+
+    Args:
+        f: The mapping, named and with the file and error type of the scene.
+        speed_law: The path's default speed law when the scene gives it elsewhere; it is an
+            error to give it both there and as ``speed_law`` in the mapping.
+
+    Raises:
+        ValueError: ``f.error``, one line ``<where>.<field>: <problem>; fix: <fix>``, for any
+            invalid input, including unknown keys.
+    """
+    f.check_keys({"curve", "orientation", "speed_law"})
+    curve = _curve(f.sub("curve", example=CURVE_EXAMPLE))
+    orient = _orientation(f.sub("orientation", example=ORIENTATION_EXAMPLE))
+    if "speed_law" in f.data:
+        if speed_law is not None:
+            f.fail("speed_law", "given here and by the scene as well", "keep only one of the two")
+        speed_law = speed_law_from_fields(f.sub("speed_law", example=SPEED_EXAMPLE))
+    return f.construct(Path, curve, orient, speed_law)
+
+
+def path_from_dict(
+    d: Mapping[str, Any], where: str = "path", speed_law: SpeedLaw | None = None
+) -> Path:
+    """Builds a :class:`Path` from a scene-file mapping (schema in the module docstring).
+
+    Args:
+        d: Mapping with ``curve``, ``orientation`` and optionally ``speed_law``.
+        where: Dotted name of the mapping in the scene, used in error messages.
+        speed_law: The path's default speed law when the scene gives it elsewhere; it is an
+            error to give it both here and as ``speed_law`` in ``d``.
+
+    Raises:
+        SceneError: A ``ValueError``, ``"<where>.<field>: <problem>; fix: <fix>"`` (without
+            the file, which the caller adds) for any invalid input, including unknown keys.
+    """
+    return path_from_fields(Fields(None, where, d, example=PATH_EXAMPLE), speed_law)
