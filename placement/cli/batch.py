@@ -8,7 +8,6 @@ import statistics
 import sys
 from typing import Any
 
-from placement.errors import BatchError, UsageError
 from placement.runs.batch import make_jobs, parse_seeds, run_batch
 
 HELP = """\
@@ -52,28 +51,25 @@ def cmd_batch(args: argparse.Namespace) -> int:
         v = getattr(args, key)
         if v is not None:
             overrides[key] = v  # checked with the scene's settings by make_jobs
-    try:
-        jobs = make_jobs(
-            args.scenes,
-            seeds=parse_seeds(args.seeds),
-            methods=args.method,
-            out_dir=args.out,
-            overrides=overrides,
-        )
-        done = []
+    jobs = make_jobs(
+        args.scenes,
+        seeds=parse_seeds(args.seeds),
+        methods=args.method,
+        out_dir=args.out,
+        overrides=overrides,
+    )
+    done = []
 
-        def report(summary: dict[str, Any]) -> None:
-            done.append(summary)
-            if not args.quiet and sys.stderr.isatty():
-                print(
-                    f"[{len(done)}/{len(jobs)}] {summary['scene']} {summary['method']} "
-                    f"seed {summary['seed']}: {summary['ammvr']:.6f}",
-                    file=sys.stderr,
-                )
+    def report(summary: dict[str, Any]) -> None:
+        done.append(summary)
+        if not args.quiet and sys.stderr.isatty():
+            print(
+                f"[{len(done)}/{len(jobs)}] {summary['scene']} {summary['method']} "
+                f"seed {summary['seed']}: {summary['ammvr']:.6f}",
+                file=sys.stderr,
+            )
 
-        rows = run_batch(jobs, scheduler=args.scheduler, workers=args.workers, on_done=report)
-    except BatchError as exc:
-        raise UsageError(str(exc)) from None
+    rows = run_batch(jobs, scheduler=args.scheduler, workers=args.workers, on_done=report)
     if args.json:
         print(json.dumps(rows, indent=2))
     else:

@@ -13,12 +13,11 @@ import argparse
 from pathlib import Path
 
 from placement.cli.sources import load_source
-from placement.errors import UsageError
+from placement.errors import PlacementError, UsageError
 
 
 def cmd_plot(args: argparse.Namespace) -> int:
     """``placement plot``: the figures of Section 6 for a result or a scene's placement."""
-    from placement.errors import RobotModelError, SceneError
     from placement.sim.plots import plot_result, plot_scene
 
     main, scene = load_source(args.source, "plot")
@@ -30,9 +29,9 @@ def cmd_plot(args: argparse.Namespace) -> int:
             files = plot_result(scene, main.result, out)
         else:
             files = plot_scene(scene, out)
-    except (SceneError, RobotModelError):
+    except PlacementError:
         raise
-    except ValueError as exc:
+    except ValueError as exc:  # a malformed result field, named by the plot code
         raise UsageError(f"{args.source}: {exc}") from None
     for f in files:
         print(f"wrote {f}")

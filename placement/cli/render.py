@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from placement.cli.sources import initial_source, load_source
-from placement.errors import UsageError
+from placement.errors import PlacementError, UsageError
 
 
 def _check_size(args: argparse.Namespace) -> None:
@@ -44,7 +44,6 @@ def _check_size(args: argparse.Namespace) -> None:
 
 def cmd_render(args: argparse.Namespace) -> int:
     """``placement render``: an MP4 (and optionally a PNG poster) of a placement."""
-    from placement.errors import RenderError, RobotModelError, SceneError
     from placement.fitness.trajectory import Placed
     from placement.geometry.pose import Pose
     from placement.sim.render import render_poster, render_video
@@ -98,9 +97,9 @@ def cmd_render(args: argparse.Namespace) -> int:
                 f"wrote {out} ({frames} frames, {args.width}x{args.height}, {args.fps:g} fps, "
                 f"{wall:.1f} s, {frames / wall:.1f} frames/s)"
             )
-    except (SceneError, RobotModelError):
+    except PlacementError:
         raise
-    except (RenderError, ValueError) as exc:
+    except ValueError as exc:  # a bad render option, named by the renderer
         raise UsageError(str(exc)) from None
     return 0
 

@@ -48,7 +48,6 @@ def result_scene_file(result_file: Path, field: Any) -> Path:
 
 def load_source(path_text: str, role: str) -> tuple[Source, Any]:
     """Reads RESULT or SCENE; returns the source and the loaded scene."""
-    from placement.errors import ResultError
     from placement.fitness.evaluation import evaluate
     from placement.scene.result import load_result
     from placement.scene.scene import load_scene
@@ -81,10 +80,7 @@ def load_source(path_text: str, role: str) -> tuple[Source, Any]:
             f"{path}: neither a result (.json) nor a scene (.yaml); "
             "fix: give the file `placement optimize` wrote, or a scene"
         )
-    try:
-        result = load_result(path)
-    except ResultError as exc:
-        raise UsageError(str(exc)) from None
+    result = load_result(path)
     if not result.get("feasible"):
         raise UsageError(
             f"{path}: feasible: false, no placement to {role}; "
