@@ -5,7 +5,7 @@
     import placement
 
     scene = placement.load_scene("scenes/paper_puma560.yaml")
-    result = placement.optimize(scene, population=60, generations=40, seed=1)
+    result = placement.optimize(scene, seed=1)
     report = placement.validate(scene, result)
     placement.render(scene, result, "renders/paper.mp4", duration=2.0)
 

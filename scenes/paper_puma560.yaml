@@ -31,10 +31,11 @@ base:  # written by `placement optimize` (ga, free mode)
 # The open cell for renders: sky, lights, a ground plane far below and a fixture under the
 # path (no floor to collide with: the free base may float anywhere).
 workcell: {model: ../models/cells/paper_cell.xml}
-# `placement optimize` settings: Table 1, simulation 1 (GA, the paper's free base: the genes
-# are q_s, the base follows). 200 x 500 = 100,000 fitness evaluations at most.
-optimizer: {method: ga, mode: free, population: 200, generations: 500, crossover: 0.7,
-            mutation: 0.03, stall: 100, seed: 1, top: 3, min_distance: 0.25}
+# `placement optimize` settings: the default multistart search over the paper's free base
+# (the genes are q_s, the base follows): 20,000 samples, 20 local CMA-ES runs of at most 80
+# iterations (about 34,000 evaluations, the defaults for 6 genes). The paper's GA: `placement paper` (Table 1), or
+# method: ga here.
+optimizer: {method: multistart, mode: free, seed: 1, top: 3, min_distance: 0.25}
 history:  # earlier base: sections, oldest first
 - replaced: '2026-12-12T08:23:14+00:00'
   base: {q_start_deg: [92.979, 114.356, -18.319, 177.452, 50.372, -51.402]}

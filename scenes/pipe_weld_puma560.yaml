@@ -35,11 +35,8 @@ collisions: {enabled: true, samples_per_segment: 8, margin: 0.0}
 # `placement optimize`: the base stands upright on the floor (z = 0) in front of the pipe,
 # clear of the fixture plate (x 0.41..0.69 m) and the wall (x >= 0.76 m); genes x, y, yaw.
 optimizer:
-  method: ga
+  method: multistart
   mode: floor
-  population: 60
-  generations: 60
-  stall: 25
   seed: 0
   top: 3
   min_distance: 0.1

@@ -80,7 +80,7 @@ def test_a_ga_run_gives_the_same_result_with_either_evaluator():
 
     scene = load_scene(SCENES[0])
     runs = [
-        optimize(scene, population=16, generations=4, seed=2, evaluator=e)
+        optimize(scene, method="ga", population=16, generations=4, seed=2, evaluator=e)
         for e in ("serial", "batched")
     ]
     serial, batched = (r.to_result_dict() for r in runs)

@@ -3,20 +3,36 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 import pytest
+import yaml
 
 from placement.api import optimize
 from placement.errors import SceneError
+from placement.fitness.approximation import free_base
 from placement.fitness.batched import BatchedEvaluator
-from placement.fitness.evaluation import evaluate, evaluate_with_base
+from placement.fitness.collision import REPLAY_DT, REPLAY_STEP, CollisionChecker
+from placement.fitness.evaluation import evaluate, evaluate_at, evaluate_with_base
+from placement.fitness.trajectory import SplineTrajectory
 from placement.geometry.pose import Pose
+from placement.geometry.rotations import rot_z
+from placement.robot.ik import Puma560IK
+from placement.robot.kinematics import MujocoKinematics
 from placement.scene.scene import load_scene, scene_from_dict
+from placement.sim.validate import COLLISION_STEP, DEFAULT_DT, _collisions
 
 from conftest import ROOT
 
 PIPE = ROOT / "scenes" / "pipe_weld_puma560.yaml"
+PAPER = ROOT / "scenes" / "paper_puma560.yaml"
+# The collision-blind GA optimum of the paper scene (method ga, population 60, 30
+# generations, seed 5): its pedestal stands 355 mm deep in the fixture under the path.
+PAPER_BLIND_Q = np.array(
+    [-1.4992837555345273, 0.8649444504329802, -3.7224616916475264,
+     -0.6936690161466437, -1.1805840514518275, 1.7015962476566056]
+)  # fmt: skip
 # The collision-blind optimum of the pipe cell (placement optimize with collisions off):
 # its forearm passes through the handle of the vertical toggle clamp beside the seam.
 BLIND_BASE = Pose.from_quat(
@@ -116,3 +132,201 @@ def test_the_fixed_base_is_checked_against_the_cell(pipe):
     assert (
         checker.first_contact(Pose(np.array([0.0, -0.6, 0.0]), np.eye(3)), q, np.zeros(1)) is None
     )
+
+
+# ------------------------------------------------------------------ collisions by default
+
+
+def test_a_workcell_without_a_collisions_section_is_collision_checked():
+    raw = yaml.safe_load(PAPER.read_text())
+    assert "collisions" not in raw and "workcell" in raw
+    scene = load_scene(PAPER)
+    assert scene.collision_checked and not scene.collisions_disabled
+    blind = evaluate(dataclasses.replace(scene, collisions=None), PAPER_BLIND_Q, dense=False)
+    assert blind.feasible  # kinematically fine: only the fixture makes it infeasible
+    ev = evaluate(scene, PAPER_BLIND_Q, dense=False)
+    assert not ev.feasible and ev.failure.check == "collision"
+    assert "robot/pedestal_collision touches fixture_collision" in ev.reason
+    assert ev.failure.value > 0.3  # [m] deep
+    batched = BatchedEvaluator(scene).evaluate(PAPER_BLIND_Q[None])
+    assert batched.fitness[0] == 0.0 and not batched.feasible[0]
+
+
+def test_collisions_enabled_false_turns_them_off_and_sets_the_warning(tmp_path):
+    raw = yaml.safe_load(PAPER.read_text())
+    raw["collisions"] = {"enabled": False}
+    scene = scene_from_dict(raw, PAPER)
+    assert not scene.collision_checked and scene.collisions_disabled
+    assert evaluate(scene, PAPER_BLIND_Q, dense=False).feasible
+    # No cell, or a cell without collision geometry: blind, and nothing to warn about.
+    raw.pop("collisions")
+    raw.pop("workcell")
+    bare = scene_from_dict(raw, PAPER)
+    assert bare.collisions is None and not bare.collisions_disabled
+    cell = tmp_path / "visual_cell.xml"
+    cell.write_text(
+        '<mujoco><worldbody><geom type="box" size="1 1 1" contype="0" conaffinity="0"/>'
+        "</worldbody></mujoco>"
+    )
+    raw["workcell"] = {"model": str(cell)}
+    visual = scene_from_dict(raw, PAPER)
+    assert visual.collisions is None and not visual.collisions_disabled
+    raw["collisions"] = {"enabled": False}
+    assert not scene_from_dict(raw, PAPER).collisions_disabled
+
+
+# ------------------------------------------------------------------ screen vs full check
+
+
+def _paper_candidates(scene, rng):
+    """Free-base q_s near the shipped placement, near the blind optimum and at random."""
+    robot = scene.robot
+    q = np.vstack(
+        [
+            scene.placement.q_start + rng.normal(scale=0.2, size=(300, 6)),
+            PAPER_BLIND_Q + rng.normal(scale=0.3, size=(300, 6)),
+            rng.uniform(robot.lower, robot.upper, (3000, 6)),
+        ]
+    )
+    q = np.clip(q, robot.lower, robot.upper)
+    kin = MujocoKinematics(robot)
+    bases = [free_base(scene.path, kin, x) for x in q]
+    return q, Pose(np.array([b.pos for b in bases]), np.array([b.rot for b in bases]))
+
+
+def _pipe_candidates(scene, rng):
+    """Upright bases near the shipped one, near the blind optimum (whose forearm hits the
+    toggle clamp) and across the floor in front of the fixture, every IK branch."""
+    ik = Puma560IK.from_robot(scene.robot)
+    start = Pose.from_quat(*scene.path.pose(0.0))
+    xy = np.vstack(
+        [
+            scene.placement.pos[:2] + rng.normal(scale=0.05, size=(150, 2)),
+            BLIND_BASE.pos[:2] + rng.normal(scale=0.05, size=(150, 2)),
+            rng.uniform([-0.45, -0.9], [0.45, 0.9], (700, 2)),
+        ]
+    )
+    yaw = rng.uniform(-np.pi, np.pi, len(xy))
+    yaw[:300] = np.r_[
+        np.full(150, 2 * math.atan2(scene.placement.quat[3], scene.placement.quat[0])),
+        np.full(150, 2 * math.atan2(BLIND_BASE.quat[3], BLIND_BASE.quat[0])),
+    ] + rng.normal(scale=0.2, size=300)
+    rows_q, rows_pos, rows_rot = [], [], []
+    for (x, y), a in zip(xy, yaw, strict=True):
+        b = Pose(np.array([x, y, 0.0]), rot_z(a))
+        qs, ok = ik.solve_all(b.inverse() @ start)
+        for qi in qs[ok]:
+            rows_q.append(qi)
+            rows_pos.append(b.pos)
+            rows_rot.append(b.rot)
+    return np.array(rows_q), Pose(np.array(rows_pos), np.array(rows_rot))
+
+
+def test_the_full_check_samples_the_replay_instants_of_validate():
+    assert (REPLAY_DT, REPLAY_STEP) == (DEFAULT_DT, COLLISION_STEP)
+
+
+def _replay_passes(scene, base, nodes) -> bool:
+    """The collisions check of ``placement validate`` at its default time step."""
+    traj = SplineTrajectory(nodes, scene.path.length, scene.speed_law)
+    count = max(2, math.ceil(traj.duration / DEFAULT_DT - 1e-9) + 1)
+    times = np.linspace(0.0, traj.duration, count)
+    q, _, _ = traj.at_time(times)
+    return _collisions(scene, base, times, q).passed
+
+
+@pytest.fixture(scope="module", params=["paper", "pipe"])
+def seeded(request):
+    """>= 200 seeded candidates that pass every check but collisions, with their nodes."""
+    scene = load_scene(PAPER if request.param == "paper" else PIPE)
+    blind = dataclasses.replace(scene, collisions=None)
+    rng = np.random.default_rng(7)
+    make = _paper_candidates if request.param == "paper" else _pipe_candidates
+    q, base = make(scene, rng)
+    keep = np.nonzero(BatchedEvaluator(blind).evaluate(q, base).feasible)[0][:210]
+    kin = MujocoKinematics(scene.robot)
+    nodes = [evaluate_at(blind, q[i], base[i], kinematics=kin, dense=False).nodes for i in keep]
+    assert len(keep) >= 200 and all(nodes)
+    return scene, q[keep], base[keep], nodes
+
+
+def test_the_screen_gives_the_full_checks_verdicts_on_seeded_candidates(seeded, monkeypatch):
+    import placement.sim.validate as validate_module
+
+    scene, q, base, nodes = seeded
+    checker = CollisionChecker(scene)
+    # The replay of ``placement validate`` as is, with this checker (not one per call).
+    monkeypatch.setattr(validate_module, "CollisionChecker", lambda _: checker)
+    s = np.concatenate([[n.s for n in ns] for ns in nodes])
+    qn = np.concatenate([[n.q for n in ns] for ns in nodes])
+    dq = np.concatenate([[n.dq_ds for n in ns] for ns in nodes])
+    stop = np.cumsum([len(ns) for ns in nodes])
+    start = stop - [len(ns) for ns in nodes]
+    screen = [c is not None for c in checker.screen(base, s, qn, dq, start, stop)]
+    full, alone, replay, stage = [], [], [], {"base": 0, "arm": 0}
+    for i, ns in enumerate(nodes):
+        a, b = start[i], stop[i]
+        contact = checker.full_check(base[i], s[a:b], qn[a:b], dq[a:b])
+        full.append(contact is not None)
+        alone.append(checker.check_nodes(base[i], ns) is not None)
+        replay.append(not _replay_passes(scene, base[i], ns))
+        if contact is not None:
+            stage["base" if checker.base_contact(base[i], qn[a]) else "arm"] += 1
+    assert screen == full == alone == replay
+    # Both outcomes, and contacts of the moving arm, not only of the pedestal.
+    assert 10 <= sum(full) <= len(full) - 50, stage
+    assert stage["arm"] >= 3, stage
+    # The batched fitness agrees (its own nodes, equal to the serial ones).
+    feasible = BatchedEvaluator(scene).evaluate(q, base).feasible
+    np.testing.assert_array_equal(feasible, ~np.array(full))
+
+
+@pytest.mark.slow
+def test_the_screen_gives_the_full_checks_verdicts_on_grazing_candidates(seeded):
+    """Each free candidate moved (rigidly, along a seeded direction) to its first contact:
+    the full check's verdict just before and just after it."""
+    scene, _, base, nodes = seeded
+    checker = CollisionChecker(scene)
+    rng = np.random.default_rng(11)
+    scale = 3.5 if scene.name.startswith("paper") else 1.0
+    cases = []
+    for i in rng.permutation(len(nodes)):
+        if len(cases) >= 120:
+            break
+        s = np.array([n.s for n in nodes[i]])
+        qn = np.array([n.q for n in nodes[i]])
+        dq = np.array([n.dq_ds for n in nodes[i]])
+        if checker.full_check(base[i], s, qn, dq) is not None:
+            continue
+        u = rng.normal(size=3)
+        u /= np.linalg.norm(u)
+
+        def hit(d, i=i, s=s, qn=qn, dq=dq, u=u):
+            moved = Pose(base[i].pos + d * u, base[i].rot)
+            return checker.full_check(moved, s, qn, dq) is not None
+
+        lo, hi = 0.0, 0.05 * scale
+        while not hit(hi) and hi < 2.0 * scale:
+            hi *= 2.0
+        if hi >= 2.0 * scale:
+            continue
+        for _ in range(16):
+            lo, hi = (lo, 0.5 * (lo + hi)) if hit(0.5 * (lo + hi)) else (0.5 * (lo + hi), hi)
+        for eps in (1e-4, 1e-3):
+            for d in (lo - eps * scale, hi + eps * scale):
+                cases.append((Pose(base[i].pos + d * u, base[i].rot), s, qn, dq))
+    assert len(cases) >= 80
+    full = [checker.full_check(*c) is not None for c in cases]
+    screen = [checker.check_nodes(c[0], _nodes(*c[1:])) is not None for c in cases]
+    assert screen == full and 0 < sum(full) < len(full)
+
+
+def _nodes(s, q, dq):
+    from placement.fitness.evaluation import NodeReport
+
+    nan = float("nan")
+    return [
+        NodeReport(s=a, q=b, dq_ds=c, qdot=0 * b, mvr=nan, manipulability=nan, condition=nan,
+                   sigma_min=nan)
+        for a, b, c in zip(s, q, dq, strict=True)
+    ]  # fmt: skip

@@ -12,10 +12,16 @@ from hypothesis import strategies as st
 from placement.search.de import de_population_size, run_de
 from placement.search.engine import Archive, GaHistory, GaResult
 from placement.search.ga import (
+    BITS,
     GaSettings,
     crossover,
+    decode,
+    encode,
+    flip_bits,
     initial_population,
     mutate,
+    one_point_crossover,
+    random_genomes,
     reflect,
     run_ga,
     select,
@@ -304,6 +310,10 @@ def test_fixed_gene_with_equal_bounds():
         ("elitism", "yes"),
         ("archive", -1),
         ("mutation_scale", 0.0),
+        ("coding", "gray"),
+        ("bits", 0),
+        ("bits", 53),
+        ("bits", 8.0),
     ],
 )
 def test_settings_validation_names_field(field, value):
@@ -334,6 +344,187 @@ def test_fitness_and_init_validation():
         run_ga(gaussian, LOWER, UPPER, s, init=np.zeros((5, D)))
     with pytest.raises(ValueError, match="init:"):
         run_ga(gaussian, LOWER, UPPER, s, init=np.full(D, 4.0))
+
+
+# --- binary coding ------------------------------------------------------------------------
+
+
+def smooth(x: np.ndarray) -> np.ndarray:
+    # A wide smooth bump (sigma 1.5 rad): the binary GA's test function.
+    return np.exp(-np.sum((x - CENTER) ** 2, axis=1) / (2 * 1.5**2))
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.lists(st.floats(0, 1), min_size=4, max_size=4),
+    st.floats(-10, 10),
+    st.one_of(st.just(0.0), st.floats(1e-6, 10)),  # a fixed gene, or a real range
+    st.integers(1, 52),
+)
+def test_encode_decode_round_trip_within_resolution(u, lo, width, bits):
+    lower, upper = np.full(4, lo), np.full(4, lo + width)
+    x = np.clip(lower + np.array(u) * width, lower, upper)
+    g = encode(x, lower, upper, bits)
+    assert g.shape == (4 * bits,) and g.dtype == np.uint8 and set(np.unique(g)) <= {0, 1}
+    y = decode(g, lower, upper, bits)
+    assert np.all((y >= lower) & (y <= upper))
+    step = width / (2**bits - 1)
+    ulp = np.spacing(abs(lo) + width)
+    assert np.all(np.abs(y - x) <= step / 2 + 4 * ulp)
+    if step > 1e3 * ulp:
+        # Where float64 resolves the grid, the round trip is exact in the bits.
+        assert np.array_equal(encode(y, lower, upper, bits), g)
+
+
+def test_encode_layout_and_fixed_gene():
+    lower, upper = np.array([0.0, 2.0, -1.0]), np.array([15.0, 2.0, 1.0])
+    g = encode(np.array([[5.0, 2.0, 1.0]]), lower, upper, bits=4)
+    # Gene 0: k = 5 = 0101, most significant bit first; fixed gene: 0000; upper: 1111.
+    assert g.tolist() == [[0, 1, 0, 1, 0, 0, 0, 0, 1, 1, 1, 1]]
+    assert decode(g, lower, upper, bits=4).tolist() == [[5.0, 2.0, 1.0]]
+    ones = np.ones((2, 12), dtype=np.uint8)
+    assert np.array_equal(decode(ones, lower, upper, bits=4), np.tile(upper, (2, 1)))
+    assert np.array_equal(decode(0 * ones, lower, upper, bits=4), np.tile(lower, (2, 1)))
+
+
+def test_one_point_crossover_keeps_bits_and_cuts_once():
+    rng = np.random.default_rng(11)
+    length = D * BITS
+    pool = random_genomes(2001, length, rng)  # odd: the last row has no mate
+    kids = one_point_crossover(pool, rng, probability=1.0)
+    x1, x2, c1, c2 = pool[0:2000:2], pool[1:2000:2], kids[0:2000:2], kids[1:2000:2]
+    # Per position the pair keeps its two bits (c1 + c2 = x1 + x2 and c1 is x1's or x2's).
+    assert np.array_equal(c1.astype(int) + c2, x1.astype(int) + x2)
+    assert np.all((c1 == x1) | (c1 == x2))
+    cuts = []
+    for a, b, c in zip(x1, x2, c1, strict=True):
+        # c1 = a[:cut] + b[cut:], one cut in 1 .. L - 1: the positions where c1 differs
+        # from a all lie at or after the first of them, and there c1 equals b.
+        differ = np.flatnonzero(a != b)
+        took_b = differ[c[differ] == b[differ]]
+        took_a = differ[c[differ] == a[differ]]
+        if took_b.size:
+            assert took_a.size == 0 or took_a.max() < took_b.min()
+            cuts.append(took_b.min())
+    assert np.array_equal(kids[-1], pool[-1])
+    cuts = np.array(cuts)
+    assert cuts.min() >= 1 and cuts.max() <= length - 1
+    # Cut points spread over the whole string, across gene borders.
+    assert cuts.min() < length / 10 and cuts.max() > 0.9 * length
+    assert np.array_equal(one_point_crossover(pool, rng, probability=0.0), pool)
+    tiny = np.array([[0], [1]], dtype=np.uint8)  # L = 1: no cut point, copied
+    assert np.array_equal(one_point_crossover(tiny, rng, probability=1.0), tiny)
+
+
+def test_one_point_crossover_rate():
+    rng = np.random.default_rng(12)
+    pool = random_genomes(20_000, 96, rng)
+    kids = one_point_crossover(pool, rng, probability=0.7)
+    mated = np.any(kids[0::2] != pool[0::2], axis=1)
+    # A mated pair whose tails happen to be equal looks unmated: P = 2**-(L - cut) summed
+    # over the cuts, about 1 / 95 of the mated pairs here.
+    expect = 0.7 * (1 - np.mean(2.0 ** -(96 - np.arange(1, 96))))
+    assert abs(mated.mean() - expect) < 5 * np.sqrt(expect * (1 - expect) / 10_000)
+
+
+def test_bit_flip_rate_is_per_bit():
+    rng = np.random.default_rng(13)
+    g = random_genomes(20_000, D * BITS, rng)
+    out = flip_bits(g, rng, probability=0.03)
+    flips = out != g
+    n = flips.size
+    assert abs(flips.mean() - 0.03) < 5 * np.sqrt(0.03 * 0.97 / n)
+    # p_m read per bit: 6 genes x 16 bits at p_m 0.03 flip about 2.9 bits a chromosome
+    # (binomial(96, 0.03): mean 2.88, sd 1.67).
+    per = flips.sum(axis=1)
+    assert per.mean() == pytest.approx(96 * 0.03, abs=5 * np.sqrt(96 * 0.03 * 0.97 / 20_000))
+    assert per.var() == pytest.approx(96 * 0.03 * 0.97, rel=0.05)
+    assert np.array_equal(flip_bits(g, rng, probability=0.0), g)
+    assert np.array_equal(flip_bits(g, rng, probability=1.0), 1 - g)
+
+
+def test_binary_ga_reads_p_m_per_bit():
+    # No crossover, no selection pressure (constant fitness): every change between two
+    # generations is a bit flip, so the Hamming distance of a child to its parent
+    # averages p_m * L. With one chromosome the parent is known.
+    seen = []
+
+    def fitness(x):
+        seen.append(x)
+        return np.ones(len(x))
+
+    s = GaSettings(
+        population=2, generations=3001, crossover=0.0, mutation=0.03, stall=10_000,
+        coding="binary", elitism=False, archive=0,
+    )  # fmt: skip
+    run_ga(fitness, LOWER, UPPER, s)
+    genomes = np.array([encode(x, LOWER, UPPER) for x in seen])  # (G, 2, 96)
+    # Each child has one of the two previous chromosomes as its parent: the closer one.
+    dist = np.abs(genomes[1:, :, None, :].astype(int) - genomes[:-1, None, :, :]).sum(-1)
+    flips = dist.min(axis=2)
+    assert flips.mean() == pytest.approx(2.88, abs=0.15)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_binary_ga_finds_maximum(seed):
+    # Plain binary has Hamming cliffs (0111... next to 1000...): on a narrow peak beside
+    # one (gene 4: 0.3 near the mid-range 0) the GA may stall on the cliff. A wide bump and
+    # about 2 flips per chromosome (p_m 0.02 x 96 bits) find the top on every seed tried.
+    s = GaSettings(population=100, generations=300, mutation=0.02, seed=seed, coding="binary")
+    r = run_ga(smooth, LOWER, UPPER, s)
+    assert np.all(np.abs(r.best_x - CENTER) < 0.1)
+    assert r.best_fitness > 0.997
+    assert r.best_fitness == smooth(r.best_x[None])[0]
+    assert r.best_fitness == r.history.best[r.best_generation]
+    assert np.all(np.diff(r.history.best) >= 0)  # elitism by default
+    # Every candidate is a decoded grid point.
+    grid = decode(encode(r.archive_x, LOWER, UPPER), LOWER, UPPER)
+    assert np.array_equal(grid, r.archive_x)
+
+
+def test_binary_ga_deterministic_per_seed_and_bookkeeping():
+    s = GaSettings(population=40, generations=60, seed=7, coding="binary", stall=1000)
+    a = run_ga(half_infeasible, LOWER, UPPER, s)
+    assert_same(a, run_ga(half_infeasible, LOWER, UPPER, s))
+    c = run_ga(half_infeasible, LOWER, UPPER, dataclasses.replace(s, seed=8))
+    assert not np.array_equal(a.initial_best_x, c.initial_best_x)
+    assert not np.array_equal(a.history.mean, c.history.mean)
+    # Not the real coding's run with the same seed.
+    real = run_ga(half_infeasible, LOWER, UPPER, dataclasses.replace(s, coding="real"))
+    assert not np.array_equal(a.history.mean, real.history.mean)
+    assert a.generations == 60 == len(a.history.best) and a.evaluations == 40 * 60
+    assert a.history.best[0] == a.initial_best_fitness
+    assert a.archive_fitness[0] == a.best_fitness and np.array_equal(a.archive_x[0], a.best_x)
+
+
+def test_binary_ga_contract():
+    shapes = []
+
+    def fitness(x):
+        shapes.append(x.shape)
+        return half_infeasible(x)
+
+    lo, hi = LOWER.copy(), UPPER.copy()
+    lo[2] = hi[2] = 1.5  # a fixed gene still works
+    s = GaSettings(population=25, generations=30, stall=1000, coding="binary", mutation=0.2)
+    r = run_ga(fitness, lo, hi, s, init=CENTER)
+    assert len(shapes) == r.generations == 30 and set(shapes) == {(25, D)}
+    assert np.all(r.archive_x[:, 2] == 1.5)
+    assert np.all((r.archive_x >= lo) & (r.archive_x <= hi))
+    # The seed vector is evaluated on its nearest grid point.
+    assert np.all(np.abs(r.initial_best_x - CENTER) <= np.pi / (2**BITS - 1) + 1e-15)
+
+
+@pytest.mark.parametrize("elitism", [True, False])
+def test_binary_elitism(elitism):
+    s = GaSettings(
+        population=20, generations=80, mutation=0.05, elitism=elitism, seed=1, stall=1000,
+        coding="binary",
+    )  # fmt: skip
+    r = run_ga(half_infeasible, LOWER, UPPER, s)
+    drops = int(np.count_nonzero(np.diff(r.history.best) < 0))
+    assert (drops == 0) if elitism else (drops > 0)
+    assert r.best_fitness == r.history.best.max() > 0
 
 
 # --- differential evolution ---------------------------------------------------------------

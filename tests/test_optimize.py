@@ -27,7 +27,7 @@ from placement.search.base_modes import FloorBase, FreeBase, inside_polygon, mak
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "scenes" / "paper_puma560.yaml"
 MODEL = ROOT / "models" / "puma560_paper" / "puma560.xml"
-SMALL = ["--population", "40", "--generations", "5", "--evaluator", "serial"]
+SMALL = ["--method", "ga", "--population", "40", "--generations", "5", "--evaluator", "serial"]
 FLOOR = {"height": 0.0, "region": {"box": {"x": [-1.5, 1.5], "y": [-1.5, 1.5]}}}
 
 
@@ -79,31 +79,33 @@ def written(tmp_path_factory):
 
 
 def test_ga_is_deterministic_per_seed(paper):
-    a = optimize(paper, population=16, generations=4, seed=3, evaluator="serial")
-    b = optimize(paper, population=16, generations=4, seed=3, evaluator="serial")
+    a = optimize(paper, method="ga", population=16, generations=4, seed=3, evaluator="serial")
+    b = optimize(paper, method="ga", population=16, generations=4, seed=3, evaluator="serial")
     da, db = strip_volatile(a.to_result_dict()), strip_volatile(b.to_result_dict())
     assert json.dumps(da) == json.dumps(db)
-    c = optimize(paper, population=16, generations=4, seed=4, evaluator="serial")
+    c = optimize(paper, method="ga", population=16, generations=4, seed=4, evaluator="serial")
     assert json.dumps(strip_volatile(c.to_result_dict())) != json.dumps(da)
 
 
 def test_result_dict_matches_the_schema(paper):
     # Seed 2 finds a feasible start in this tiny budget (about 1% of q_s are feasible).
-    r = optimize(paper, population=16, generations=4, seed=2, evaluator="serial")
+    r = optimize(paper, method="ga", population=16, generations=4, seed=2, evaluator="serial")
     d = r.to_result_dict()
     expected = {
         "scene", "scene_name", "method", "seed", "mode", "evaluator", "feasible", "ammvr",
         "q_start", "base", "branch", "nodes", "initial_best", "history", "best_generation",
         "generations", "evaluations", "wall_time_s", "stop_reason", "max_position_deviation",
-        "max_orientation_deviation", "candidates", "date",
+        "max_orientation_deviation", "candidates", "date", "search", "runner_ups",
     }  # fmt: skip
     assert set(d) == expected
-    assert set(d["initial_best"]) == {"ammvr", "q_start", "base"}
+    assert set(d["initial_best"]) == {"ammvr", "q_start", "base", "branch"}
     assert set(d["history"]) == {"best", "mean", "feasible_share"}
     assert len(d["history"]["best"]) == d["generations"] == r.generations
     # init 'feasible': generation 0 scored once more, plus up to 10 redraw rounds.
     assert 16 * (r.generations + 1) <= d["evaluations"] <= 16 * (r.generations + 11)
-    plain = optimize(paper, population=16, generations=4, seed=3, evaluator="serial", init="random")
+    plain = optimize(
+        paper, method="ga", population=16, generations=4, seed=3, evaluator="serial", init="random"
+    )
     assert plain.evaluations == 16 * plain.generations
     assert d["feasible"] and d["ammvr"] >= d["initial_best"]["ammvr"]
 
@@ -203,7 +205,9 @@ def test_placed_mjcf_puts_the_tcp_on_the_path_start(written, paper):
 
 def test_floor_mode_keeps_the_base_upright_in_its_region(tmp_path):
     scene = load_scene(write_scene(tmp_path, {"mode": "floor", "floor": FLOOR}))
-    r = optimize(scene, population=16, generations=3, seed=1, evaluator="serial", top=3)
+    r = optimize(
+        scene, method="ga", population=16, generations=3, seed=1, evaluator="serial", top=3
+    )
     assert r.feasible and r.config.mode == "floor"
     for c in r.candidates:
         u, v, z = c.stored.pos
@@ -216,7 +220,8 @@ def test_floor_mode_keeps_the_base_upright_in_its_region(tmp_path):
 def test_top_k_gives_distinct_bases_apart(tmp_path, capsys):
     path = write_scene(tmp_path, {"mode": "floor", "floor": FLOOR})
     argv = ["optimize", path, "--output", tmp_path / "out.yaml", "--result", tmp_path / "r.json"]
-    argv += ["--population", "48", "--generations", "3", "--evaluator", "serial", "--seed", "1"]
+    argv += ["--method", "ga", "--population", "48", "--generations", "3"]
+    argv += ["--evaluator", "serial", "--seed", "1"]
     code, out, _ = run([*argv, "--top", "3", "--min-distance", "0.3", "--json"], capsys)
     assert code == 0
     cands = json.loads(out)["candidates"]
@@ -268,7 +273,7 @@ def test_impossible_scene_exits_1_and_writes_nothing(tmp_path, capsys):
     before = path.read_bytes()
     out_dir = tmp_path / "out"
     argv = ["optimize", path, "--output", out_dir / "s.yaml", "--result", out_dir / "r.json"]
-    code, _, err = run([*argv, "--population", "8", "--generations", "2"], capsys)
+    code, _, err = run([*argv, "--method", "ga", "--population", "8", "--generations", "2"], capsys)
     assert code == 1
     assert err.count("\n") == 1 and "no feasible placement" in err and "fix:" in err
     assert not out_dir.exists() and path.read_bytes() == before
@@ -336,7 +341,7 @@ def test_progress_lines_only_on_a_tty_without_quiet(tmp_path, monkeypatch, quiet
     path = write_scene(tmp_path, {"mode": "floor", "floor": floor})
     err = Tty() if tty else io.StringIO()
     monkeypatch.setattr(sys, "stderr", err)
-    argv = ["optimize", str(path), "--population", "4", "--generations", "3"]
+    argv = ["optimize", str(path), "--method", "ga", "--population", "4", "--generations", "3"]
     argv += ["--evaluator", "serial"] + (["--quiet"] if quiet else [])
     # Infeasible on purpose (the region is out of reach): quick, and progress is printed
     # during the search; the run must still end as an infeasible run, exit 1.
@@ -364,7 +369,7 @@ OLD = "q_start_deg: [92.979, 114.356, -18.319, 177.452, 50.372, -51.402]"
 
 @pytest.fixture(scope="module")
 def small_result(paper):
-    return optimize(paper, population=16, generations=4, seed=3, evaluator="serial")
+    return optimize(paper, method="ga", population=16, generations=4, seed=3, evaluator="serial")
 
 
 @pytest.mark.parametrize(

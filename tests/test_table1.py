@@ -6,9 +6,29 @@ import numpy as np
 import pytest
 
 from placement.cli.main import main
-from placement.runs.paper import COLUMNS, PAPER_ROWS, PAPER_SCENE, budget, row_scene
+from placement.errors import OptionError
+from placement.runs.paper import (
+    BEST_KNOWN,
+    COLUMNS,
+    PAPER_CODING,
+    PAPER_ROWS,
+    PAPER_SCENE,
+    PAPER_SETTINGS,
+    SEED_STEP,
+    GaChoice,
+    budget,
+    row_scene,
+    run_table1,
+)
 from placement.scene.scene import load_scene
 from placement.search.optimize import OptimizerConfig
+
+QUICK = ["paper", "--quick", "--budget-scale", "0.4", "--evaluator", "serial"]
+
+
+def table_cells(text: str) -> list[list[str]]:
+    rows = [ln for ln in text.splitlines() if ln.startswith("| ") and ln[2].isdigit()]
+    return [[c.strip() for c in row.strip("|").split("|")] for row in rows]
 
 
 def test_rows_follow_the_paper():
@@ -32,36 +52,94 @@ def test_row_scene_sets_the_row_tolerance_everywhere():
     assert strict.optimizer == OptimizerConfig()  # free, unconstrained, whatever the scene says
 
 
+def test_paper_settings_are_the_default():
+    assert GaChoice() == PAPER_SETTINGS
+    assert PAPER_SETTINGS.coding == PAPER_CODING == "real"  # docs/paper.md says why
+    assert PAPER_SETTINGS.init == "random" and not PAPER_SETTINGS.elitism
+    assert PAPER_SETTINGS.redraw and PAPER_SETTINGS.is_paper
+    assert not GaChoice(init="feasible").is_paper and not GaChoice(elitism=True).is_paper
+    assert BEST_KNOWN[(1.0, 0.1)] == pytest.approx(1.798282)
+    assert set(BEST_KNOWN) == {(r.position_mm, r.orientation_deg) for r in PAPER_ROWS}
+
+
 def test_quick_table_has_ten_rows_beside_the_paper(tmp_path, capsys):
     out = tmp_path / "docs" / "paper.md"
-    argv = ["paper", "--quick", "--budget-scale", "0.4", "--evaluator", "serial"]
-    code = main([*argv, "--output", str(out)])
+    code = main([*QUICK, "--output", str(out)])
     printed = capsys.readouterr().out
     assert code == 0
     text = out.read_text()
     assert text == printed
     assert "QUICK RUN" in text and "`placement paper --quick --budget-scale 0.4" in text
-    rows = [ln for ln in text.splitlines() if ln.startswith("| ") and ln[2].isdigit()]
+    assert f"GA: {PAPER_CODING} coding" in text and "(the paper's settings)" in text
+    rows = table_cells(text)
     assert len(rows) == 10
     feasible = 0
-    for i, row in enumerate(rows, start=1):
-        cells = [c.strip() for c in row.strip("|").split("|")]
+    for i, cells in enumerate(rows, start=1):
         assert len(cells) == len(COLUMNS)
         assert cells[0] == str(i)
         ours, paper = cells[7].split(" / ")
         initial = float(cells[6].split(" / ")[0])
         ratio = cells[8].split(" / ")[0]
         assert float(paper) == PAPER_ROWS[i - 1].final
-        # With elitism the final is never below the best of generation 0, and the ratio
-        # column is final / initial (a dash when generation 0 had nothing feasible).
+        # The final is the best ever evaluated (no elitism), never below generation 0's
+        # best, and the ratio column is final / initial.
         assert float(ours) >= initial
-        if initial > 0:
-            assert float(ratio) == pytest.approx(float(ours) / initial, abs=1e-3)
-        else:
-            assert ratio == "-"
+        # The paper's random generation 0 is drawn again (seed row + 100 k) until it holds
+        # a feasible chromosome, so every row has an initial solution, as in the paper.
+        assert initial > 0
+        assert float(ratio) == pytest.approx(float(ours) / initial, abs=1e-3)
+        seed_cell = cells[COLUMNS.index("seed")]
+        seed = int(seed_cell.split()[0])
+        redrawn, rest = divmod(seed - i, SEED_STEP)
+        assert rest == 0 and seed_cell == (f"{seed} ({redrawn} redrawn)" if redrawn else str(i))
+        best = BEST_KNOWN[(PAPER_ROWS[i - 1].position_mm, PAPER_ROWS[i - 1].orientation_deg)]
+        share = cells[COLUMNS.index("final / best known")]
+        if np.isfinite(best):
+            assert float(share.rstrip(" %")) == pytest.approx(100 * float(ours) / best, abs=0.1)
         feasible += float(ours) > 0
-    # Even the tiny quick budget finds a placement on most rows (8 of 10 here).
+    # Even the tiny quick budget finds a placement on most rows.
     assert feasible >= 6
+
+
+def test_quick_table_with_our_settings(capsys):
+    # Ours: real coding, feasible-redrawn generation 0, elitism; two rows keep it quick.
+    argv = [*QUICK, "--rows", "2,4", "--coding", "real", "--init", "feasible", "--elitism"]
+    assert main([*argv, "--seed-offset", "1000"]) == 0
+    text = capsys.readouterr().out
+    assert "--coding real --init feasible --elitism --seed-offset 1000" in text
+    assert "seed = row number + 1000" in text
+    assert "GA: real coding" in text and "`init: feasible`" in text and "Elitism on" in text
+    assert "(the paper's settings)" not in text
+    rows = table_cells(text)
+    assert [r[0] for r in rows] == ["2", "4"]
+    # Seed = row + offset; nothing to redraw with a feasible generation 0.
+    assert [r[COLUMNS.index("seed")] for r in rows] == ["1002", "1004"]
+    assert main([*QUICK, "--seed-offset", "-1"]) == 2
+    assert "--seed-offset" in capsys.readouterr().err
+
+
+def test_run_table1_passes_the_coding_and_the_redraw_rule():
+    scene = load_scene(PAPER_SCENE)
+    kw = {"quick": True, "budget_scale": 0.4, "evaluator": "batched", "rows": (1,)}
+    # Seed 1's random binary generation 0 of 12 holds no feasible chromosome: kept as it
+    # is, the row has no initial solution; redrawn, it runs on seed 1 + 100 k.
+    kept = run_table1(scene, ga=GaChoice(coding="binary", redraw=False), **kw)[0]
+    assert kept.seed == 1 and kept.redraws == 0
+    assert kept.result.initial_best.evaluation.ammvr == 0
+    assert kept.result.config.coding == "binary" and kept.result.config.init == "random"
+    assert kept.result.config.elitism is False
+    redrawn = run_table1(scene, ga=GaChoice(coding="binary"), **kw)[0]
+    assert redrawn.redraws > 0 and redrawn.seed == 1 + SEED_STEP * redrawn.redraws
+    assert redrawn.result.config.seed == redrawn.seed
+    assert redrawn.result.initial_best.evaluation.ammvr > 0
+    default = run_table1(scene, **kw)[0]
+    config = default.result.config
+    assert (config.coding, config.init, config.elitism) == (PAPER_CODING, "random", False)
+    assert default.result.initial_best.evaluation.ammvr > 0
+    with pytest.raises(OptionError, match="coding"):
+        run_table1(scene, ga=GaChoice(coding="gray"), **kw)
+    with pytest.raises(OptionError, match="init"):
+        run_table1(scene, ga=GaChoice(init="lucky"), **kw)
 
 
 def test_bad_rows_give_one_line(capsys):

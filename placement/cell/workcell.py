@@ -87,6 +87,27 @@ class WorkcellConfig:
     frame: str | None = None
 
 
+def has_collision_geometry(config: WorkcellConfig) -> bool:
+    """Whether the cell MJCF has a geom that can collide (contype or conaffinity != 0).
+
+    Parses the file alone (no compile); the plain default world (``model`` None) has
+    none that the robot can hit but its ground plane, and counts as none.
+
+    Raises:
+        SceneError: MuJoCo cannot load the file (one line, with the fix).
+    """
+    if config.model is None:
+        return False
+    try:
+        spec = mujoco.MjSpec.from_file(str(config.model))
+    except Exception as exc:  # MuJoCo raises ValueError with a multi-line text
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise SceneError(
+            f"{config.model}: MuJoCo cannot load the workcell: {first}; fix: repair the MJCF"
+        ) from None
+    return any(g.contype != 0 or g.conaffinity != 0 for g in spec.geoms)
+
+
 class CellProblem(Protocol):
     """What assembling a cell reads of a problem (:class:`placement.fitness.problem.Problem`
     has these attributes; the cell layer sits below it, so it names them here)."""
@@ -374,6 +395,19 @@ def _add_path(
     return path_geoms, node_geoms, axis_geoms
 
 
+def strip_visual(spec: mujoco.MjSpec) -> None:
+    """Removes from a spec what cannot collide: the geoms with contype = conaffinity = 0
+    (but those an explicit ``<pair>`` names), and every material and texture."""
+    paired = {p.geomname1 for p in spec.pairs} | {p.geomname2 for p in spec.pairs}
+    for g in list(spec.geoms):
+        if g.contype == 0 and g.conaffinity == 0 and g.name not in paired:
+            spec.delete(g)
+    for g in spec.geoms:
+        g.material = ""
+    for x in list(spec.materials) + list(spec.textures):
+        spec.delete(x)
+
+
 def assemble(
     scene: CellProblem,
     base: Pose,
@@ -382,6 +416,7 @@ def assemble(
     path_samples: int = 200,
     path_radius: float | None = None,
     prefix: str = ROBOT_PREFIX,
+    collision_only: bool = False,
 ) -> Workcell:
     """Builds the workcell model: cell (or default world) + robot at ``base`` + path drawing.
 
@@ -395,6 +430,9 @@ def assemble(
         path_radius: Radius of the path capsules [m] (node spheres are 2.6 times larger);
             default :func:`default_path_radius`.
         prefix: Prefix of the robot's element names.
+        collision_only: Keep only what can collide (:func:`strip_visual`: no visual
+            geoms, materials or textures) and draw no path: a model for contact checks
+            that compiles in a fraction of the time.
 
     Returns:
         The compiled workcell.
@@ -414,6 +452,9 @@ def assemble(
         cell = _default_world(scene, base)
 
     robot_spec = _load_spec(scene.robot.model_path, scene, "robot.model")
+    if collision_only:
+        strip_visual(cell)
+        strip_visual(robot_spec)
     robot_base = robot_spec.body(scene.robot.base_body)
     # Robot.load computes kinematics with the base body at the identity: do the same here.
     robot_base.pos = [0.0, 0.0, 0.0]
@@ -427,7 +468,11 @@ def assemble(
     frame = parent.add_frame(pos=rel.pos, quat=mat_to_quat(rel.rot))
     frame.attach_body(robot_base, prefix, "")
 
-    path_geoms, node_geoms, axis_geoms = _add_path(cell, scene, node_s, path_samples, radius)
+    path_geoms: list[str] = []
+    node_geoms: list[str] = []
+    axis_geoms: list[str] = []
+    if not collision_only:
+        path_geoms, node_geoms, axis_geoms = _add_path(cell, scene, node_s, path_samples, radius)
 
     if not np.all(np.isfinite(cell.stat.center)) or not np.isfinite(cell.stat.extent):
         pts = scene.path.position(np.linspace(0.0, scene.path.length, 64))

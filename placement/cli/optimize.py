@@ -1,37 +1,24 @@
-"""``placement optimize``: search, then write back (:mod:`placement.scene.writeback`).
+"""``placement optimize``: search, validate, then write back.
 
-``placement optimize SCENE`` runs :func:`placement.search.optimize.optimize` and, when a feasible
-placement was found, writes three files (each atomically, all checked before any is written):
-
-1. the scene with the new ``base:`` block: the scene file itself by default, or ``--output
-   PATH`` (the original is then left untouched). Only the top-level ``base:`` block changes
-   (replaced textually, from its line to the next top-level key), so comments and every other
-   byte of the file stay as they were; the previous ``base:`` values move into a new entry
-   of the top-level ``history:`` list (appended; created at the end of the file if missing),
-   so the old pose can be restored by copying it back. With ``--output`` in another folder,
-   ``robot.model`` and ``workcell.model`` are rewritten relative to the new location.
-   Free mode stores ``q_start`` in radians (repr of the float, so ``placement evaluate``
-   reproduces the AMMVR exactly; degrees would not survive the conversion bit for bit)
-   plus the base pose; floor mode stores the pose (``pos``, ``quat``) and ``branch``: q_s
-   follows by IK, as the pose is what a designer installs (a stored q_s would make
-   ``evaluate`` derive the base from it instead);
-2. ``<scene stem>.placed.xml`` next to the written scene: the robot MJCF with the base body
-   at the optimal pose (``mujoco.MjSpec``; MuJoCo loads it and puts the TCP on X_d(0) at q_s);
-3. the result file ``results/<scene name>.json`` (or ``--result PATH``).
-
-An infeasible run (every candidate scored 0) prints one line and exits 1, writing nothing.
+``placement optimize SCENE`` runs :func:`placement.search.optimize.optimize` with the
+scene's settings and the flags, checks the best placement with `placement validate`
+(falling back to the best placement of another basin that passes), and writes the scene,
+the placed MJCF and the result file (:mod:`placement.scene.writeback`, which documents
+them). An infeasible run (every candidate scored 0), or one whose placements all fail
+validation, prints one line and exits 1, writing nothing.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from placement.api import check_options
+from placement.api import check_options, validate
 from placement.errors import OptionError, UsageError
 from placement.fitness.evaluation import evaluate
 from placement.fitness.evaluators import EVALUATORS
@@ -40,12 +27,19 @@ from placement.scene.writeback import write_outputs
 from placement.search import optimize as search
 from placement.search.base_modes import MODES
 from placement.search.engine import GenerationStats
-from placement.search.optimize import METHODS, OptimizationResult
+from placement.search.optimize import AGREEMENT, METHODS, OptimizationResult, multistart_budget
 
 HELP = """\
 Searches the base placement with the highest AMMVR (the worst manipulator velocity ratio
 along the path) and writes it back. Settings come from the scene's optimizer: section;
 the flags below override them.
+
+Methods (--method):
+  multistart  the default: uniform samples of the box, the distinct best of them refined
+              by local CMA-ES searches scored together; reports how many searches agreed
+              on the best value and the best placements of other basins.
+  ga          the paper's simple GA (Table 1; `placement paper` re-runs it).
+  de          differential evolution (scipy).
 
 Base modes (--mode):
   free   the paper's: the genes are the start configuration q_s, the base follows
@@ -105,11 +99,17 @@ def format_summary(res: OptimizationResult, written: list[Path]) -> str:
     """The short final table printed on stdout."""
     ev, ini, cfg = res.best.evaluation, res.initial_best.evaluation, res.config
     st = res.best.stored
+    if cfg.method == "multistart":
+        budget = f"{res.starts} local searches from the best of the samples"
+        first = "best sample"
+    else:
+        budget = f"population {cfg.population}"
+        first = "best of generation 0"
     lines = [
         f"scene       {res.scene.name} ({res.scene.file})",
         f"search      {cfg.method}, {cfg.mode} mode, seed {cfg.seed}, evaluator {res.evaluator}, "
-        f"population {cfg.population}",
-        f"initial     AMMVR {ini.ammvr:.6f}  (best of generation 0"
+        + budget,
+        f"initial     AMMVR {ini.ammvr:.6f}  ({first}"
         + (")" if ini.feasible else ": no feasible candidate)"),
         f"final       AMMVR {ev.ammvr:.6f}  ratio "
         + (f"{res.ratio:.4f}" if np.isfinite(res.ratio) else "-")
@@ -124,6 +124,20 @@ def format_summary(res: OptimizationResult, written: list[Path]) -> str:
         f"{res.evaluations} evaluations ({res.candidate_evaluations} candidates), "
         f"{res.wall_time_s:.2f} s",
     ]
+    if res.starts:
+        lines.append(
+            f"agreement   {res.agreeing} of {res.starts} local searches ended within "
+            f"{AGREEMENT:.1%} of the best"
+        )
+    if res.runner_ups:
+        lines.append("other basins (best first):")
+        for c in res.runner_ups[:3]:
+            p = ", ".join(f"{v:.4f}" for v in c.stored.pos)
+            share = c.evaluation.ammvr / ev.ammvr if ev.ammvr > 0 else float("nan")
+            lines.append(
+                f"      AMMVR {c.evaluation.ammvr:.6f} ({share:.1%})  base pos [{p}] m"
+                + (f"  branch {c.stored.branch}" if c.stored.branch else "")
+            )
     if len(res.candidates) > 1:
         lines.append(
             f"candidates  {len(res.candidates)} placements >= {cfg.min_distance:g} m apart"
@@ -135,7 +149,7 @@ def format_summary(res: OptimizationResult, written: list[Path]) -> str:
     return "\n".join(lines)
 
 
-INT_FLAGS = ("population", "generations", "stall", "seed", "top")
+INT_FLAGS = ("population", "generations", "stall", "seed", "top", "samples", "starts")
 FLOAT_FLAGS = ("crossover", "mutation", "min_distance")
 
 
@@ -198,6 +212,33 @@ def worse_than_current(scene: Scene, res: OptimizationResult) -> str | None:
     )
 
 
+def validated(scene: Scene, res: OptimizationResult, *, quiet: bool) -> OptimizationResult | None:
+    """The result whose best placement passes `placement validate`: the search's best, or
+    else the best of the other basins that passes (it then becomes the result's best);
+    None, after one line on stderr, when none does (nothing may be written then)."""
+    tried = []
+    for cand in (res.best, *res.runner_ups):
+        report = validate(scene, cand.evaluation)
+        if report.passed:
+            if cand is not res.best and not quiet:
+                print(
+                    f"placement: note: the best placement found (AMMVR "
+                    f"{res.best.evaluation.ammvr:.6f}) fails `placement validate` "
+                    f"({', '.join(tried[0])}); writing the best one that passes, AMMVR "
+                    f"{cand.evaluation.ammvr:.6f}",
+                    file=sys.stderr,
+                )
+            return res if cand is res.best else dataclasses.replace(res, best=cand)
+        tried.append(report.failed)
+    print(
+        f"placement: error: {scene.file}: no placement found passes `placement validate` "
+        f"(the best fails {', '.join(tried[0])}); nothing written; fix: check the cell and "
+        "the limits, or raise the budget",
+        file=sys.stderr,
+    )
+    return None
+
+
 def cmd_optimize(args: argparse.Namespace) -> int:
     """``placement optimize``: 0 when written, 1 when infeasible (nothing written)."""
     scene = load_scene(args.scene)
@@ -205,7 +246,11 @@ def cmd_optimize(args: argparse.Namespace) -> int:
     try:
         cfg = check_options(scene, evaluator=args.evaluator, **opts)
         show = not args.quiet and sys.stderr.isatty()
-        progress = Progress(cfg.generations, sys.stderr) if show else None
+        total = cfg.generations
+        if cfg.method == "multistart":
+            genes = 3 if cfg.mode == "floor" else scene.robot.n
+            total = multistart_budget(cfg, genes)[2] + 1
+        progress = Progress(total, sys.stderr) if show else None
         res = search.optimize(scene, cfg, evaluator=args.evaluator, progress=progress)
     except OptionError as exc:
         raise usage_error(exc) from None
@@ -214,6 +259,9 @@ def cmd_optimize(args: argparse.Namespace) -> int:
             print(f"placement: note: {note}", file=sys.stderr)
     if not res.feasible:
         print(f"placement: error: {infeasible_message(res)}", file=sys.stderr)
+        return 1
+    res = validated(scene, res, quiet=args.quiet)
+    if res is None:
         return 1
     worse = worse_than_current(scene, res)
     if worse:
@@ -250,11 +298,13 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="generation 0: feasible (redraw infeasible members; default) | random (the paper's)",
     )
     for key, what in (
-        ("population", "members per generation"),
-        ("generations", "maximum generations (generation 0 included)"),
+        ("samples", "uniform samples that seed the local searches (multistart)"),
+        ("starts", "distinct best samples refined by local CMA-ES (multistart)"),
+        ("population", "members per generation (ga, de)"),
+        ("generations", "maximum generations, generation 0 included (ga, de)"),
         ("crossover", "crossover probability p_c (ga)"),
         ("mutation", "mutation probability p_m per gene (ga)"),
-        ("stall", "stop after this many generations without improvement"),
+        ("stall", "stop after this many generations without improvement (ga, de)"),
         ("seed", "random seed (same seed, same result)"),
         ("top", "number of distinct placements to report"),
         ("min_distance", "least distance between their base positions [m]"),
@@ -263,8 +313,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--evaluator",
         default="batched",
-        help=f"fitness evaluator: {' | '.join(EVALUATORS)} (default batched; serial while "
-        "placement.fitness.batched is missing)",
+        help=f"fitness evaluator: {' | '.join(EVALUATORS)} (default batched; the serial "
+        "reference scores arms without a closed-form IK)",
     )
     p.add_argument(
         "--no-elitism",

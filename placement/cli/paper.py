@@ -11,16 +11,31 @@ from typing import Any
 from placement.errors import OptionError, UsageError
 from placement.files import write_text_atomic
 from placement.fitness.evaluators import EVALUATORS
-from placement.runs.paper import PAPER_SCENE, RowResult, markdown, run_table1
+from placement.runs.paper import (
+    PAPER_CODING,
+    PAPER_SCENE,
+    SEED_STEP,
+    GaChoice,
+    RowResult,
+    markdown,
+    run_table1,
+)
 from placement.scene.scene import load_scene
+from placement.search.ga import CODINGS
+from placement.search.optimize import INITS
 
-HELP = """\
+HELP = f"""\
 Re-runs the ten GA parameter sets of Table 1 (Nektarios & Aspragathos 2010) on
 scenes/paper_puma560.yaml: free base, seed = row number, each row's tolerances. Budget:
 at most 500 generations (1000 for rows 8 and 10), stop after 100 generations without
 improvement (250 for row 8). Prints a markdown table beside the paper's columns; --output
 also writes it. --quick: population 30 and 15 generations per row (a smoke test,
 labelled as such in the table).
+
+The GA runs with the paper's settings by default: {PAPER_CODING} coding, a plain random
+initial population, no elitism; a row whose generation 0 holds no feasible chromosome is
+restarted with seed row + {SEED_STEP} k (--no-redraw keeps it). Ours instead:
+--coding real --init feasible --elitism.
 """
 
 
@@ -46,13 +61,20 @@ def cmd_paper(args: argparse.Namespace) -> int:
         raise UsageError(
             f"--evaluator: unknown {args.evaluator!r}; fix: use one of {list(EVALUATORS)}"
         )
+    try:
+        offset = int(args.seed_offset)
+    except ValueError:
+        raise UsageError(f"--seed-offset: {args.seed_offset!r} is not an integer") from None
     show = not args.quiet and sys.stderr.isatty()
+    ga = GaChoice(
+        coding=args.coding, init=args.init, elitism=args.elitism, redraw=not args.no_redraw
+    )
 
     def report(r: RowResult) -> None:
         ev = r.result.best.evaluation
         print(
             f"row {r.paper.number:>2}: AMMVR {ev.ammvr:.5f} after {r.result.generations} "
-            f"generations ({r.result.wall_time_s:.1f} s)",
+            f"generations, seed {r.seed} ({r.result.wall_time_s:.1f} s)",
             file=sys.stderr,
             flush=True,
         )
@@ -65,7 +87,8 @@ def cmd_paper(args: argparse.Namespace) -> int:
             budget_scale=scale,
             evaluator=args.evaluator,
             rows=_rows_arg(args.rows),
-            elitism=not args.no_elitism,
+            ga=ga,
+            seed_offset=offset,
             progress=report if show else None,
         )
     except OptionError as exc:
@@ -73,7 +96,7 @@ def cmd_paper(args: argparse.Namespace) -> int:
             f"--{exc.option.replace('_', '-')}: {exc.problem}; fix: {exc.fix}"
         ) from None
     command = _command(args)
-    text = markdown(results, command=command, quick=args.quick, scene=scene)
+    text = markdown(results, command=command, quick=args.quick, scene=scene, ga=ga, offset=offset)
     if args.output:
         try:
             write_text_atomic(args.output, text)
@@ -95,8 +118,15 @@ def _command(args: argparse.Namespace) -> str:
         parts.append(f"--scene {args.scene}")
     if args.rows:
         parts.append(f"--rows {args.rows}")
-    if args.no_elitism:
-        parts.append("--no-elitism")
+    parts.append(f"--coding {args.coding}")  # always: the default is a measured choice
+    if args.init != "random":
+        parts.append(f"--init {args.init}")
+    if args.elitism:
+        parts.append("--elitism")
+    if args.no_redraw:
+        parts.append("--no-redraw")
+    if int(args.seed_offset):
+        parts.append(f"--seed-offset {args.seed_offset}")
     parts.append(f"--evaluator {args.evaluator}")
     if args.output:
         parts.append(f"--output {args.output}")
@@ -116,7 +146,35 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--output", metavar="PATH", help="also write the markdown here")
     p.add_argument("--scene", default=str(PAPER_SCENE), help=argparse.SUPPRESS)
     p.add_argument("--rows", help="row numbers to run, e.g. 1,4 (default all)")
-    p.add_argument("--no-elitism", action="store_true", help="the paper's GA without elitism")
+    p.add_argument(
+        "--coding",
+        choices=CODINGS,
+        default=PAPER_CODING,
+        help=f"GA chromosome coding (default {PAPER_CODING}: the closer to the paper's table)",
+    )
+    p.add_argument(
+        "--init",
+        choices=INITS,
+        default="random",
+        help="generation 0: random (the paper's, default) or feasible (ours: redrawn)",
+    )
+    p.add_argument(
+        "--elitism",
+        action=argparse.BooleanOptionalAction,
+        default=False,
+        help="keep the best chromosome (ours; default off, as in the paper's simple GA)",
+    )
+    p.add_argument(
+        "--no-redraw",
+        action="store_true",
+        help="keep a generation 0 without any feasible chromosome (default: restart the row)",
+    )
+    p.add_argument(
+        "--seed-offset",
+        default="0",
+        metavar="N",
+        help="row r runs with seed r + N (default 0): repeats of the table with other seeds",
+    )
     p.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
     # Tests shrink the quick budget further.
     p.add_argument("--budget-scale", default="1.0", help=argparse.SUPPRESS)

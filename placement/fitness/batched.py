@@ -26,7 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from placement.fitness.approximation import MIN_SEGMENT, hermite_segments, march_schedule
-from placement.fitness.collision import CollisionChecker, spline_samples
+from placement.fitness.collision import CollisionChecker
 from placement.fitness.mvr import mvr
 from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
@@ -302,19 +302,25 @@ class BatchedEvaluator:
         return BatchedResult(fitness, alive, np.where(alive, count, 0))
 
     def _reject_collisions(self, alive: np.ndarray, base: Pose, kept: list) -> None:
-        """Marks dead the feasible candidates whose spline touches the cell or itself."""
-        checker = self.checker
+        """Marks dead the feasible candidates whose motion touches the cell or itself.
+
+        Runs after every other check, on the survivors only, all in one screen
+        (:meth:`placement.fitness.collision.CollisionChecker.screen`: the base once per
+        base pose, then the nodes, then the spline by bisection).
+        """
         c = np.concatenate([k[0] for k in kept])
-        s = np.concatenate([k[1] for k in kept])
-        q = np.concatenate([k[2] for k in kept])
-        dq = np.concatenate([k[3] for k in kept])
-        per = self.scene.collisions.samples_per_segment
-        for i in np.nonzero(alive)[0]:
-            rows = np.nonzero(c == i)[0]
-            rows = rows[np.argsort(s[rows], kind="stable")]
-            ss, qq = spline_samples(s[rows], q[rows], dq[rows], per)
-            if checker.first_contact(base[i], qq, ss) is not None:
-                alive[i] = False
+        keep = alive[c]
+        c = c[keep]
+        s = np.concatenate([k[1] for k in kept])[keep]
+        q = np.concatenate([k[2] for k in kept])[keep]
+        dq = np.concatenate([k[3] for k in kept])[keep]
+        order = np.lexsort((s, c))
+        c, s, q, dq = c[order], s[order], q[order], dq[order]
+        ids = np.nonzero(alive)[0]
+        start = np.searchsorted(c, ids, side="left")
+        stop = np.searchsorted(c, ids, side="right")
+        contacts = self.checker.screen(base[ids], s, q, dq, start, stop)
+        alive[ids] = [x is None for x in contacts]
 
 
 class MemoizedFitness:

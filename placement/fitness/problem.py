@@ -16,7 +16,7 @@ from pathlib import Path as FilePath
 
 import numpy as np
 
-from placement.cell.workcell import WorkcellConfig
+from placement.cell.workcell import WorkcellConfig, has_collision_geometry
 from placement.fitness.approximation import ApproximationOptions, Tolerance
 from placement.fitness.mvr import MvrWeights
 from placement.path.path import Path
@@ -53,15 +53,26 @@ class Placement:
 class CollisionOptions:
     """How the motion is checked for contacts (robot vs cell, robot vs itself).
 
+    The verdict is that of the full check of :mod:`placement.fitness.collision`: the
+    nodes, ``samples_per_segment - 1`` spline points between each pair, and the spline at
+    every instant the validation replays collisions (every 5 ms); the fitness reaches it
+    by a screen that visits a few of those configurations (see ``screen_ratio``).
+
     Attributes:
         enabled: Reject placements whose motion touches the cell or the robot itself.
-        samples_per_segment: Configurations checked between two nodes (nodes included).
+        samples_per_segment: Spline points per segment in the full check (nodes
+            included), besides the replay instants.
         margin: Penetration depth tolerated [m] (0: any touching contact counts).
+        screen_ratio: The screen skips the configurations between two it has checked
+            (two nodes, or two points of a segment) when both are farther from a contact
+            than this fraction of the arc length between them (distance [m] per m of
+            path).
     """
 
     enabled: bool = False
     samples_per_segment: int = 8
     margin: float = 0.0
+    screen_ratio: float = 0.2
 
 
 @dataclass(frozen=True)
@@ -104,3 +115,13 @@ class Problem:
     def collision_checked(self) -> bool:
         """Whether the fitness checks contacts."""
         return self.collisions is not None and self.collisions.enabled
+
+    @property
+    def collisions_disabled(self) -> bool:
+        """Whether contacts are switched off explicitly (``collisions: {enabled: false}``)
+        although the workcell has collision geometry: the fitness ignores a cell the
+        robot can hit (worth one warning). Reads the cell MJCF when collisions are off
+        and a cell is given (a few ms)."""
+        if self.collisions is None or self.collisions.enabled or self.workcell.model is None:
+            return False
+        return has_collision_geometry(self.workcell)

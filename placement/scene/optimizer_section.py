@@ -41,7 +41,7 @@ def optimizer_from_dict(data: Any, file: FilePath) -> OptimizerConfig:
         bad = option_problem(key, v)
         if bad:
             sec.fail(key, *bad)
-        values[key] = float(v) if key == "min_distance" else v
+        values[key] = float(v) if key in ("min_distance", "local_sigma") else v
     values["constraints"] = parse_constraints(file, sec.data.get("constraints"))
     if values.get("mode") == "floor" or "floor" in sec.data:
         values["floor"] = parse_floor(file, sec.data.get("floor"))

@@ -23,7 +23,10 @@ JSON, angles in rad, lengths in m. Fields::
     stop_reason      'max_generations' | 'stall'
     max_position_deviation     float, dense along the spline [m]
     max_orientation_deviation  float, dense [rad]
-    candidates       [{ammvr, q_start, base}]  the --top K placements, best first
+    candidates       [{ammvr, q_start, base, branch}]  the --top K placements, best first
+    search           {starts, agreeing, agreement_tolerance}: independent local searches
+                     (multistart) and how many ended within the tolerance of the best
+    runner_ups       [{ammvr, q_start, base, branch}]  best placements of other basins
     date             ISO 8601
 """
 

@@ -25,6 +25,13 @@ A scene is a YAML file (keys below; lengths in m, angles in rad unless a key end
     workcell: {model: ../models/cells/x.xml, frame: robot_mount}
     collisions: {enabled: true, samples_per_segment: 8, margin: 0.0}
 
+Collisions are checked by default when the ``workcell:`` cell has collision geometry
+(a geom with contype or conaffinity != 0) and the scene has no ``collisions:`` section;
+``collisions: {enabled: false}`` switches them off explicitly
+(:attr:`~placement.fitness.problem.Problem.collisions_disabled` then holds). Without a
+cell, or with a cell that has no collision geometry, the fitness is collision-blind, as
+in the paper, unless the section enables it.
+
 Errors are :class:`SceneError` with one line naming the file, the dotted field and the fix.
 """
 
@@ -37,6 +44,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from placement.cell.workcell import has_collision_geometry
 from placement.errors import RobotModelError, SceneError
 from placement.fitness.approximation import ApproximationOptions, Tolerance
 from placement.fitness.mvr import MvrWeights
@@ -238,8 +246,17 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
             "leave it to `placement optimize`, or write - {base: {...}} entries",
         )
     optimizer = optimizer_from_dict(raw.get("optimizer"), file)
+    workcell = workcell_from_dict(raw.get("workcell"), file)
     collisions = None
-    if raw.get("collisions") is not None:
+    if raw.get("collisions") is None:
+        # A cell the robot can hit is checked unless the scene says otherwise.
+        try:
+            hit = has_collision_geometry(workcell)
+        except SceneError as exc:
+            raise SceneError(f"{file}: workcell.model: {exc}") from None
+        if hit:
+            collisions = CollisionOptions(enabled=True)
+    else:
         kf = _fields(
             file,
             "collisions",
@@ -266,7 +283,7 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
         options=options,
         placement=placement,
         collisions=collisions,
-        workcell=workcell_from_dict(raw.get("workcell"), file),
+        workcell=workcell,
         optimizer=optimizer,
         raw=raw,
     )

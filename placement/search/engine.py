@@ -250,10 +250,12 @@ class SearchRecord:
         self.mean: list[float] = []
         self.feasible_share: list[float] = []
 
-    def scored(self, x: np.ndarray, f: np.ndarray) -> None:
-        """Counts a fitness call on x (P, d) with values f (P,) and archives it."""
+    def scored(self, x: np.ndarray, f: np.ndarray, *, archive: bool = True) -> None:
+        """Counts a fitness call on x (P, d) with values f (P,) and archives it (not a
+        screening call, whose values are not the fitness: ``archive=False``)."""
         self.evaluations += len(f)
-        self.archive.add(x, f)
+        if archive:
+            self.archive.add(x, f)
 
     def improve(self, x: np.ndarray, f: np.ndarray, generation: int) -> None:
         """Takes the best of x (P, d) if it beats the best so far; the first call's best

@@ -57,12 +57,22 @@ from placement.search.base_modes import (
 )
 from placement.search.de import run_de
 from placement.search.engine import ARCHIVE, GaHistory, GaResult, GenerationStats
-from placement.search.ga import GaSettings, run_ga
+from placement.search.ga import CODINGS, GaSettings, run_ga
+from placement.search.multistart import LocalRun, MultistartResult, run_multistart
 
-METHODS = ("ga", "de")
-GA_ONLY = ("crossover", "mutation", "elitism")
+METHODS = ("multistart", "ga", "de")
+"""multistart: the default, reliable search (:mod:`placement.search.multistart`); ga: the
+paper's simple GA (Table 1); de: differential evolution."""
+GA_ONLY = ("crossover", "mutation", "elitism", "coding")
+MULTISTART_ONLY = ("samples", "starts", "local_sigma", "local_iterations")
+POPULATION_METHODS = ("population", "generations", "stall", "init", "init_rounds")
+"""Settings of the population searches (ga, de) that multistart does not use."""
 # Archive entries re-evaluated with the reference if the search's best fails there.
 REFERENCE_TRIES = 5
+AGREEMENT = 1e-3
+"""Relative distance from the best value within which a local search agrees with it."""
+RUNNER_UPS = 5
+"""Most placements of other basins reported beside the best."""
 
 
 @dataclass(frozen=True)
@@ -85,11 +95,19 @@ class OptimizerConfig:
             ``init_rounds`` rounds of ``population`` draws, evaluations counted) or
             'random' (the paper's plain random generation 0).
         init_rounds: Redraw rounds for init 'feasible'.
+        coding: GA chromosome coding, 'real' or 'binary' (GA only).
+        samples: Uniform samples of the box that seed the multistart search (None: by
+            the mode's dimension, :func:`multistart_budget`).
+        starts: Distinct best samples refined locally (multistart; None: by dimension).
+        local_sigma: Initial step of each local search, a fraction of each gene's range
+            (multistart).
+        local_iterations: Most iterations of each local search (multistart; None: by
+            dimension).
         constraints: Base constraints of the free mode.
         floor: Plane and region of the floor mode (required by mode 'floor').
     """
 
-    method: str = "ga"
+    method: str = "multistart"
     mode: str = "free"
     population: int = GaSettings.population
     generations: int = GaSettings.generations
@@ -102,6 +120,11 @@ class OptimizerConfig:
     min_distance: float = 0.1
     init: str = "feasible"
     init_rounds: int = 10
+    coding: str = GaSettings.coding
+    samples: int | None = None
+    starts: int | None = None
+    local_sigma: float = 0.03
+    local_iterations: int | None = None
     constraints: FreeConstraints = field(default_factory=FreeConstraints)
     floor: FloorSpec | None = None
 
@@ -122,8 +145,18 @@ def option_problem(name: str, v: Any) -> tuple[str, str] | None:
     def is_num(x: Any) -> bool:
         return not isinstance(x, bool) and isinstance(x, numbers.Real) and bool(np.isfinite(x))
 
-    choices = {"method": METHODS, "mode": MODES, "init": INITS}
-    minimum = {"population": 2, "generations": 1, "stall": 1, "seed": 0, "top": 1, "init_rounds": 0}
+    choices = {"method": METHODS, "mode": MODES, "init": INITS, "coding": CODINGS}
+    minimum = {
+        "population": 2,
+        "generations": 1,
+        "stall": 1,
+        "seed": 0,
+        "top": 1,
+        "init_rounds": 0,
+        "samples": 1,
+        "starts": 1,
+        "local_iterations": 1,
+    }
     if name in choices and v not in choices[name]:
         return f"unknown {v!r}", f"use one of {list(choices[name])}"
     if name in minimum and (not is_int(v) or v < minimum[name]):
@@ -135,6 +168,8 @@ def option_problem(name: str, v: Any) -> tuple[str, str] | None:
         return f"must be a probability in [0, 1], got {v!r}", "use a value in [0, 1], e.g. 0.5"
     if name == "elitism" and not isinstance(v, (bool, np.bool_)):
         return f"must be true or false, got {v!r}", "write true or false"
+    if name == "local_sigma" and (not is_num(v) or not 0.0 < v <= 1.0):
+        return f"must be a fraction of the range in (0, 1], got {v!r}", "use e.g. 0.03"
     if name == "min_distance" and (not is_num(v) or v < 0):
         return f"must be a distance >= 0 [m], got {v!r}", "use e.g. 0.1"
     return None
@@ -160,6 +195,7 @@ class Candidate:
             "ammvr": self.evaluation.ammvr,
             "q_start": self.evaluation.q_start.tolist(),
             "base": {"pos": self.stored.pos.tolist(), "quat": self.stored.quat.tolist()},
+            "branch": self.stored.branch,
         }
 
 
@@ -174,7 +210,11 @@ class OptimizationResult:
         best: The best placement (first of ``candidates``), reference-evaluated (dense).
         initial_best: Best of generation 0, reference-evaluated (dense).
         candidates: Up to ``config.top`` placements, best first, base positions at least
-            ``config.min_distance`` apart.
+            ``config.min_distance`` apart (multistart: the finals of distinct basins).
+        runner_ups: The best placements of other basins than the best's, best first (up
+            to :data:`RUNNER_UPS`), apart as the candidates are.
+        starts: Independent local searches run (multistart; 0 for ga and de).
+        agreeing: How many of them ended within :data:`AGREEMENT` of the best value.
         history: Per-generation best, mean and feasible share of the search's fitness.
         best_generation: Generation in which the search's best was first reached.
         generations: Generations run, generation 0 included.
@@ -193,6 +233,9 @@ class OptimizationResult:
     best: Candidate
     initial_best: Candidate
     candidates: tuple[Candidate, ...]
+    runner_ups: tuple[Candidate, ...]
+    starts: int
+    agreeing: int
     history: GaHistory = field(repr=False)
     best_generation: int
     generations: int
@@ -244,6 +287,12 @@ class OptimizationResult:
             "max_position_deviation": _finite_or_none(ev.max_position_deviation),
             "max_orientation_deviation": _finite_or_none(ev.max_orientation_deviation),
             "candidates": [c.to_dict() for c in self.candidates],
+            "search": {
+                "starts": self.starts,
+                "agreeing": self.agreeing,
+                "agreement_tolerance": AGREEMENT,
+            },
+            "runner_ups": [c.to_dict() for c in self.runner_ups],
             "date": self.date,
         }
 
@@ -268,10 +317,23 @@ def with_options(config: OptimizerConfig, **options: Any) -> OptimizerConfig:
             raise OptionError(key, *bad)
     method = given.get("method", config.method)
     ga_only = [k for k in GA_ONLY if k in given]
-    if method == "de" and ga_only:
+    if method != "ga" and ga_only:
         raise OptionError(ga_only[0], "applies to method 'ga' only", "drop it, or use method 'ga'")
-    if "min_distance" in given:
-        given["min_distance"] = float(given["min_distance"])
+    ms_only = [k for k in MULTISTART_ONLY if k in given]
+    if method != "multistart" and ms_only:
+        raise OptionError(
+            ms_only[0], "applies to method 'multistart' only", "drop it, or use 'multistart'"
+        )
+    pop_only = [k for k in POPULATION_METHODS if k in given]
+    if method == "multistart" and pop_only:
+        raise OptionError(
+            pop_only[0],
+            "applies to methods 'ga' and 'de' only (multistart: samples, starts, local_iterations)",
+            "drop it, or use method ga or de",
+        )
+    for key in ("min_distance", "local_sigma"):
+        if key in given:
+            given[key] = float(given[key])
     out = dataclasses.replace(config, **given)
     if out.mode == "floor" and out.floor is None:
         raise OptionError(
@@ -286,8 +348,23 @@ def _search(
     mode: BaseMode,
     cfg: OptimizerConfig,
     progress: Callable[[GenerationStats], None] | None,
-) -> GaResult:
+    screen: BaseMode | None = None,
+) -> GaResult | MultistartResult:
     fitness = mode.fitness
+    if cfg.method == "multistart":
+        samples, starts, iterations = multistart_budget(cfg, mode.lower.size)
+        return run_multistart(
+            fitness,
+            mode.lower,
+            mode.upper,
+            samples=samples,
+            starts=starts,
+            sigma=cfg.local_sigma,
+            iterations=iterations,
+            seed=cfg.seed,
+            progress=progress,
+            screen=None if screen is None else screen.fitness,
+        )
     init, extra = _initial_population(mode, cfg, fitness)
     if cfg.method == "de":
         res = run_de(
@@ -312,6 +389,7 @@ def _search(
         seed=cfg.seed,
         elitism=cfg.elitism,
         archive=ARCHIVE,
+        coding=cfg.coding,
     )
     res = run_ga(fitness, mode.lower, mode.upper, settings, progress=progress, init=init)
     return dataclasses.replace(res, evaluations=res.evaluations + extra)
@@ -367,15 +445,31 @@ def _best(mode: BaseMode, res: GaResult) -> Candidate:
     return first
 
 
+def multistart_budget(config: OptimizerConfig, dim: int) -> tuple[int, int, int]:
+    """(samples, starts, local iterations) of a multistart run over ``dim`` genes: the
+    config's where it sets them, else by dimension. A free base (6 genes): 20,000 samples,
+    20 starts, 80 iterations (fewer samples or starts were not reliable on the paper
+    scene; 80 iterations reach 99.99 % of the best known there). The 3 genes of the floor
+    mode: 5,000 samples, 10 starts, 30 iterations (on the pipe scene 10 iterations already
+    reach 99.9 %, and half the starts agree)."""
+    small = dim <= 3
+    return (
+        config.samples if config.samples is not None else (5_000 if small else 20_000),
+        config.starts if config.starts is not None else (10 if small else 20),
+        config.local_iterations if config.local_iterations is not None else (30 if small else 80),
+    )
+
+
 def _distinct(
-    mode: BaseMode, res: GaResult, best: Candidate, top: int, min_distance: float
+    mode: BaseMode, xs: np.ndarray, best: Candidate, top: int, min_distance: float
 ) -> tuple[Candidate, ...]:
-    """Greedy best-first placements whose base positions are >= min_distance apart."""
+    """Greedy best-first placements among xs (best first) whose base positions are >=
+    min_distance apart."""
     picked = [best]
-    if top == 1 or not best.evaluation.feasible or len(res.archive_x) == 0:
+    if top == 1 or not best.evaluation.feasible or len(xs) == 0:
         return tuple(picked)
-    positions = mode.base_positions(res.archive_x)
-    for x, p in zip(res.archive_x, positions, strict=True):
+    positions = mode.base_positions(xs)
+    for x, p in zip(xs, positions, strict=True):
         if len(picked) == top:
             break
         if np.array_equal(x, best.x) or any(
@@ -423,10 +517,33 @@ def optimize(
     base_mode = make_mode(
         problem, cfg.mode, constraints=cfg.constraints, floor=cfg.floor, score=score
     )
-    res = _search(base_mode, cfg, progress)
+    screen = None
+    if cfg.method == "multistart" and problem.collision_checked:
+        blind = dataclasses.replace(problem, collisions=None)
+        screen = make_mode(
+            blind, cfg.mode, constraints=cfg.constraints, floor=cfg.floor,
+            score=PopulationFitness(blind, evaluator),
+        )  # fmt: skip
+    found = _search(base_mode, cfg, progress, screen)
+    runs: tuple[LocalRun, ...] = ()
+    if isinstance(found, MultistartResult):
+        res, runs = found.search, found.runs
+        pool = np.array([r.x for r in runs]) if runs else np.zeros((0, len(base_mode.lower)))
+    else:
+        res = found
+        pool = res.archive_x
     best = _best(base_mode, res)
     initial = _reference(base_mode, res.initial_best_x, dense=True)
-    candidates = _distinct(base_mode, res, best, cfg.top, cfg.min_distance)
+    basins = _distinct(base_mode, pool, best, max(cfg.top, 1 + RUNNER_UPS), cfg.min_distance)
+    candidates = basins[: cfg.top]
+    agreeing = found.agreeing(AGREEMENT) if isinstance(found, MultistartResult) else 0
+    if cfg.method == "multistart":
+        unused = [k for k in POPULATION_METHODS if getattr(cfg, k) != getattr(OptimizerConfig(), k)]
+        if unused:
+            notes.append(
+                f"{', '.join(unused)}: settings of the ga and de methods, unused by multistart "
+                "(its budget: samples, starts, local_iterations)"
+            )
     if best.evaluation.feasible and len(candidates) < cfg.top:
         notes.append(
             f"only {len(candidates)} of {cfg.top} placements are {cfg.min_distance:g} m apart "
@@ -439,6 +556,9 @@ def optimize(
         best=best,
         initial_best=initial,
         candidates=candidates,
+        runner_ups=basins[1:],
+        starts=len(runs),
+        agreeing=agreeing,
         history=res.history,
         best_generation=res.best_generation,
         generations=res.generations,

@@ -1,0 +1,115 @@
+"""How reliably each search method finds the best placement: methods x scenes x seeds.
+
+    python benchmarks/search_reliability.py                 # the table (uses best_known.json)
+    python benchmarks/search_reliability.py --best-known    # the long search behind it
+
+Each run is `placement.api.optimize(scene, method=M, seed=S)` with the scene's own settings
+(multistart: the scene's section; ga and de: their defaults, population 200 and at most
+``--generations`` generations, stall 100). The score of a run is the AMMVR of its best
+placement (the serial reference, as `placement evaluate` gives it) over the best AMMVR
+known for the scene. Printed per scene and method: the median and the worst of that
+fraction over the seeds, how many seeds reached 99 %, the median evaluations and wall time.
+For scenes that check collisions, the cost of the collision-aware multistart over the
+blind one (same seed, collisions off) is printed too.
+
+The best known value per scene (``benchmarks/best_known.json``) comes from ``--best-known``:
+multistart runs with a 10x budget (200,000 samples, 100 starts, 400 local iterations) over
+two seeds (100, 101) and one DE run of 200 x 500 (seed 100); the largest value found, with
+every run and the command, is stored.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import statistics
+import time
+from pathlib import Path
+
+from placement.api import load_scene, optimize
+
+ROOT = Path(__file__).resolve().parents[1]
+SCENES = ("paper_puma560", "pipe_weld_puma560", "cut_contour_puma560")
+BEST_KNOWN = ROOT / "benchmarks" / "best_known.json"
+REACHED = 0.99
+
+
+def one(scene, method: str, seed: int, generations: int) -> tuple[float, int, float]:
+    """(AMMVR, evaluations, wall time [s]) of one run."""
+    opts = {} if method == "multistart" else {"population": 200, "generations": generations}
+    t0 = time.perf_counter()
+    res = optimize(scene, method=method, seed=seed, **opts)
+    return res.best.evaluation.ammvr, res.evaluations, time.perf_counter() - t0
+
+
+def best_known(names: list[str]) -> None:
+    """The long search: writes benchmarks/best_known.json."""
+    known = json.loads(BEST_KNOWN.read_text()) if BEST_KNOWN.is_file() else {}
+    for name in names:
+        scene = load_scene(ROOT / "scenes" / f"{name}.yaml")
+        values = []
+        for seed in (100, 101):
+            r = optimize(
+                scene, method="multistart", seed=seed, samples=200_000, starts=100,
+                local_iterations=400,
+            )  # fmt: skip
+            values.append(("multistart x10", seed, r.best.evaluation.ammvr))
+            print(f"{name}: multistart x10 seed {seed}: {values[-1][2]:.6f}", flush=True)
+        r = optimize(scene, method="de", seed=100, population=200, generations=500)
+        values.append(("de 200x500", 100, r.best.evaluation.ammvr))
+        print(f"{name}: de 200x500 seed 100: {values[-1][2]:.6f}", flush=True)
+        how, seed, value = max(values, key=lambda v: v[2])
+        known[name] = {
+            "ammvr": value,
+            "found_by": f"{how}, seed {seed}",
+            "runs": [{"method": m, "seed": s, "ammvr": v} for m, s, v in values],
+            "command": "python benchmarks/search_reliability.py --best-known --scenes " + name,
+        }
+        BEST_KNOWN.write_text(json.dumps(known, indent=2) + "\n")
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--scenes", nargs="+", default=list(SCENES))
+    p.add_argument("--methods", nargs="+", default=["multistart", "ga", "de"])
+    p.add_argument("--seeds", type=int, default=10)
+    p.add_argument("--generations", type=int, default=170, help="ga/de budget (x 200)")
+    p.add_argument("--best-known", action="store_true", help="run the long search instead")
+    args = p.parse_args()
+    if args.best_known:
+        best_known(args.scenes)
+        return
+    known = json.loads(BEST_KNOWN.read_text())
+    print(f"# search reliability: {args.seeds} seeds, fraction of the best AMMVR known")
+    print()
+    print("| scene | method | median | worst | seeds >= 99 % | evaluations | wall time [s] |")
+    print("|---|---|---|---|---|---|---|")
+    for name in args.scenes:
+        scene = load_scene(ROOT / "scenes" / f"{name}.yaml")
+        best = known[name]["ammvr"]
+        for method in args.methods:
+            runs = [one(scene, method, s, args.generations) for s in range(args.seeds)]
+            frac = [a / best for a, _, _ in runs]
+            print(
+                f"| {name} | {method} | {statistics.median(frac):.4f} | {min(frac):.4f} | "
+                f"{sum(f >= REACHED for f in frac)}/{len(frac)} | "
+                f"{statistics.median(e for _, e, _ in runs):.0f} | "
+                f"{statistics.median(t for _, _, t in runs):.2f} |",
+                flush=True,
+            )
+    print()
+    print("| scene | collision-aware multistart [s] | blind [s] | ratio |")
+    print("|---|---|---|---|")
+    for name in args.scenes:
+        scene = load_scene(ROOT / "scenes" / f"{name}.yaml")
+        if not scene.collision_checked:
+            continue
+        aware = statistics.median(one(scene, "multistart", s, 0)[2] for s in range(3))
+        blind_scene = dataclasses.replace(scene, collisions=None)
+        blind = statistics.median(one(blind_scene, "multistart", s, 0)[2] for s in range(3))
+        print(f"| {name} | {aware:.2f} | {blind:.2f} | {aware / blind:.2f} |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
