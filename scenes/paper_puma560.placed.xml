@@ -65,7 +65,7 @@
   </asset>
 
   <worldbody>
-    <body name="base" pos="-0.7730278498971312 -0.021365029091132914 5.499583395947849" quat="0.3334117971110717 0.8581129052479949 0.3563348971977545 0.1597005210795411" childclass="puma560">
+    <body name="base" pos="-0.8256718349993011 0.20830516405869304 5.4412959021908485" quat="0.4270119176030593 0.7929707933487314 0.4208806690776559 0.1082478892061481" childclass="puma560">
       <geom name="base_plate" class="visual" size="0.7 0.0525" pos="0 0 0.0525" type="cylinder" material="puma_grey"/>
       <geom name="pedestal" class="visual" size="0.325 0.2125" pos="0 0 0.3175" quat="0 1 0 0" type="cylinder"/>
       <geom name="pedestal_collision" class="collision" size="0.325 0.265" pos="0 0 0.265" quat="0 1 0 0" type="cylinder"/>

@@ -64,7 +64,7 @@
   </asset>
 
   <worldbody>
-    <body name="base" pos="0.03435225049353638 -0.6273096156799376 0.0" quat="0.7717665919425871 0.0 0.0 0.635905910934412" childclass="puma560">
+    <body name="base" pos="0.040468827726732215 -0.6317851602609242 0.0" quat="0.14916709316161927 0.0 0.0 0.9888120035263087" childclass="puma560">
       <geom name="base_plate" class="visual" size="0.2 0.015" pos="0 0 0.015" type="cylinder" material="puma_grey"/>
       <geom name="pedestal" class="visual" size="0.1 0.2109" pos="0 0 0.2409" quat="0 1 0 0" type="cylinder"/>
       <geom name="pedestal_collision" class="collision" size="0.1 0.2259" pos="0 0 0.2259" quat="0 1 0 0" type="cylinder"/>

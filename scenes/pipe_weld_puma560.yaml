@@ -17,15 +17,15 @@ speed: {type: constant, duration: 10.0}
 tolerance: {position_mm: 0.1, orientation_deg: 0.1}
 checks: {sigma_min: 0.001, max_nodes: 128, deviation_checks: 5, deviation_margin: 0.9,
          mvr_tolerance: 0.01}
-base:  # written by `placement optimize` (ga, floor mode)
-  # q_start (IK at X_d(0) on the branch) in deg: [-19.9436, 8.6162, -119.9826, 8.9105, -74.0032, 56.1684]
-  pos: [0.03435225049353638, -0.6273096156799376, 0.0]
-  quat: [0.7717665919425871, 0.0, 0.0, 0.635905910934412]
+base:  # written by `placement optimize` (multistart, floor mode)
+  # q_start (IK at X_d(0) on the branch) in deg: [-103.2855, 8.7622, -120.2866, 8.9702, -73.7711, 56.6466]
+  pos: [0.040468827726732215, -0.6317851602609242, 0.0]
+  quat: [0.14916709316161927, 0.0, 0.0, 0.9888120035263087]
   branch: right-up-flip
-  ammvr: 0.43629892224173406
-  method: ga
+  ammvr: 0.44207342457875803
+  method: multistart
   seed: 0
-  date: '2026-12-12T08:23:35+00:00'
+  date: '2026-12-15T20:42:55+00:00'
 # The welding cell for renders (pipe, stands, clamps, wall, cameras); the robot hangs
 # below the cell's robot_mount site, at the base pose above.
 workcell: {model: ../models/cells/pipe_cell.xml, frame: robot_mount}
@@ -45,3 +45,5 @@ optimizer:
 history:  # earlier base: sections, oldest first
 - replaced: '2026-12-12T08:23:35+00:00'
   base: {pos: [0.0, -0.6, 0.0], quat: [0.9238795325112867, 0.0, 0.0, 0.3826834323650898]}
+- replaced: '2026-12-15T20:42:55+00:00'
+  base: {pos: [0.03435225049353638, -0.6273096156799376, 0.0], quat: [0.7717665919425871, 0.0, 0.0, 0.635905910934412], branch: right-up-flip, ammvr: 0.43629892224173406, method: ga, seed: 0, date: '2026-12-12T08:23:35+00:00'}

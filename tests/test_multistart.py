@@ -46,7 +46,7 @@ def test_finds_the_global_peak_and_counts_agreement():
     assert r.runs[0].fitness == r.search.best_fitness
     # Every run ends on a peak; those in the lower basin stay there and do not agree.
     ends = [int(np.argmin(np.linalg.norm(run.x - PEAKS, axis=1))) for run in r.runs]
-    assert all(np.linalg.norm(run.x - PEAKS[e]) < 0.01 for run, e in zip(r.runs, ends))
+    assert all(np.linalg.norm(run.x - PEAKS[e]) < 0.01 for run, e in zip(r.runs, ends, strict=True))
     assert 0 < ends.count(0) < len(r.runs) <= 40
     assert r.agreeing() == ends.count(1)
     assert r.search.evaluations == 2000 + sum(run.evaluations for run in r.runs)

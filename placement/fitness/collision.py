@@ -27,9 +27,15 @@ Two checks of a motion give the same verdict:
   from any counted contact than ``screen_ratio`` times the arc length between them (MuJoCo
   reports those distances for the pairs within a margin). A contact the screen finds is
   one of the full check's. Whether a skipped interval can hide a contact depends on how
-  fast the robot approaches the cell; ``screen_ratio`` = 0.2 is twice the smallest ratio
-  with which the screen gave the full check's verdict on every seeded grazing candidate
-  of both shipped scenes (see ``tests/test_collision.py``, ``docs/performance.md``).
+  fast the robot approaches the cell or itself; the default ``screen_ratio`` = 0.25 is
+  twice the smallest ratio with which the screen gave the full check's verdict on every
+  seeded grazing candidate of both shipped scenes (0.12; see ``tests/test_collision.py``,
+  ``docs/performance.md``).
+
+Robot geom pairs whose distance follows one joint alone are tabulated over the joint
+range (:data:`TABLE_PAD` beyond it) when the checker is built; the pairs that touch
+nowhere in that range (all of them on the PUMA 560 models) are left out of the model, for
+the screen, the full check and the replay alike.
 
 Scene section (see :class:`placement.fitness.problem.CollisionOptions`)::
 
@@ -426,7 +432,7 @@ class CollisionChecker:
                     if not spins(j, lower)
                 ]
                 if len(hinges) > 1 or any(
-                    m.jnt_type[j] != mujoco.mjtJoint.mjJNT_HINGE for j in hinges
+                    int(m.jnt_type[j]) != int(mujoco.mjtJoint.mjJNT_HINGE) for j in hinges
                 ):
                     continue
                 pairs = [

@@ -72,7 +72,7 @@ class CollisionOptions:
     enabled: bool = False
     samples_per_segment: int = 8
     margin: float = 0.0
-    screen_ratio: float = 0.2
+    screen_ratio: float = 0.25
 
 
 @dataclass(frozen=True)

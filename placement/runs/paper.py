@@ -15,11 +15,12 @@ tolerances (1 mm / 0.1 deg or 0.1 mm / 0.001 deg, set on ``scene.tolerance`` and
 The GA runs with the paper's settings by default (:data:`PAPER_SETTINGS`): the coding of
 :data:`PAPER_CODING`, a plain random initial population (``init: random``) and no
 elitism. A random generation 0 holds a feasible chromosome with probability
-1 - 0.988**P only (about 1.2 % of random q_s are feasible on our path), and a simple GA
-whose generation 0 scores 0 everywhere has nothing to select from; every row of the
-paper reports an initial solution, so such a generation is drawn again: the row is
-restarted with seed row + 100 k (k = 1, 2, ...; at most :data:`REDRAWS` times), and the
-table shows the seed used. ``redraw=False`` keeps the empty start.
+1 - 0.989**P only (about 1.1 % of random q_s are feasible on our path, collisions with
+the cell checked), and a simple GA whose generation 0 scores 0 everywhere has nothing to
+select from; every row of the paper reports an initial solution, so such a generation is
+drawn again: generation 0 alone is run with seed row + 100 k (k = 0, 1, ...; at most
+:data:`REDRAWS` redraws) until it holds a feasible chromosome, and the row then runs on
+that seed (the table shows it). ``redraw=False`` keeps the empty start.
 
 ``--quick`` runs a much smaller budget (population 30, 15 generations, no stall stop) for
 tests and smoke runs; its table is labelled as such. The absolute AMMVRs cannot match the
