@@ -330,3 +330,22 @@ def _nodes(s, q, dq):
                    sigma_min=nan)
         for a, b, c in zip(s, q, dq, strict=True)
     ]  # fmt: skip
+
+
+def test_optimize_warns_once_when_collisions_are_switched_off(tmp_path, capsys):
+    import yaml
+
+    from placement.cli.main import main
+
+    src = ROOT / "scenes" / "paper_puma560.yaml"
+    raw = yaml.safe_load(src.read_text())
+    raw["robot"]["model"] = str((src.parent / raw["robot"]["model"]).resolve())
+    raw["workcell"]["model"] = str((src.parent / raw["workcell"]["model"]).resolve())
+    raw["collisions"] = {"enabled": False}
+    raw["optimizer"] = {"method": "ga", "population": 8, "generations": 2}
+    path = tmp_path / "off.yaml"
+    path.write_text(yaml.safe_dump(raw))
+    main(["optimize", str(path), "--output", str(tmp_path / "o.yaml"), "--evaluator", "serial",
+          "--result", str(tmp_path / "o.json")])  # fmt: skip
+    err = capsys.readouterr().err
+    assert err.count("collisions: enabled: false, but the cell paper_cell.xml") == 1

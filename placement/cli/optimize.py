@@ -242,6 +242,13 @@ def validated(scene: Scene, res: OptimizationResult, *, quiet: bool) -> Optimiza
 def cmd_optimize(args: argparse.Namespace) -> int:
     """``placement optimize``: 0 when written, 1 when infeasible (nothing written)."""
     scene = load_scene(args.scene)
+    if scene.collisions_disabled:
+        print(
+            f"placement: warning: {scene.file}: collisions: enabled: false, but the cell "
+            f"{scene.workcell.model.name} has collision geometry: the search ignores it "
+            "and the placement may hit the cell (`placement validate` will tell)",
+            file=sys.stderr,
+        )
     opts = overrides(args)
     try:
         cfg = check_options(scene, evaluator=args.evaluator, **opts)
