@@ -33,7 +33,7 @@ import mujoco
 import numpy as np
 
 from placement.errors import SceneError
-from placement.geometry.pose import Pose
+from placement.geometry.pose import Pose, check_single_pose
 from placement.geometry.rotations import mat_to_quat, quat_to_mat
 from placement.path.path import Path
 from placement.robot.model import Robot
@@ -224,12 +224,7 @@ def _node_arc_lengths(nodes: Sequence[Any] | None, length: float) -> np.ndarray:
 
 
 def _check_options(base: Pose, path_samples: Any, path_radius: Any, prefix: Any) -> None:
-    if not isinstance(base, Pose):
-        raise TypeError(f"base: must be a placement.geometry.pose.Pose, got {type(base).__name__}")
-    if np.shape(base.pos) != (3,) or np.shape(base.rot) != (3, 3):
-        raise ValueError("base: must be a single pose (pos (3,), rot (3, 3)); fix: index it")
-    if not (np.all(np.isfinite(base.pos)) and np.all(np.isfinite(base.rot))):
-        raise ValueError("base: pose is not finite; fix: check the placement")
+    check_single_pose(base)
     if (
         isinstance(path_samples, bool)
         or not isinstance(path_samples, numbers.Integral)

@@ -52,3 +52,16 @@ class Pose:
 
     def __getitem__(self, index: int | slice | np.ndarray) -> Pose:
         return Pose(self.pos[index], self.rot[index])
+
+
+def check_single_pose(base: object, name: str = "base") -> None:
+    """Raises a named TypeError/ValueError unless ``base`` is one finite :class:`Pose`
+    (pos (3,), rot (3, 3)), as the assembly, the replay and the renderer take."""
+    if not isinstance(base, Pose):
+        raise TypeError(
+            f"{name}: must be a placement.geometry.pose.Pose, got {type(base).__name__}"
+        )
+    if np.shape(base.pos) != (3,) or np.shape(base.rot) != (3, 3):
+        raise ValueError(f"{name}: must be a single pose (pos (3,), rot (3, 3)); fix: index it")
+    if not (np.all(np.isfinite(base.pos)) and np.all(np.isfinite(base.rot))):
+        raise ValueError(f"{name}: pose is not finite; fix: check the placement")

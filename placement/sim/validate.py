@@ -56,7 +56,7 @@ from placement.fitness.collision import CollisionChecker
 from placement.fitness.evaluation import NodeReport, evaluate
 from placement.fitness.problem import Problem
 from placement.fitness.trajectory import Placed, SplineTrajectory, nodes_from_dicts
-from placement.geometry.pose import Pose
+from placement.geometry.pose import Pose, check_single_pose
 from placement.geometry.rotations import mat_angle
 from placement.robot.kinematics import MujocoKinematics
 from placement.robot.model import Robot
@@ -239,12 +239,7 @@ def _check_inputs(
         q = np.zeros(0)
     if q.shape != (n,) or not np.all(np.isfinite(q)):
         raise ValueError(f"q_start: must be {n} finite joint values [rad], got {q_start!r}")
-    if not isinstance(base, Pose):
-        raise TypeError(f"base: must be a placement.geometry.pose.Pose, got {type(base).__name__}")
-    if np.shape(base.pos) != (3,) or np.shape(base.rot) != (3, 3):
-        raise ValueError("base: must be a single pose (pos (3,), rot (3, 3)); fix: index it")
-    if not (np.all(np.isfinite(base.pos)) and np.all(np.isfinite(base.rot))):
-        raise ValueError("base: pose is not finite; fix: check the placement")
+    check_single_pose(base)
     if isinstance(nodes, (str, bytes)) or not isinstance(nodes, Sequence):
         raise TypeError(
             f"nodes: must be a sequence of nodes, got {type(nodes).__name__}; "
