@@ -17,6 +17,7 @@ from __future__ import annotations
 from typing import Any
 
 __all__ = [
+    "ArgumentError",
     "BatchError",
     "InfeasibleError",
     "NoTrajectoryError",
@@ -78,6 +79,20 @@ class OptionError(PlacementError, ValueError):
 
     def __reduce__(self):  # picklable across worker processes (three arguments, not one)
         return (type(self), (self.option, self.problem, self.fix))
+
+
+class ArgumentError(PlacementError, ValueError, TypeError):
+    """A library function got a bad argument; the message names the argument and the fix.
+
+    Also a ``ValueError`` and a ``TypeError``, so that code catching either keeps working.
+    """
+
+    def __init__(self, argument: str, problem: str, fix: str) -> None:
+        super().__init__(f"{argument}: {problem}; fix: {fix}")
+        self.argument, self.problem, self.fix = argument, problem, fix
+
+    def __reduce__(self):  # picklable across worker processes
+        return (type(self), (self.argument, self.problem, self.fix))
 
 
 class ResultError(PlacementError, ValueError):
