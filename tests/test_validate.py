@@ -172,7 +172,10 @@ def test_tiny_torque_limits_fail_joint_torques(tmp_path, capsys):
     assert d["checks"]["joint_speed"]["passed"] and d["checks"]["collisions"]["passed"]
 
 
-def test_model_without_accel_limits_or_servos(tmp_path):
+def test_model_without_accel_limits_or_actuators(tmp_path):
+    """A model without the acceleration numeric or any actuator: the acceleration check
+    reports without a limit, and the closed loop, which never uses the model's actuators,
+    follows the spline as it does with them (fails if the servo depended on them)."""
     src = ROOT / "models" / "puma560" / "puma560.xml"
     text, count = re.subn(r'\s*<numeric name="joint_accel_limits"[^>]*/>', "", src.read_text())
     text, count2 = re.subn(r"<actuator>.*</actuator>", "", text, flags=re.S)
@@ -181,16 +184,18 @@ def test_model_without_accel_limits_or_servos(tmp_path):
     (tmp_path / "bare.xml").write_text(text)
     copy = scene_copy(tmp_path, PIPE, "bare", robot={"model": str(tmp_path / "bare.xml")})
     scene = load_scene(copy)
+    assert scene.robot.model.nu == 0
     placed, _ = scene_placement(scene)
     report = validate(scene, *placed, dt=0.005)
     accel = report.check("joint_acceleration")
     assert accel.passed and "no limit given" in accel.message
     assert accel.figures["max_fraction"] is None and max(accel.figures["max_abs_qddot"]) > 0.0
     loop = report.check("closed_loop")
-    assert not loop.passed and "no position servo" in loop.message
-    assert report.failed == ["closed_loop"]
+    assert loop.passed, loop.message
+    assert loop.figures["max_servo_position_error"] < 1e-5  # 10 um
+    assert report.failed == []
     table = format_report(report)
-    assert "|q_ddot| [deg/s^2]" in table and table.endswith("FAIL: closed_loop")
+    assert "|q_ddot| [deg/s^2]" in table and table.endswith("PASS")
 
 
 def test_tight_tracking_tolerance_fails_closed_loop(capsys):
