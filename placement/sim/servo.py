@@ -133,9 +133,24 @@ class Run:
     warnings: dict[str, int]
 
 
-def simulate(model: mujoco.MjModel, robot: Robot, traj: SplineTrajectory, gains: Gains) -> Run:
+def simulate(
+    model: mujoco.MjModel,
+    robot: Robot,
+    traj: SplineTrajectory,
+    gains: Gains,
+    start: np.ndarray | None = None,
+) -> Run:
     """Drives ``model`` (a :func:`servo_model`) along ``traj`` with the computed-torque law
-    (see module), from q(0), q_dot(0), for the trajectory's duration."""
+    (see module) for the trajectory's duration.
+
+    Args:
+        model: The model to simulate (:func:`servo_model`).
+        robot: The arm (joint addresses, torque limits).
+        traj: The desired motion.
+        gains: The PD gains per unit inertia.
+        start: Initial joint values [rad] (n,); default the spline's q(0). The initial
+            joint speeds are the spline's q_dot(0).
+    """
     h = float(model.opt.timestep)
     steps = max(1, math.floor(traj.duration / h + 1e-9))
     ts = np.arange(steps + 1) * h
@@ -144,9 +159,9 @@ def simulate(model: mujoco.MjModel, robot: Robot, traj: SplineTrajectory, gains:
     qa, va = robot.qpos_adr, robot.dof_adr
     limit = robot.torque_limits
     data, inv = mujoco.MjData(model), mujoco.MjData(model)
-    data.qpos[qa], data.qvel[va] = qs[0], qds[0]
+    data.qpos[qa], data.qvel[va] = qs[0] if start is None else start, qds[0]
     q_sim = np.full_like(qs, np.nan)
-    q_sim[0] = qs[0]
+    q_sim[0] = data.qpos[qa]
     demand, applied = np.zeros_like(qacc_des), np.zeros_like(qacc_des)
     done = steps
     for k in range(steps):
@@ -170,6 +185,59 @@ def simulate(model: mujoco.MjModel, robot: Robot, traj: SplineTrajectory, gains:
     return Run(ts, qs, q_sim, demand, applied, done, warnings)
 
 
+def _tracking_figures(
+    scene: Problem, kin: MujocoKinematics, base: Pose, run: Run
+) -> dict[str, Any]:
+    """The TCP of the run against X_d(s(t)) and against the commanded spline's TCP."""
+    ok = slice(0, run.steps_done + 1)
+    ts = run.times[ok]
+    sim, commanded = kin.forward(run.q[ok], base), kin.forward(run.q_des[ok], base)
+    pos, quat = scene.path.pose(scene.speed_law.arc_length(ts, scene.path.length))
+    desired = Pose.from_quat(pos, quat)
+    ep = np.linalg.norm(sim.pos - desired.pos, axis=-1)
+    eo = mat_angle(desired.rot, sim.rot)
+    ip, io = int(np.argmax(ep)), int(np.argmax(eo))
+    return {
+        "max_position_error": float(ep[ip]),
+        "t_max_position_error": float(ts[ip]),
+        "max_orientation_error": float(eo[io]),
+        "t_max_orientation_error": float(ts[io]),
+        "max_servo_position_error": float(np.linalg.norm(sim.pos - commanded.pos, axis=-1).max()),
+        "max_servo_orientation_error": float(mat_angle(commanded.rot, sim.rot).max()),
+        "max_joint_error": np.abs(run.q[ok] - run.q_des[ok]).max(axis=0),
+    }
+
+
+def _effort_figures(robot: Robot, run: Run) -> dict[str, Any]:
+    """The torques of the run against the limits: peaks, and the first saturation."""
+    n, limits, names = run.steps_done, robot.torque_limits, robot.joint_names
+    demand = np.abs(run.demand[:n])
+    peak = demand.max(axis=0) if n else np.zeros(robot.n)
+    frac = np.where(np.isfinite(limits), peak / limits, 0.0)
+    j = int(np.argmax(frac))
+    over = demand > limits
+    figures: dict[str, Any] = {
+        "peak_torque": np.abs(run.applied[:n]).max(axis=0) if n else np.zeros(robot.n),
+        "peak_demand": peak,
+        "torque_limits": limits,
+        "peak_effort": frac,
+        "peak_effort_max": float(frac[j]),
+        "worst_joint": names[j],
+        "saturated_steps": over.sum(axis=0),
+        "saturation": None,
+    }
+    if over.any():
+        k = int(np.argmax(over.any(axis=1)))
+        i = int(np.argmax(np.where(over[k], demand[k] / limits, 0.0)))
+        figures["saturation"] = {
+            "t": float(run.times[k]),
+            "joint": names[i],
+            "demand": float(run.demand[k, i]),
+            "limit": float(limits[i]),
+        }
+    return figures
+
+
 def closed_loop(
     scene: Problem,
     kin: MujocoKinematics,
@@ -188,76 +256,51 @@ def closed_loop(
     model = servo_model(robot, base)
     gains = Gains.for_timestep(float(model.opt.timestep))
     run = simulate(model, robot, traj, gains)
-    ok = slice(0, run.steps_done + 1)
-    ts = run.times[ok]
-    sim, commanded = kin.forward(run.q[ok], base), kin.forward(run.q_des[ok], base)
-    pos, quat = scene.path.pose(scene.speed_law.arc_length(ts, scene.path.length))
-    desired = Pose.from_quat(pos, quat)
-    ep = np.linalg.norm(sim.pos - desired.pos, axis=-1)
-    eo = mat_angle(desired.rot, sim.rot)
-    sp = np.linalg.norm(sim.pos - commanded.pos, axis=-1)
-    so = mat_angle(commanded.rot, sim.rot)
-    ip, io = int(np.argmax(ep)), int(np.argmax(eo))
-    n = run.steps_done
-    limits = robot.torque_limits
-    peak_demand = np.abs(run.demand[:n]).max(axis=0) if n else np.zeros(robot.n)
-    frac = np.where(np.isfinite(limits), peak_demand / limits, 0.0)
-    j = int(np.argmax(frac))
-    stable = n == len(run.times) - 1 and not run.warnings
-    tracked = bool(ep[ip] <= tracking.position and eo[io] <= tracking.orientation)
     stiffness, damping = gains.joint_gains(model, robot, run.q_des[0])
+    stable = run.steps_done == len(run.times) - 1 and not run.warnings
     figures = {
         "controller": "computed_torque",
         "timestep": float(model.opt.timestep),
         "steps": len(run.times) - 1,
-        "steps_done": n,
+        "steps_done": run.steps_done,
         "omega": gains.omega,
         "damping_ratio": gains.zeta,
         "kp": stiffness,
         "kv": damping,
-        "max_position_error": float(ep[ip]),
-        "t_max_position_error": float(ts[ip]),
-        "max_orientation_error": float(eo[io]),
-        "t_max_orientation_error": float(ts[io]),
-        "max_servo_position_error": float(sp.max()),
-        "max_servo_orientation_error": float(so.max()),
-        "max_joint_error": np.abs(run.q[ok] - run.q_des[ok]).max(axis=0),
         "position_tolerance": tracking.position,
         "orientation_tolerance": tracking.orientation,
-        "peak_torque": np.abs(run.applied[:n]).max(axis=0) if n else np.zeros(robot.n),
-        "peak_demand": peak_demand,
-        "t_peak_demand": float(run.times[int(np.abs(run.demand[:n, j]).argmax())]) if n else 0.0,
-        "torque_limits": limits,
-        "peak_effort": frac,
-        "peak_effort_max": float(frac[j]),
-        "worst_joint": robot.joint_names[j],
-        "saturated_steps": (np.abs(run.demand[:n]) > limits).sum(axis=0),
+        **_tracking_figures(scene, kin, base, run),
+        **_effort_figures(robot, run),
         "warnings": run.warnings,
         "stable": stable,
     }
-    passed = tracked and bool(frac[j] <= 1.0) and stable
+    tracked = (
+        figures["max_position_error"] <= tracking.position
+        and figures["max_orientation_error"] <= tracking.orientation
+    )
+    passed = bool(tracked and figures["saturation"] is None and stable)
     return CheckResult("closed_loop", passed, figures, _message(figures))
 
 
 def _message(f: dict[str, Any]) -> str:
     """One line: the TCP error, the peak effort (or the saturation), MuJoCo's verdict."""
-    j = f["worst_joint"]
     parts = [
         f"TCP error {f['max_position_error'] * 1e3:.4f} mm of "
         f"{f['position_tolerance'] * 1e3:g} mm, {DEG * f['max_orientation_error']:.4f} deg "
         f"of {DEG * f['orientation_tolerance']:g} deg "
         f"(servo alone {f['max_servo_position_error'] * 1e3:.4f} mm)",
     ]
-    frac = f["peak_effort_max"]
-    if frac > 1.0:
-        k = list(f["peak_effort"]).index(frac)
+    sat = f["saturation"]
+    if sat is not None:
+        steps = int(np.sum(f["saturated_steps"]))
         parts.append(
-            f"{j} saturates: demands {f['peak_demand'][k]:.4g} N m of "
-            f"{f['torque_limits'][k]:.4g} ({100 * frac:.1f} %) at t={f['t_peak_demand']:.3f} s, "
-            f"clipped in {int(f['saturated_steps'][k])} steps"
+            f"{sat['joint']} saturates at t={sat['t']:.3f} s: demands {abs(sat['demand']):.4g} "
+            f"N m of {sat['limit']:.4g} ({100 * abs(sat['demand']) / sat['limit']:.1f} %), "
+            f"clipped in {steps} joint-steps; peak effort {100 * f['peak_effort_max']:.1f} % "
+            f"({f['worst_joint']})"
         )
     else:
-        parts.append(f"peak effort {100 * frac:.1f} % ({j})")
+        parts.append(f"peak effort {100 * f['peak_effort_max']:.1f} % ({f['worst_joint']})")
     if f["warnings"]:
         parts.append("MuJoCo warnings " + ", ".join(f"{k} x{v}" for k, v in f["warnings"].items()))
     elif f["steps_done"] < f["steps"]:
