@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import re
 from pathlib import Path
@@ -11,10 +12,11 @@ import pytest
 import yaml
 
 from placement.cli.main import main
+from placement.errors import ArgumentError, PlacementError, SceneError
 from placement.fitness.approximation import Tolerance
 from placement.scene.result import save_result
 from placement.scene.scene import load_scene
-from placement.sim.validate import CHECKS, format_report, scene_placement, validate
+from placement.sim.validate import CHECKS, format_report, scene_placement, validate, validate_cell
 
 ROOT = Path(__file__).resolve().parents[1]
 PIPE = ROOT / "scenes" / "pipe_weld_puma560.yaml"
@@ -240,26 +242,63 @@ def test_scene_without_placement_is_a_usage_error(tmp_path, capsys):
 
 
 def test_api_options_are_checked_up_front(shipped):
+    """Every bad argument raises an ArgumentError (a PlacementError, also a ValueError and
+    a TypeError) naming the argument in library terms, never a command-line flag."""
     scene, placed, _, _ = shipped
     q, base, nodes = placed
+    bad = [
+        ({"dt": 0.0}, "dt"),
+        ({"dt": True}, "dt"),
+        ({"dt": 0.05}, "dt"),
+        ({"tracking_tolerance": -1e-3}, "tracking_tolerance"),
+        ({"tracking_tolerance": Tolerance(1e-3, 0.0)}, "tracking_tolerance"),
+        ({"tracking_tolerance": "1 mm"}, "tracking_tolerance"),
+        ({"bogus": 1}, "bogus"),
+    ]
+    for options, argument in bad:
+        with pytest.raises(ArgumentError) as info:
+            validate(scene, q, base, nodes, **options)
+        assert info.value.argument == argument, options
+        assert isinstance(info.value, PlacementError) and "--" not in str(info.value)
+    calls = [
+        ((scene, q, base, nodes[:1]), "nodes"),
+        ((scene, q, base, nodes[:-1]), "nodes"),  # stops short of the path's end
+        ((scene, q, base, nodes[::-1]), "nodes"),
+        ((scene, q, base, "nodes"), "nodes"),
+        ((scene, q, base, [{"s": 0.0}] * 2), "nodes"),
+        ((scene, q + 0.1, base, nodes), "q_start"),
+        ((scene, q[:3], base, nodes), "q_start"),
+        ((scene, q, (base.pos, base.rot), nodes), "base"),
+        (("scene.yaml", q, base, nodes), "scene"),
+    ]
+    for args, argument in calls:
+        with pytest.raises(ArgumentError) as info:
+            validate(*args)
+        assert info.value.argument == argument, argument
+    # The ArgumentError is a ValueError and a TypeError, as the bare ones were.
     with pytest.raises(ValueError, match="dt"):
         validate(scene, q, base, nodes, dt=0.0)
-    with pytest.raises(ValueError, match="dt"):
-        validate(scene, q, base, nodes, dt=True)
-    with pytest.raises(ValueError, match="tracking_tolerance"):
-        validate(scene, q, base, nodes, tracking_tolerance=-1e-3)
-    with pytest.raises(ValueError, match="tracking_tolerance"):
-        validate(scene, q, base, nodes, tracking_tolerance=Tolerance(1e-3, 0.0))
-    with pytest.raises(TypeError, match="tracking_tolerance"):
-        validate(scene, q, base, nodes, tracking_tolerance="1 mm")
-    with pytest.raises(ValueError, match="nodes"):
-        validate(scene, q, base, nodes[:1])
-    with pytest.raises(ValueError, match="nodes"):
-        validate(scene, q, base, nodes[:-1])  # stops short of the path's end
-    with pytest.raises(ValueError, match="q_start"):
-        validate(scene, q + 0.1, base, nodes)
     with pytest.raises(TypeError, match="base"):
         validate(scene, q, (base.pos, base.rot), nodes)
     # Result-style dicts work as nodes.
     report = validate(scene, q, base, [n.to_dict() for n in nodes], dt=0.01)
     assert report.passed and report.dt <= 0.01
+
+
+def test_cell_and_placement_arguments_are_placement_errors(shipped):
+    scene, placed, _, _ = shipped
+    for placements, options, argument in [
+        ([placed, placed], {}, "placements"),
+        ([placed.base], {}, "placements[0]"),
+        ("placed", {}, "placements"),
+        ([placed], {"dt": -1.0}, "dt"),
+        ([placed], {"colour": "red"}, "colour"),
+    ]:
+        with pytest.raises(ArgumentError) as info:
+            validate_cell(scene, placements, **options)
+        assert info.value.argument == argument
+    bare = dataclasses.replace(
+        scene, placement=dataclasses.replace(scene.placement, q_start=None, pos=None)
+    )
+    with pytest.raises(SceneError, match="base: the scene has no placement"):
+        scene_placement(bare)

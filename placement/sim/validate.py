@@ -35,13 +35,11 @@ this module re-exports them. Figures are SI (m, rad, s, N m); see docs/validatio
 from __future__ import annotations
 
 import math
-import numbers
 from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 
-from placement.errors import ArgumentError
 from placement.fitness.approximation import Tolerance
 from placement.fitness.collision import REPLAY_DT, REPLAY_STEP, CollisionChecker
 from placement.fitness.cycle_time import (
@@ -49,12 +47,19 @@ from placement.fitness.cycle_time import (
     joint_accel_limits,
     spline_cycle_time,
 )
-from placement.fitness.evaluation import NodeReport
 from placement.fitness.problem import Problem
 from placement.fitness.trajectory import Placed, SplineTrajectory, Transition, nodes_from_dicts
-from placement.geometry.pose import Pose, check_single_pose
+from placement.geometry.pose import Pose
 from placement.robot.kinematics import MujocoKinematics
 from placement.sim import checks
+from placement.sim.arguments import (
+    MAX_DT,
+    check_dt,
+    check_inputs,
+    check_placements,
+    check_scene,
+    check_unknown,
+)
 from placement.sim.placements import REPLAYED_FAILURES, scene_placement, scene_placements
 from placement.sim.report import (
     CHECKS,
@@ -87,143 +92,8 @@ DEFAULT_DT = REPLAY_DT
 """Replay time step [s] (the fitness's :data:`~placement.fitness.collision.REPLAY_DT`)."""
 COLLISION_STEP = REPLAY_STEP
 """Largest spacing of the collision samples [s] (the fitness's ``REPLAY_STEP``)."""
-MAX_DT = 0.01
-"""Largest replay time step accepted [s]."""
-TRACKING_FACTOR = 10.0
-"""Default tracking tolerance: this many times the scene's tolerance ..."""
-MIN_TRACKING_POSITION = 1e-3
-"""... but at least 1 mm [m] ..."""
-MIN_TRACKING_ORIENTATION = math.radians(0.5)
-"""... and at least 0.5 deg [rad]."""
-NODE_Q_TOLERANCE = 1e-6
-"""Largest difference between q_start and the first node's q [rad]."""
 MOVE_STEP = math.radians(0.5)
 """Largest joint step between the collision samples of a move between paths [rad]."""
-
-
-# ------------------------------------------------------------------------------ inputs
-
-
-def _unknown(options: dict[str, Any], known: str) -> None:
-    if options:
-        raise ArgumentError(
-            ", ".join(sorted(options)), "unknown keyword argument", f"use only {known}"
-        )
-
-
-def _check_base(base: Any) -> Pose:
-    """``base`` as one finite Pose (:func:`check_single_pose`), its errors as ArgumentError."""
-    try:
-        check_single_pose(base)
-    except (TypeError, ValueError) as exc:
-        problem, _, fix = str(exc).removeprefix("base: ").partition("; fix: ")
-        raise ArgumentError(
-            "base", problem, fix or "pass one placement.geometry.pose.Pose"
-        ) from None
-    return base
-
-
-def _check_nodes(scene: Problem, q: np.ndarray, nodes: Any) -> list[NodeReport]:
-    """The nodes as NodeReports: >= 2, n finite values each, s spanning [0, L] strictly
-    increasing, the first at ``q``."""
-    if isinstance(nodes, (str, bytes)) or not isinstance(nodes, Sequence):
-        raise ArgumentError(
-            "nodes", f"must be a sequence of nodes, got {type(nodes).__name__}",
-            "pass Evaluation.nodes or a result's 'nodes' list",
-        )  # fmt: skip
-    try:
-        reports = nodes_from_dicts(list(nodes), where="nodes")
-    except ValueError as exc:
-        raise ArgumentError("nodes", str(exc), "pass the nodes of one placement") from None
-    n, length = scene.robot.n, scene.path.length
-    if len(reports) < 2:
-        raise ArgumentError(
-            "nodes", f"a trajectory needs >= 2 nodes, got {len(reports)}", "pass every node"
-        )
-    for i, r in enumerate(reports):
-        if r.q.shape != (n,) or r.dq_ds.shape != (n,):
-            raise ArgumentError(f"nodes[{i}]", f"q and dq_ds must hold {n} values each", "fix it")
-        if not (np.all(np.isfinite(r.q)) and np.all(np.isfinite(r.dq_ds))):
-            raise ArgumentError(f"nodes[{i}]", "q or dq_ds is not finite", "fix it")
-    s = np.array([r.s for r in reports])
-    if np.any(np.diff(s) <= 0.0):
-        raise ArgumentError("nodes", "arc lengths s must increase strictly", "sort the nodes")
-    if abs(s[0]) > 1e-9 * max(length, 1.0) or abs(s[-1] - length) > 1e-6 * max(length, 1.0):
-        raise ArgumentError(
-            "nodes", f"span s = {s[0]:.6g}..{s[-1]:.6g} m, the path spans 0..{length:.6g} m",
-            "pass the nodes of this scene's placement",
-        )  # fmt: skip
-    gap = float(np.max(np.abs(reports[0].q - q)))
-    if gap > NODE_Q_TOLERANCE:
-        raise ArgumentError(
-            "q_start", f"differs from nodes[0].q by {gap:.3g} rad",
-            "pass the q_start and nodes of one placement",
-        )  # fmt: skip
-    return reports
-
-
-def _check_dt(dt: Any) -> float:
-    if (
-        isinstance(dt, bool)
-        or not isinstance(dt, numbers.Real)
-        or not math.isfinite(dt)
-        or not 0.0 < dt <= MAX_DT
-    ):
-        raise ArgumentError(
-            "dt", f"must be a time step in (0, {MAX_DT:g}] s, got {dt!r}", "e.g. dt=0.001"
-        )
-    return float(dt)
-
-
-def _tracking(scene: Problem, tracking_tolerance: Any) -> Tolerance:
-    """The closed loop's tolerance: given, or 10x the scene's (at least 1 mm, 0.5 deg)."""
-    tol = scene.tolerance
-    default = Tolerance(
-        max(TRACKING_FACTOR * tol.position, MIN_TRACKING_POSITION),
-        max(TRACKING_FACTOR * tol.orientation, MIN_TRACKING_ORIENTATION),
-    )
-    if tracking_tolerance is None:
-        tracking = default
-    elif isinstance(tracking_tolerance, Tolerance):
-        tracking = tracking_tolerance
-    elif isinstance(tracking_tolerance, numbers.Real) and not isinstance(tracking_tolerance, bool):
-        tracking = Tolerance(float(tracking_tolerance), default.orientation)
-    else:
-        raise ArgumentError(
-            "tracking_tolerance",
-            f"must be None, a position [m] or a Tolerance, got {type(tracking_tolerance).__name__}",
-            "pass e.g. tracking_tolerance=0.001",
-        )
-    for name, v in (("position", tracking.position), ("orientation", tracking.orientation)):
-        if not (math.isfinite(v) and v > 0.0):
-            raise ArgumentError(
-                "tracking_tolerance", f"{name} must be > 0, got {v!r}", "pass a positive value"
-            )
-    return tracking
-
-
-def _check_inputs(
-    scene: Any, q_start: Any, base: Any, nodes: Any, dt: Any, tracking_tolerance: Any
-) -> tuple[np.ndarray, Pose, list[NodeReport], float, Tolerance]:
-    """Every argument of :func:`validate` checked, before any simulation."""
-    if not isinstance(scene, Problem):
-        raise ArgumentError(
-            "scene", f"must be a placement.fitness.problem.Problem, got {type(scene).__name__}",
-            "pass a loaded scene (placement.load_scene)",
-        )  # fmt: skip
-    n = scene.robot.n
-    try:
-        q = np.asarray(q_start, dtype=float)
-    except (TypeError, ValueError):
-        q = np.zeros(0)
-    if q.shape != (n,) or not np.all(np.isfinite(q)):
-        raise ArgumentError(
-            "q_start", f"must be {n} finite joint values [rad], got {q_start!r}",
-            "pass the placement's q_start",
-        )  # fmt: skip
-    base = _check_base(base)
-    reports = _check_nodes(scene, q, nodes)
-    return q, base, reports, _check_dt(dt), _tracking(scene, tracking_tolerance)
 
 
 # ------------------------------------------------------------------------------ validate
@@ -297,8 +167,8 @@ def validate(
             and a TypeError).
         RobotModelError: A malformed ``joint_accel_limits`` numeric in the model.
     """
-    _unknown(unknown, "dt and tracking_tolerance")
-    q_start, base, reports, dt, tracking = _check_inputs(
+    check_unknown(unknown, "dt and tracking_tolerance")
+    q_start, base, reports, dt, tracking = check_inputs(
         scene, q_start, base, nodes, dt, tracking_tolerance
     )
     robot = scene.robot
@@ -387,21 +257,9 @@ def validate_cell(
         ArgumentError: The placements do not match the paths, or a bad argument (see
             :func:`validate`).
     """
-    _unknown(unknown, "dt and tracking_tolerance")
-    if not isinstance(scene, Problem):
-        raise ArgumentError(
-            "scene", f"must be a placement.fitness.problem.Problem, got {type(scene).__name__}",
-            "pass a loaded scene (placement.load_scene)",
-        )  # fmt: skip
-    if isinstance(placements, (str, bytes)) or not isinstance(placements, Sequence):
-        raise ArgumentError(
-            "placements", f"must be a sequence of Placed, got {type(placements).__name__}",
-            "pass scene_placements(scene)[0]",
-        )  # fmt: skip
-    if len(placements) != len(scene.paths):
-        raise ArgumentError(
-            "placements", f"{len(placements)} given for {len(scene.paths)} paths", "one per path"
-        )
+    check_unknown(unknown, "dt and tracking_tolerance")
+    check_placements(check_scene(scene), placements)
+    check_dt(dt)
     reports = tuple(
         validate(p, pl.q_start, pl.base, pl.nodes, dt=dt, tracking_tolerance=tracking_tolerance)
         for p, pl in zip(scene.paths, placements, strict=True)
