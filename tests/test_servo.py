@@ -87,6 +87,20 @@ def test_every_shipped_arm_follows_a_trajectory_within_its_limits(arm, tmp_path)
     assert len(loop["kp"]) == scene.robot.n and np.all(loop["kp"] > 0.0)
 
 
+@pytest.mark.parametrize("integrator", ["mjINT_EULER", "mjINT_RK4", "mjINT_IMPLICIT"])
+def test_the_model_integrator_does_not_decide(integrator):
+    """The URDF arm (its loader picks implicitfast) under the other integrators: the same
+    verdict and figures (RK4 is replayed with implicitfast; under RK4 itself the arm's
+    damped 0.1 kg flange is unstable at 2 ms whatever the controller)."""
+    import mujoco
+
+    scene = load_scene(DATA / "arm6_scene.yaml")
+    placed, _ = scene_placement(scene)
+    scene.robot.model.opt.integrator = getattr(mujoco.mjtIntegrator, integrator)
+    loop = assert_follows(validate(scene, *placed, dt=0.005))
+    assert loop["max_servo_position_error"] < 1e-5
+
+
 def test_the_urdf_arm_has_what_defeated_the_former_servo():
     """The URDF arm is a fair test: its base and first link overlap (a contact at every
     joint angle that the collision check excludes and the replay must not simulate), its

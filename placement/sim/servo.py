@@ -26,7 +26,8 @@ omega h = 0.2, zeta = 1 gives two real eigenvalues, 0.69 and 0.87, for every mod
 Torque limits are respected: the torque applied is the commanded one clipped to the joint
 torque limits (``Robot.torque_limits``); a command beyond a limit is a saturation, and the
 check fails for it. The simulation runs on a copy of the robot's model with the base at the
-identity and gravity rotated into the base frame; actuation and contacts are off (the
+identity and gravity rotated into the base frame (RK4 replaced by ``implicitfast``, see
+:func:`servo_model`); actuation and contacts are off (the
 robot against itself and the cell is the ``collisions`` check, which excludes the pairs
 that touch by design, such as a URDF's base and first link), joint limits and friction
 loss stay.
@@ -61,11 +62,19 @@ DAMPING_RATIO = 1.0
 
 def servo_model(robot: Robot, base: Pose) -> mujoco.MjModel:
     """The model the controller drives: :func:`~placement.sim.checks.base_model` with the
-    model's actuators and contacts off and discrete-time inverse dynamics on."""
+    model's actuators and contacts off and discrete-time inverse dynamics on.
+
+    A model integrated by RK4 is replayed with ``implicitfast``: MuJoCo cannot invert RK4
+    in discrete time, and RK4 integrates joint damping explicitly, which a light link
+    (1 N m s/rad on 5e-5 kg m^2) makes unstable at a 2 ms step whatever the controller.
+    Euler and the implicit integrators are kept.
+    """
     model = base_model(robot, base)
     model.opt.disableflags |= (
         mujoco.mjtDisableBit.mjDSBL_ACTUATION | mujoco.mjtDisableBit.mjDSBL_CONTACT
     )
+    if model.opt.integrator == mujoco.mjtIntegrator.mjINT_RK4:
+        model.opt.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
     model.opt.enableflags |= mujoco.mjtEnableBit.mjENBL_INVDISCRETE
     return model
 
