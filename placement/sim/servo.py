@@ -27,10 +27,9 @@ Torque limits are respected: the torque applied is the commanded one clipped to 
 torque limits (``Robot.torque_limits``); a command beyond a limit is a saturation, and the
 check fails for it. The simulation runs on a copy of the robot's model with the base at the
 identity and gravity rotated into the base frame (RK4 replaced by ``implicitfast``, see
-:func:`servo_model`); actuation and contacts are off (the
-robot against itself and the cell is the ``collisions`` check, which excludes the pairs
-that touch by design, such as a URDF's base and first link), joint limits and friction
-loss stay.
+:func:`servo_model`); actuation and contacts are off (the robot against itself and the
+cell is the ``collisions`` check, which excludes the pairs that touch by design, such as a
+URDF's base and first link), joint limits and friction loss stay.
 
 Imports from the fitness (the trajectory and tolerance), the robot and the geometry.
 """
