@@ -54,6 +54,10 @@ from placement.robot.kinematics import MujocoKinematics
 from placement.sim import checks
 from placement.sim.arguments import (
     MAX_DT,
+    MIN_TRACKING_ORIENTATION,
+    MIN_TRACKING_POSITION,
+    NODE_Q_TOLERANCE,
+    TRACKING_FACTOR,
     check_dt,
     check_inputs,
     check_placements,
@@ -76,7 +80,11 @@ __all__ = [
     "COLLISION_STEP",
     "DEFAULT_DT",
     "MAX_DT",
+    "MIN_TRACKING_ORIENTATION",
+    "MIN_TRACKING_POSITION",
+    "NODE_Q_TOLERANCE",
     "REPLAYED_FAILURES",
+    "TRACKING_FACTOR",
     "CellReport",
     "CheckResult",
     "ValidationReport",
