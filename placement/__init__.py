@@ -1,12 +1,13 @@
 """Optimal robot base placement for 6-D path following, after Nektarios & Aspragathos (2010).
 
-The library API (:mod:`placement.api`)::
+The library API (:mod:`placement.api`; its ``__all__`` is the one list of what this package
+exports)::
 
     import placement
 
     scene = placement.load_scene("scenes/paper_puma560.yaml")
-    result = placement.optimize(scene, seed=1)
-    print(result.best.evaluation.ammvr, placement.validate(scene, result).passed)
+    result = placement.optimize(scene, seed=1)  # the search, then validation
+    print(result.best.evaluation.ammvr, result.validation.passed)
 
 Names are loaded on first use, so ``import placement.geometry.rotations`` does not load
 MuJoCo. Importing the package sets no environment variable: the command line chooses the
@@ -18,44 +19,22 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
-    from placement.api import (
-        Evaluation,
-        OptimizationResult,
-        Placed,
-        Scene,
-        ValidationReport,
-        check_options,
-        evaluate,
-        load_scene,
-        optimize,
-        placed,
-        render,
-        validate,
-    )
-    from placement.errors import PlacementError, SceneError
-
-__all__ = [
-    "Evaluation",
-    "OptimizationResult",
-    "Placed",
-    "PlacementError",
-    "Scene",
-    "SceneError",
-    "ValidationReport",
-    "check_options",
-    "evaluate",
-    "load_scene",
-    "optimize",
-    "placed",
-    "render",
-    "validate",
-]
+    from placement.api import *  # noqa: F403 (the names of placement.api.__all__)
 
 
 def __getattr__(name: str) -> Any:
-    if name in __all__:
-        import importlib
+    if name.startswith("__") and name != "__all__":
+        raise AttributeError(f"module 'placement' has no attribute {name!r}")
+    import placement.api as api
 
-        home = "placement.errors" if name.endswith("Error") else "placement.api"
-        return getattr(importlib.import_module(home), name)
+    if name == "__all__":
+        return list(api.__all__)
+    if name in api.__all__:
+        return getattr(api, name)
     raise AttributeError(f"module 'placement' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    import placement.api as api
+
+    return sorted({*globals(), *api.__all__})

@@ -5,13 +5,19 @@
     import placement
 
     scene = placement.load_scene("scenes/paper_puma560.yaml")
-    result = placement.optimize(scene, seed=1)
+    result = placement.optimize(scene, seed=1)   # searched, then validated
+    print(result.best.evaluation.ammvr, result.validation.summary())
     report = placement.validate(scene, result)
     placement.render(scene, result, "renders/paper.mp4", duration=2.0)
 
+:func:`optimize` is the command line's workflow (:func:`placement.workflow.solve.solve`):
+the search, then validation of the best placement, then the best passing placement of
+another basin when the best fails; ``result.validation`` holds the verdict (and, when
+nothing passes, a diagnosis of what to change).
+
 Each function takes a :class:`~placement.scene.scene.Scene` (or any
 :class:`~placement.fitness.problem.Problem`) and, where it needs one, a placement: the
-scene's own (None), an :class:`~placement.search.optimize.OptimizationResult` (its best),
+scene's own (None), an :class:`~placement.search.result.OptimizationResult` (its best),
 an :class:`~placement.fitness.evaluation.Evaluation`, or a
 :class:`~placement.fitness.trajectory.Placed`. Mistakes raise
 :class:`~placement.errors.PlacementError` subclasses with one-line messages.
@@ -23,16 +29,15 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from placement.errors import NoTrajectoryError, OptionError
+from placement.errors import OptionError, PlacementError, SceneError
 from placement.fitness.evaluation import Evaluation, evaluate
 from placement.fitness.evaluators import EVALUATORS
 from placement.fitness.problem import Problem
 from placement.fitness.trajectory import Placed
-from placement.geometry.pose import Pose
 from placement.scene.scene import Scene, load_scene
-from placement.search import optimize as search
+from placement.search.config import OptimizerConfig, with_options
 from placement.search.engine import GenerationStats
-from placement.search.optimize import OptimizationResult, OptimizerConfig, with_options
+from placement.search.result import OptimizationResult
 from placement.sim.render import render_poster, render_video
 from placement.sim.validate import (
     CellReport,
@@ -41,15 +46,19 @@ from placement.sim.validate import (
     scene_placements,
     validate_cell,
 )
-from placement.sim.validate import validate as replay
+from placement.sim.validate import validate as validate_path
+from placement.workflow.solve import Verdict, placed_of, placed_paths_of, solve
 
 __all__ = [
     "CellReport",
     "Evaluation",
     "OptimizationResult",
     "Placed",
+    "PlacementError",
     "Scene",
+    "SceneError",
     "ValidationReport",
+    "Verdict",
     "check_options",
     "evaluate",
     "load_scene",
@@ -59,6 +68,7 @@ __all__ = [
     "render",
     "validate",
 ]
+"""The public API, the one list: ``placement`` exports exactly these names (lazily)."""
 
 PlacementLike = OptimizationResult | Evaluation | Placed | None
 """What the functions below accept as a placement (None: the scene's own)."""
@@ -82,26 +92,35 @@ def optimize(
     *,
     evaluator: str = "batched",
     progress: Callable[[GenerationStats], None] | None = None,
+    validate: bool = True,
     **options: Any,
 ) -> OptimizationResult:
-    """Searches the base placement with the highest AMMVR (Eq. 24).
+    """Searches the base placement with the highest AMMVR (Eq. 24) that passes validation.
+
+    The search, then :func:`validate` of its best placement, then the best placement of
+    another basin that passes when the best fails (:func:`placement.workflow.solve.solve`,
+    the workflow of ``placement optimize`` and of each batch job).
 
     Args:
         scene: The scene; its ``optimizer:`` section gives the settings.
         evaluator: 'batched' or 'serial' (the reference).
         progress: Called once per generation with the search's statistics.
+        validate: False: the search's result only (``result.validation`` None).
         **options: Overrides of the section's settings, by the names of
-            :class:`~placement.search.optimize.OptimizerConfig` (``method``, ``mode``,
+            :class:`~placement.search.config.OptimizerConfig` (``method``, ``mode``,
             ``population``, ``generations``, ``seed``, ``top`` ...); None keeps a setting.
 
     Returns:
-        The result; nothing is written (the command line's ``optimize`` writes back).
+        The result, ``result.best`` the placement chosen; ``result.validation`` the
+        :class:`~placement.workflow.solve.Verdict` (``.passed``; when False, ``.diagnosis``
+        says what to change), None when nothing feasible was found. Nothing is written
+        (the command line's ``optimize`` writes back).
 
     Raises:
         OptionError: A bad option.
     """
     config = check_options(scene, evaluator=evaluator, **options)
-    return search.optimize(scene, config, evaluator=evaluator, progress=progress)
+    return solve(scene, config, evaluator=evaluator, progress=progress, validate=validate)
 
 
 def placed(scene: Problem, placement: PlacementLike = None) -> Placed:
@@ -121,9 +140,7 @@ def placed(scene: Problem, placement: PlacementLike = None) -> Placed:
             f"placement: expected an OptimizationResult, an Evaluation, a Placed or None, got "
             f"{type(placement).__name__}"
         )
-    if not ev.feasible or len(ev.nodes) < 2:
-        raise NoTrajectoryError(f"{scene.file}: the placement is infeasible: {ev.reason}")
-    return Placed(ev.q_start, Pose.from_quat(ev.base_pos, ev.base_quat), ev.nodes)
+    return placed_of(scene, ev)
 
 
 def placed_paths(scene: Problem, placement: PlacementLike = None) -> list[Placed]:
@@ -142,13 +159,7 @@ def placed_paths(scene: Problem, placement: PlacementLike = None) -> list[Placed
     ev = placement.best.evaluation if isinstance(placement, OptimizationResult) else placement
     if not isinstance(ev, Evaluation) or len(ev.per_path) != len(scene.paths):
         raise TypeError("placement: expected the evaluation of every path of this scene")
-    base = Pose.from_quat(ev.base_pos, ev.base_quat)
-    out = []
-    for k, e in enumerate(ev.per_path, 1):
-        if not e.feasible or len(e.nodes) < 2:
-            raise NoTrajectoryError(f"{scene.file}: path {k} is infeasible: {e.reason}")
-        out.append(Placed(e.q_start, base, e.nodes))
-    return out
+    return placed_paths_of(scene, ev)
 
 
 def validate(
@@ -171,7 +182,7 @@ def validate(
     if scene.other_paths:
         return validate_cell(scene, placed_paths(scene, placement), **options)
     p = placed(scene, placement)
-    return replay(scene, p.q_start, p.base, p.nodes, **options)
+    return validate_path(scene, p.q_start, p.base, p.nodes, **options)
 
 
 def render(

@@ -22,6 +22,7 @@ LAYERS = (
     ("placement.search",),
     ("placement.scene",),
     ("placement.sim",),
+    ("placement.workflow",),
     ("placement.api",),
     ("placement.runs",),
     ("placement.cli",),

@@ -1,9 +1,11 @@
 """Orientation laws R(s): the tool orientation along a curve, world frame.
 
 The laws are :class:`FixedOrientation`, :class:`EulerOrientation`, :class:`SlerpOrientation`
-and :class:`TangentOrientation`. Every method takes a scalar s or an array of s [m] and
-returns batched results: rotations (..., 3, 3) and angular velocities per unit arc length
-(..., 3) [rad/m].
+and :class:`TangentOrientation`; :class:`BlendedOrientation` wraps a law whose rate jumps
+(a tangent tool where a line meets an arc, a slerp key) and makes it C1 across each jump
+over a blend length, as a robot controller's blend zone does. Every method takes a scalar
+s or an array of s [m] and returns batched results: rotations (..., 3, 3) and angular
+velocities per unit arc length (..., 3) [rad/m].
 
 Angular velocity is never an Euler-angle rate: ``omega_s`` is the world-frame angular
 velocity per unit arc length, dR/ds = skew(omega_s) R.
@@ -26,12 +28,15 @@ from placement.geometry.rotations import (
     rot_x,
     rot_y,
     rot_z,
+    skew,
     slerp,
+    so3_exp,
     so3_log,
 )
 from placement.path.curves import Curve, _cross, _dot, _merge, _unit, _vec3
 
 __all__ = [
+    "BlendedOrientation",
     "EulerOrientation",
     "FixedOrientation",
     "OrientationLaw",
@@ -318,3 +323,137 @@ class TangentOrientation(OrientationLaw):
         dy = _cross(dz, x) + _cross(z, k)
         # The constant body offset R_base -> R_base C leaves the world angular velocity as is.
         return 0.5 * (_cross(x, k) + _cross(y, dy) + _cross(z, dz))
+
+
+JUMP = 1e-6
+"""Smallest jump of omega_s [rad/m] that :class:`BlendedOrientation` blends."""
+
+
+def _right_jacobian(phi: np.ndarray, inverse: bool = False) -> np.ndarray:
+    """SO(3) right Jacobian J_r(phi) (exp(phi + d) = exp(phi) exp(J_r d) + O(d^2)), or its
+    inverse, (..., 3) -> (..., 3, 3)."""
+    th = np.linalg.norm(phi, axis=-1)[..., None, None]
+    K = skew(phi)
+    small = th < 1e-6
+    t = np.where(small, 1.0, th)
+    if inverse:
+        c = np.where(small, 1.0 / 12.0, 1.0 / t**2 - (1.0 + np.cos(t)) / (2.0 * t * np.sin(t)))
+        return np.eye(3) + 0.5 * K + c * (K @ K)
+    a = np.where(small, 0.5, (1.0 - np.cos(t)) / t**2)
+    b = np.where(small, 1.0 / 6.0, (t - np.sin(t)) / t**3)
+    return np.eye(3) - a * K + b * (K @ K)
+
+
+class BlendedOrientation(OrientationLaw):
+    """A law with every jump of its rate omega_s blended over a length: C1 across it.
+
+    At each internal breakpoint s_k (curve joins, the law's keys) where omega_s jumps by
+    more than :data:`JUMP`, the zone [a, b] = [s_k - h, s_k + h] (h = blend / 2, shortened
+    to half the distance to the next junction or to a path end) replaces the law by a
+    cubic Hermite in the rotation vector p(s) of R(s) = R_a exp(p(s)):
+
+        p(a) = 0,                      p'(a) = R_a^T omega_s(a)
+        p(b) = log(R_a^T R_b),         p'(b) = J_r(p(b))^-1 R_b^T omega_s(b)
+
+    (J_r the right Jacobian of SO(3)), so the frame and its rate match the law at both
+    ends: R is C1 along the whole path, omega_s = R J_r(p) p'(s) is continuous, and the
+    tool turns smoothly over the zone instead of at once, as a controller's blend zone
+    does. Inside the zone the frame leaves the law's by at most about the angle the law
+    turns over the zone (e.g. h / r for a tangent tool entering an arc of radius r).
+    Outside the zones the law is unchanged.
+
+    Args:
+        inner: The law blended.
+        blend: Zone length [m] (> 0).
+    """
+
+    def __init__(self, inner: OrientationLaw, blend: float) -> None:
+        if not (math.isfinite(blend) and blend > 0.0):
+            raise ValueError(f"blend: must be a length > 0 [m], got {blend!r}")
+        self.inner, self.blend = inner, float(blend)
+        self._zones: tuple[Curve, np.ndarray, tuple[np.ndarray, ...]] | None = None
+
+    def __repr__(self) -> str:
+        return f"BlendedOrientation({self.inner!r}, blend={self.blend})"
+
+    def zones(self, curve: Curve) -> np.ndarray:
+        """The blend zones [a, b] (K, 2) [m] on ``curve``, in s order."""
+        return self._zone_data(curve)[0]
+
+    def _zone_data(self, curve: Curve) -> tuple[np.ndarray, tuple[np.ndarray, ...]]:
+        if self._zones is not None and self._zones[0] is curve:
+            return self._zones[1], self._zones[2]
+        L = curve.length
+        br = _merge(np.concatenate([curve.breakpoints(), self.inner.breakpoints(curve)]), L)
+        inner_s = br[1:-1]
+        eps = 1e-7 * L
+        jumps = []
+        if inner_s.size:
+            w = self.inner.omega_s(np.concatenate([inner_s - eps, inner_s]), curve)
+            rate = np.linalg.norm(w[inner_s.size :] - w[: inner_s.size], axis=-1)
+            jumps = inner_s[rate > JUMP]
+        js = np.asarray(jumps, dtype=float)
+        room = np.minimum(js, L - js)
+        if js.size > 1:
+            gaps = np.diff(js) / 2.0
+            room = np.minimum(room, np.minimum(np.append(gaps, np.inf), np.insert(gaps, 0, np.inf)))
+        h = np.minimum(self.blend / 2.0, room)
+        z = np.stack([js - h, js + h], axis=-1) if js.size else np.zeros((0, 2))
+        z = z[h > 0.0]
+        if len(z):
+            Ra = self.inner.rotation(z[:, 0], curve)
+            Rb = self.inner.rotation(z[:, 1], curve)
+            wa = self.inner.omega_s(z[:, 0], curve)
+            wb = self.inner.omega_s(z[:, 1], curve)
+            Ra_t = np.swapaxes(Ra, -1, -2)
+            p1 = so3_log(Ra_t @ Rb)
+            m0 = np.einsum("kij,kj->ki", Ra_t, wa)
+            m1 = np.einsum(
+                "kij,kj->ki", _right_jacobian(p1, inverse=True),
+                np.einsum("kji,kj->ki", Rb, wb),
+            )  # fmt: skip
+            data: tuple[np.ndarray, ...] = (Ra, p1, m0, m1)
+        else:
+            data = (np.zeros((0, 3, 3)),) + (np.zeros((0, 3)),) * 3
+        self._zones = (curve, z, data)
+        return z, data
+
+    def _blend(
+        self, s: np.ndarray, curve: Curve
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(mask of s inside a zone, zone index, R_a, p, p'(s)) of the flat s."""
+        z, (Ra, p1, m0, m1) = self._zone_data(curve)
+        k = np.searchsorted(z[:, 0], s, side="right") - 1 if len(z) else np.full(s.shape, -1)
+        inside = (k >= 0) & (s < z[np.maximum(k, 0), 1]) if len(z) else np.zeros(s.shape, bool)
+        k = k[inside]
+        a, b = z[k, 0], z[k, 1]
+        d = (b - a)[:, None]
+        u = ((s[inside] - a) / (b - a))[:, None]
+        h01, h10, h11 = u * u * (3 - 2 * u), u * (1 - u) ** 2, u * u * (u - 1)
+        g01, g10, g11 = 6 * u * (1 - u), (1 - u) * (1 - 3 * u), u * (3 * u - 2)
+        p = h01 * p1[k] + d * (h10 * m0[k] + h11 * m1[k])
+        dp = g01 * p1[k] / d + g10 * m0[k] + g11 * m1[k]
+        return inside, k, Ra[k], p, dp
+
+    def rotation(self, s: ArrayLike, curve: Curve) -> np.ndarray:
+        s = curve._s(s)
+        flat = s.ravel()
+        out = self.inner.rotation(flat, curve)
+        inside, _, Ra, p, _ = self._blend(flat, curve)
+        if np.any(inside):
+            out[inside] = Ra @ so3_exp(p)
+        return out.reshape(*s.shape, 3, 3)
+
+    def omega_s(self, s: ArrayLike, curve: Curve) -> np.ndarray:
+        s = curve._s(s)
+        flat = s.ravel()
+        out = self.inner.omega_s(flat, curve).reshape(-1, 3)
+        inside, _, Ra, p, dp = self._blend(flat, curve)
+        if np.any(inside):
+            R = Ra @ so3_exp(p)
+            out[inside] = np.einsum("kij,kj->ki", R @ _right_jacobian(p), dp)
+        return out.reshape(*s.shape, 3)
+
+    def breakpoints(self, curve: Curve) -> np.ndarray:
+        """The law's own and the zone ends (omega_s is continuous there, its slope not)."""
+        return np.concatenate([self.inner.breakpoints(curve), self.zones(curve).ravel()])

@@ -25,6 +25,9 @@ Schema (YAML)::
          keys: [{at: 0.0, euler_deg: [..]}, {at: 0.5, quat: [..]}, {at: 1.0, euler: [..]}]}
         {type: tangent, reference_normal: [0, 0, 1], tilt_deg: 10, travel_deg: 5,
          use_frenet: false}
+      # tangent and slerp also take blend | blend_mm: where the tool's rate jumps (a tangent
+      # tool where a line meets an arc, a slerp key), the frame is blended C1 over that
+      # length across the junction (placement.path.orientation.BlendedOrientation)
       speed_law: {type: constant, speed: 1.0}  # optional, see placement.scene.speed_section
 
 Angles are radians unless the key ends in ``_deg``; lengths are metres unless the key ends
@@ -55,6 +58,7 @@ from placement.path.curves import (
     arc_radius,
 )
 from placement.path.orientation import (
+    BlendedOrientation,
     EulerOrientation,
     FixedOrientation,
     OrientationLaw,
@@ -104,14 +108,17 @@ _ORIENTATION_KEYS: dict[str, set[str]] = {
         *spellings("start", ANGLE),
         *spellings("end", ANGLE),
     },
-    "slerp": {"convention", "keys"},
+    "slerp": {"convention", "keys", *spellings("blend", LENGTH)},
     "tangent": {
         "reference_normal",
         *spellings("tilt", ANGLE),
         *spellings("travel", ANGLE),
         "use_frenet",
+        *spellings("blend", LENGTH),
     },
 }
+BLENDED = ("slerp", "tangent")
+"""The orientation types whose rate can jump, and so take a ``blend`` length."""
 
 _SLERP_KEY_KEYS = {"at", "convention", *_ROTATION_KEYS}
 
@@ -259,8 +266,22 @@ def _rotation_spec(f: Fields, convention: str, required: bool = True) -> np.ndar
 
 def _orientation(f: Fields, length: float) -> OrientationLaw:
     """The orientation law of mapping ``f`` (one of :data:`_ORIENTATION_KEYS`) on a curve of
-    ``length`` [m]."""
+    ``length`` [m], blended where its ``blend`` length is given (:data:`BLENDED`)."""
     kind = _typed(f, _ORIENTATION_KEYS)
+    law = _law(f, kind, length)
+    if kind not in BLENDED:
+        return law
+    blend = f.number("blend", units=LENGTH, positive=True)
+    if blend is None:
+        return law
+    if blend > length:
+        k, shown = _in_unit(f, "blend", LENGTH, blend)
+        f.fail(k, f"{shown} is longer than the path", "give a blend shorter than the path")
+    return f.construct(BlendedOrientation, law, blend)
+
+
+def _law(f: Fields, kind: str, length: float) -> OrientationLaw:
+    """The unblended law of type ``kind`` of mapping ``f``."""
     if kind == "fixed":
         conv = f.choice("convention", EULER_CONVENTIONS, "zyz")
         return f.construct(FixedOrientation, _rotation_spec(f, conv))

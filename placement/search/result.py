@@ -1,0 +1,228 @@
+"""What a search returns: :class:`Candidate` (a reported placement) and
+:class:`OptimizationResult`, with the result file's fields
+(:meth:`OptimizationResult.to_result_dict`; the schema is in :mod:`placement.scene.result`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from placement.fitness.cycle_time import cell_cycle_time, cycle_times
+from placement.fitness.evaluation import Evaluation
+from placement.fitness.problem import Problem
+from placement.search.base_modes import Stored
+from placement.search.config import OptimizerConfig
+from placement.search.engine import GaHistory
+
+AGREEMENT = 1e-3
+"""Relative distance from the best value within which a local search agrees with it."""
+RUNNER_UPS = 5
+"""Most placements of other basins reported beside the best."""
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """A reported placement.
+
+    Attributes:
+        x: Its decision vector in the mode's box.
+        evaluation: Serial reference evaluation.
+        stored: The values written back to a scene for it.
+    """
+
+    x: np.ndarray
+    evaluation: Evaluation = field(repr=False)
+    stored: Stored
+
+    def to_dict(self) -> dict[str, Any]:
+        """{ammvr, q_start [rad], base: {pos [m], quat (w, x, y, z)}} for the result file."""
+        return {
+            "ammvr": self.evaluation.ammvr,
+            "q_start": self.evaluation.q_start.tolist(),
+            "base": {"pos": self.stored.pos.tolist(), "quat": self.stored.quat.tolist()},
+            "branch": self.stored.branch,
+        }
+
+
+@dataclass(frozen=True, eq=False)
+class OptimizationResult:
+    """Outcome of :func:`optimize`.
+
+    Attributes:
+        scene: The problem optimized (a :class:`~placement.scene.scene.Scene` from a file).
+        config: The settings used (scene section merged with the keyword options).
+        evaluator: The evaluator actually used.
+        best: The best placement (first of ``candidates``), reference-evaluated (dense).
+        initial_best: Best of generation 0, reference-evaluated (dense).
+        candidates: Up to ``config.top`` placements, best first, base positions at least
+            ``config.min_distance`` apart (multistart: the finals of distinct basins).
+        runner_ups: The best placements of other basins than the best's, best first (up
+            to :data:`RUNNER_UPS`), apart as the candidates are.
+        starts: Independent local searches run (multistart; 0 for ga and de).
+        agreeing: How many of them ended within :data:`AGREEMENT` of the best value.
+        history: Per-generation best, mean and feasible share of the search's fitness.
+        best_generation: Generation in which the search's best was first reached.
+        generations: Generations run, generation 0 included.
+        evaluations: Decision vectors scored.
+        candidate_evaluations: (q_s, base) candidates scored (floor mode: up to 8 IK
+            branches per vector; fewer when a base check or IK rules them out).
+        wall_time_s: Wall time of the whole call [s].
+        stop_reason: 'max_generations' or 'stall'.
+        date: ISO 8601 time of the run (UTC).
+        notes: One-line remarks for the user (evaluator fallback, fewer distinct placements,
+            a budget that ran otherwise than asked).
+        population: Members per generation that ran (ga: as asked; de: scipy's count,
+            :func:`~placement.search.de.de_population_size`; multistart: 0).
+        samples: Uniform samples drawn (multistart; 0 for ga and de).
+        validation: The verdict of the replay in simulation on the placement reported as
+            ``best`` (:class:`placement.workflow.solve.Verdict`, set by the workflow above
+            this layer; None when the result was not validated). Anything with a
+            ``to_dict()`` method is written to the result file's ``validation`` field.
+    """
+
+    scene: Problem = field(repr=False)
+    config: OptimizerConfig
+    evaluator: str
+    best: Candidate
+    initial_best: Candidate
+    candidates: tuple[Candidate, ...]
+    runner_ups: tuple[Candidate, ...]
+    starts: int
+    agreeing: int
+    history: GaHistory = field(repr=False)
+    best_generation: int
+    generations: int
+    evaluations: int
+    candidate_evaluations: int
+    wall_time_s: float
+    stop_reason: str
+    date: str
+    notes: tuple[str, ...] = ()
+    population: int = 0
+    samples: int = 0
+    validation: Any = field(default=None, repr=False)
+
+    @property
+    def feasible(self) -> bool:
+        """Whether any feasible placement was found."""
+        return self.best.evaluation.feasible
+
+    @property
+    def ratio(self) -> float:
+        """Final AMMVR over the initial generation's best (nan when that was 0)."""
+        a0 = self.initial_best.evaluation.ammvr
+        return self.best.evaluation.ammvr / a0 if a0 > 0 else float("nan")
+
+    def to_result_dict(self) -> dict[str, Any]:
+        """The result file's fields (schema in :mod:`placement.scene.result`)."""
+        ev, st = self.best.evaluation, self.best.stored
+        return {
+            "scene": str(self.scene.file),
+            "scene_name": self.scene.name,
+            "method": self.config.method,
+            "seed": self.config.seed,
+            "mode": self.config.mode,
+            "evaluator": self.evaluator,
+            "feasible": ev.feasible,
+            "ammvr": ev.ammvr,
+            "q_start": ev.q_start.tolist(),
+            "base": {"pos": st.pos.tolist(), "quat": st.quat.tolist()},
+            "branch": st.branch,
+            "nodes": [n.to_dict() for n in ev.nodes],
+            # A multi-path scene: each path's start, branch, AMMVR and nodes (path 1 first).
+            **(
+                {
+                    "paths": [
+                        {
+                            "name": p.label,
+                            "feasible": e.feasible,
+                            "ammvr": e.ammvr,
+                            "branch": e.branch,
+                            "q_start": e.q_start.tolist(),
+                            "nodes": [n.to_dict() for n in e.nodes],
+                        }
+                        for p, e in zip(self.scene.paths, ev.per_path, strict=False)
+                    ]
+                }
+                if ev.paths
+                else {}
+            ),
+            "cycle_time": _cycle_time_dict(self.scene, ev),
+            "initial_best": self.initial_best.to_dict(),
+            "history": {
+                "best": self.history.best.tolist(),
+                "mean": self.history.mean.tolist(),
+                "feasible_share": self.history.feasible_share.tolist(),
+            },
+            "best_generation": self.best_generation,
+            "generations": self.generations,
+            "evaluations": self.evaluations,
+            "wall_time_s": self.wall_time_s,
+            "stop_reason": self.stop_reason,
+            "max_position_deviation": _finite_or_none(ev.max_position_deviation),
+            "max_orientation_deviation": _finite_or_none(ev.max_orientation_deviation),
+            "candidates": [c.to_dict() for c in self.candidates],
+            "search": {
+                "starts": self.starts,
+                "agreeing": self.agreeing,
+                "agreement_tolerance": AGREEMENT,
+            },
+            "runner_ups": [c.to_dict() for c in self.runner_ups],
+            "date": self.date,
+            **({"validation": self.validation.to_dict()} if self.validation is not None else {}),
+        }
+
+
+def budget_dict(res: OptimizationResult) -> dict[str, Any]:
+    """What ran beside what was asked, for the result file's ``budget`` field."""
+    cfg = res.config
+    if cfg.method == "multistart":
+        return {"samples": res.samples, "starts": res.starts, "generations": res.generations}
+    return {
+        "population": res.population,
+        "population_asked": cfg.population,
+        "generations": res.generations,
+        "generations_asked": cfg.generations,
+    }
+
+
+def budget_note(res: OptimizationResult, genes: int) -> str | None:
+    """One line when a population search ran another budget than the one asked for (not
+    counting a stall stop, which the stop reason reports), else None."""
+    cfg = res.config
+    if cfg.method != "de":
+        return None
+    parts = []
+    if res.population != cfg.population:
+        parts.append(
+            f"{res.population} members per generation, not {cfg.population} (scipy's "
+            f"population is a multiple of the {genes} genes)"
+        )
+    if res.stop_reason == "max_generations" and res.generations != cfg.generations:
+        parts.append(
+            f"{res.generations} generations, not {cfg.generations} (the budget of "
+            f"{cfg.population} x {cfg.generations} = {cfg.population * cfg.generations} "
+            "evaluations in whole generations)"
+        )
+    if not parts:
+        return None
+    return "de ran " + " and ".join(parts)
+
+
+def _cycle_time_dict(scene: Problem, ev: Evaluation) -> dict[str, Any] | None:
+    """The fastest traversals the placement's splines allow (fitness.cycle_time): per path,
+    and the cell's sum (the moves between paths not included); None when infeasible."""
+    if not ev.feasible:
+        return None
+    times = cycle_times(scene, ev)
+    return {
+        "paths": [t.to_dict() for t in times],
+        "cell": cell_cycle_time(times).to_dict(),
+    }
+
+
+def _finite_or_none(x: float) -> float | None:
+    return float(x) if np.isfinite(x) else None
