@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import functools
 import json
 import os
 import subprocess
@@ -11,12 +12,13 @@ from pathlib import Path
 
 import pytest
 import yaml
+from fault_jobs import die_once
 
 from placement.api import optimize
 from placement.cli.main import main as cli_main
 from placement.errors import BatchError, OutputError
 from placement.runs.batch import (
-    DIE_ONCE_ENV,
+    SCHEDULERS,
     SUMMARY_FIELDS,
     check_out_dir,
     check_scheduler,
@@ -128,11 +130,13 @@ def test_seed_lists(text, seeds):
         ("-1", (">= 0",)),
     ],
 )
-def test_bad_seeds_are_one_line_errors_naming_the_option(text, words):
+def test_bad_seeds_are_one_line_errors_naming_the_argument(text, words):
+    """The library names its argument (seeds), never the command line's flag."""
     with pytest.raises(BatchError) as err:
         parse_seeds(text)
     msg = str(err.value)
-    assert msg.startswith("--seeds:") and "fix:" in msg and "\n" not in msg, msg
+    assert msg.startswith("seeds:") and "fix:" in msg and "\n" not in msg, msg
+    assert err.value.argument == "seeds" and "--" not in msg, msg
     for w in words:
         assert w in msg, msg
 
@@ -142,9 +146,10 @@ def test_make_jobs_refuses_duplicate_seeds(tmp_path):
         make_jobs([PIPE], seeds=[3, 3], out_dir=tmp_path, overrides=TINY)
 
 
-@pytest.mark.parametrize("name", ["local", "dask-local", "tcp://10.0.0.1:8786", "node7:8786"])
+@pytest.mark.parametrize("name", [*SCHEDULERS, "tcp://10.0.0.1:8786", "node7:8786"])
 def test_schedulers_accepted(name):
-    check_scheduler(name)
+    """The named schedulers and Dask addresses pass the check (it raises otherwise)."""
+    assert check_scheduler(name) is None
 
 
 @pytest.mark.parametrize("name", ["foo", "tcp:/x", "dask", "local2", ""])
@@ -152,7 +157,7 @@ def test_unknown_scheduler_lists_the_choices(name):
     with pytest.raises(BatchError) as err:
         check_scheduler(name)
     msg = str(err.value)
-    assert msg.startswith("--scheduler:") and "local, dask-local" in msg and "tcp://" in msg
+    assert msg.startswith("scheduler:") and ", ".join(SCHEDULERS) in msg and "tcp://" in msg
 
 
 def test_out_dir_is_created_and_checked(tmp_path):
@@ -162,7 +167,7 @@ def test_out_dir_is_created_and_checked(tmp_path):
     for bad in (afile, afile / "sub", afile / "sub" / "deeper"):
         with pytest.raises(OutputError) as err:
             check_out_dir(bad)
-        assert str(err.value).startswith(f"--out {bad}:") and "is a file, not a folder" in str(
+        assert str(err.value).startswith(f"out_dir: {bad}:") and "is a file, not a folder" in str(
             err.value
         )
     assert not (afile.parent / "sub").exists()
@@ -179,7 +184,7 @@ def test_unwritable_out_dir(tmp_path):
             pytest.skip("/sys is writable here")
     with pytest.raises(OutputError) as err:
         check_out_dir("/sys/placement-b")
-    assert str(err.value).startswith("--out /sys/placement-b: cannot create the folder")
+    assert str(err.value).startswith("out_dir: /sys/placement-b: cannot create the folder")
 
 
 def test_cli_setup_errors_exit_2_before_any_job(tmp_path, capsys):
@@ -226,16 +231,16 @@ def test_infeasible_job_reports_its_reason_in_json_and_result(tmp_path, capsys):
     assert list(csv_row) == list(SUMMARY_FIELDS)
 
 
-def test_failed_jobs_and_a_dying_worker_do_not_stop_the_others(tmp_path, monkeypatch):
+def test_failed_jobs_and_a_dying_worker_do_not_stop_the_others(tmp_path):
     good = scene_copy(tmp_path, "good")
     gone = scene_copy(tmp_path, "gone")
     markers = tmp_path / "markers"
     markers.mkdir()
     (markers / "good.ga.seed1.json.died").touch()  # this one has died already
-    monkeypatch.setenv(DIE_ONCE_ENV, str(markers))  # good seed 0 ends its worker once
     jobs = make_jobs([good, gone], seeds=[0, 1], out_dir=tmp_path / "out", overrides=TINY)
     gone.unlink()  # after the checks: each of its jobs fails in its worker
-    rows = run_batch(jobs, workers=1)
+    # good seed 0 ends its worker once, its result half written
+    rows = run_batch(jobs, workers=1, runner=functools.partial(die_once, str(markers)))
     assert [r["status"] for r in rows] == ["ok", "ok", "failed", "failed"]
     for r in rows[2:]:
         assert "gone.yaml" in r["reason"] and "\n" not in r["reason"], r["reason"]

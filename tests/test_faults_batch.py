@@ -6,6 +6,7 @@ Ctrl-C (SIGINT to the group) reaches the workers too.
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 import signal
@@ -15,9 +16,10 @@ import time
 from pathlib import Path
 
 import pytest
+from fault_jobs import die_once
 
 from placement.api import optimize
-from placement.runs.batch import DIE_ONCE_ENV, make_jobs, run_batch
+from placement.runs.batch import make_jobs, run_batch
 from placement.scene.scene import load_scene
 
 from conftest import ROOT
@@ -172,14 +174,15 @@ def test_killed_batch_resumes_without_losing_or_repeating_a_job(tmp_path):
         assert (out / name).read_bytes() == data, f"{name} was run again"
 
 
-def test_dask_worker_that_dies_mid_job_is_retried(tmp_path, monkeypatch):
+def test_dask_worker_that_dies_mid_job_is_retried(tmp_path):
     pytest.importorskip("distributed")
     markers = tmp_path / "markers"
     markers.mkdir()
-    monkeypatch.setenv(DIE_ONCE_ENV, str(markers))  # the worker processes inherit it
     jobs = make_jobs([PIPE], seeds=[3], out_dir=tmp_path / "out", overrides=TINY)
-    (row,) = run_batch(jobs, scheduler="dask-local", workers=1)
+    runner = functools.partial(die_once, str(markers))
+    (row,) = run_batch(jobs, scheduler="dask-local", workers=1, runner=runner)
     assert (markers / "pipe_weld_puma560.ga.seed3.json.died").exists(), "the worker died"
+    assert [p.name for p in (tmp_path / "out").iterdir()] == [jobs[0].out.name]
     single = optimize(load_scene(PIPE), method="ga", seed=3, **TINY)
     assert row["status"] == "ok", row
     assert row["ammvr"] == single.best.evaluation.ammvr

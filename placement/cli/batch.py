@@ -1,4 +1,8 @@
-"""``placement batch``: optimize many scenes x seeds x methods, locally or on Dask."""
+"""``placement batch``: optimize many scenes x seeds x methods, locally or on Dask.
+
+The jobs, their runners and the summary are :mod:`placement.runs.batch`'s; this module
+parses the flags, names them in the library's errors (:func:`flag_error`) and prints.
+"""
 
 from __future__ import annotations
 
@@ -11,6 +15,7 @@ from typing import Any
 
 from tqdm import tqdm
 
+from placement.errors import BatchError, OutputError, PlacementError
 from placement.runs.batch import (
     BatchInterrupted,
     check_out_dir,
@@ -18,23 +23,49 @@ from placement.runs.batch import (
     check_workers,
     make_jobs,
     parse_seeds,
+    passed,
     run_batch,
     up_to_date,
     write_summary,
 )
 
+FLAGS = {
+    "seeds": "--seeds",
+    "scheduler": "--scheduler",
+    "workers": "--workers",
+    "out_dir": "--out",
+    "methods": "--method",
+    "population": "--population",
+    "generations": "--generations",
+    "evaluator": "--evaluator",
+}
+"""The flag of each argument of the library's batch functions."""
+
 HELP = """\
 Runs `placement optimize` for every scene x method x seed and writes one result file per
 run (OUT/<scene>.<method>.seed<N>.json, infeasible runs too, with the reason) and a
 summary of all runs (OUT/summary.json, OUT/summary.csv); the scenes themselves are not
-modified. A re-run skips every job whose result file is up to date (same scene problem,
+modified. Each job is `placement optimize`'s workflow: the search, `placement validate` on
+the best placement, the best passing placement of another basin when the best fails; the
+summary's validated column gives the verdict and its note says when a runner-up was
+written and why (or, when none passes, status rejected, what to change). A re-run skips
+every job whose result file is up to date (same scene problem,
 model files, method, settings and seed) and runs the rest, so a killed or interrupted
 batch resumes where it stopped; --force runs every job. Ctrl-C cancels the queued jobs,
 stops the running ones and exits 130. Jobs run on local worker processes by default (no
 server); --scheduler tcp://HOST:8786 sends them to a Dask distributed scheduler whose
 workers see the same files (pip install 'placement[dask]'); --scheduler dask-local starts
 a Dask LocalCluster for the run. Results are the same wherever a job runs. Exit code 0
-when every job found a feasible placement, 1 when one is infeasible or failed."""
+when every job wrote a placement that passes validation, 1 when one is infeasible,
+rejected or failed."""
+
+
+def flag_error(exc: PlacementError) -> PlacementError:
+    """A library error that names an argument (``exc.argument``), worded with its flag."""
+    flag = FLAGS.get(getattr(exc, "argument", ""))
+    if flag is None:
+        return exc
+    return type(exc)(f"{flag}: {exc.problem}; fix: {exc.fix}")  # type: ignore[attr-defined]
 
 
 def _num(v: Any, fmt: str, width: int) -> str:
@@ -44,24 +75,30 @@ def _num(v: Any, fmt: str, width: int) -> str:
 def _summary_table(rows: list[dict[str, Any]], files: tuple[Path, Path]) -> str:
     lines = [
         f"{'scene':<22} {'method':<10} {'seed':>4} {'status':<10} {'AMMVR':>10} {'cycle s':>8} "
-        f"{'initial':>10} {'evals':>7} {'time s':>7}  reason"
+        f"{'initial':>10} {'evals':>7} {'time s':>7}  validated / reason"
     ]
     for r in rows:
         ammvr = r["ammvr"] if r["feasible"] else None
+        said = r["reason"] or r.get("validated")
         lines.append(
             f"{r['scene']:<22} {r['method']:<10} {r['seed']:>4} {r['status']:<10} "
             f"{_num(ammvr, '.6f', 10)} {_num(r.get('cycle_time_s'), '.2f', 8)} "
             f"{_num(r['initial_ammvr'], '.6f', 10)} "
             f"{_num(r['evaluations'], 'd', 7)} {_num(r['wall_time_s'], '.1f', 7)}"
-            + (f"  {r['reason']}" if r["reason"] else "")
+            + (f"  {said}" if said else "")
         )
+        if r.get("note"):
+            lines.append(f"{'':<22}   note: {r['note']}")
     lines.append("")
     groups: dict[tuple[str, str], list[dict[str, Any]]] = {}
     for r in rows:
         groups.setdefault((r["scene"], r["method"]), []).append(r)
     for (scene, method), rs in groups.items():
-        ok = [r for r in rs if r["feasible"]]
-        head = f"{scene} {method}: feasible {len(ok)}/{len(rs)}"
+        ok = [r for r in rs if passed(r)]
+        head = (
+            f"{scene} {method}: validated {len(ok)}/{len(rs)} (feasible "
+            f"{sum(bool(r['feasible']) for r in rs)})"
+        )
         if ok:
             best = max(ok, key=lambda r: r["ammvr"])
             head += (
@@ -69,17 +106,27 @@ def _summary_table(rows: list[dict[str, Any]], files: tuple[Path, Path]) -> str:
                 f"{statistics.median(r['ammvr'] for r in ok):.6f}, best result {best['result']}"
             )
         lines.append(head)
-    counts = {s: sum(r["status"] == s for r in rows) for s in ("ok", "infeasible", "failed")}
-    skipped = sum(r["status"] == "skipped" for r in rows)
+    counts = {
+        s: sum(r["status"] == s for r in rows)
+        for s in ("ok", "rejected", "infeasible", "failed", "skipped")
+    }
     lines.append(
-        f"jobs: {len(rows)} ({counts['ok']} ok, {counts['infeasible']} infeasible, "
-        f"{counts['failed']} failed, {skipped} skipped as up to date); summary {files[0]}, "
-        f"{files[1]}"
+        f"jobs: {len(rows)} ({counts['ok']} ok, {counts['rejected']} rejected by validation, "
+        f"{counts['infeasible']} infeasible, {counts['failed']} failed, {counts['skipped']} "
+        f"skipped as up to date); summary {files[0]}, {files[1]}"
     )
     return "\n".join(lines)
 
 
 def cmd_batch(args: argparse.Namespace) -> int:
+    """``placement batch``: 0 when every job wrote a placement that passes validation."""
+    try:
+        return _batch(args)
+    except (BatchError, OutputError) as exc:
+        raise flag_error(exc) from None
+
+
+def _batch(args: argparse.Namespace) -> int:
     # Everything the user set is checked before any job runs.
     seeds = parse_seeds(args.seeds)
     check_scheduler(args.scheduler)
@@ -113,7 +160,7 @@ def cmd_batch(args: argparse.Namespace) -> int:
 
     def report(row: dict[str, Any]) -> None:
         bar.update(1)
-        value = f"{row['ammvr']:.6f}" if row["feasible"] else row["status"]
+        value = f"{row['ammvr']:.6f}" if passed(row) else row["status"]
         bar.set_postfix_str(f"{row['scene']} {row['method']} seed {row['seed']}: {value}")
 
     try:
@@ -138,7 +185,7 @@ def cmd_batch(args: argparse.Namespace) -> int:
         print(json.dumps(rows, indent=2))
     else:
         print(_summary_table(rows, files))
-    return 0 if all(r["feasible"] for r in rows) else 1
+    return 0 if all(passed(r) for r in rows) else 1
 
 
 def register(sub: argparse._SubParsersAction) -> None:

@@ -1,24 +1,26 @@
 """``placement optimize``: search, validate, then write back.
 
-``placement optimize SCENE`` runs :func:`placement.search.optimize.optimize` with the
-scene's settings and the flags, checks the best placement with `placement validate`
-(falling back to the best placement of another basin that passes), and writes the scene,
-the placed MJCF and the result file (:mod:`placement.scene.writeback`, which documents
-them). An infeasible run (every candidate scored 0), or one whose placements all fail
-validation, prints one line and exits 1, writing nothing.
+``placement optimize SCENE`` runs the library's workflow
+(:func:`placement.workflow.solve.solve`: the search with the scene's settings and the
+flags, `placement validate` on the best placement, the best placement of another basin
+that passes when the best fails) and writes the scene, the placed MJCF and the result file
+(:mod:`placement.scene.writeback`, which documents them); this module only prints and
+writes. An infeasible run (every candidate scored 0) prints one line and exits 1; a run
+whose placements all fail validation prints what binds, where, and what to change (the
+diagnosis, :mod:`placement.workflow.diagnosis`) with the best placement found, writes
+nothing and exits 1.
 """
 
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import sys
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from placement.api import check_options, validate
+from placement.api import check_options
 from placement.cli.progress import Progress
 from placement.errors import OptionError, UsageError
 from placement.files import check_output_file
@@ -26,16 +28,12 @@ from placement.fitness.evaluators import EVALUATORS
 from placement.scene.digest import scene_digest
 from placement.scene.scene import Scene, load_scene
 from placement.scene.writeback import write_outputs
-from placement.search import optimize as search
 from placement.search.base_modes import MODES
+from placement.search.config import METHODS, multistart_budget
 from placement.search.engine import GenerationStats
-from placement.search.optimize import (
-    AGREEMENT,
-    METHODS,
-    OptimizationResult,
-    SearchInterrupted,
-    multistart_budget,
-)
+from placement.search.optimize import SearchInterrupted
+from placement.search.result import AGREEMENT, Candidate, OptimizationResult
+from placement.workflow.solve import Verdict, solve
 
 HELP = """\
 Searches the base placement with the highest AMMVR (the worst manipulator velocity ratio
@@ -57,6 +55,14 @@ Base modes (--mode):
          mount_rpy_deg, region box or polygon [m], yaw_deg); the genes are x, y, yaw and
          q_s is IK at the path start on every branch (the best one is kept). On a PUMA,
          joint 1 turns about the base z axis, so yaw is nearly redundant with q1.
+
+Validation: the best placement is replayed as `placement validate` does; when it fails,
+the best placements of the other basins are tried in order and the first that passes is
+written (the summary says which and why). When none passes, nothing is written (exit 1)
+and the output says what binds, where on the path, and what to change: a longer
+speed.duration (the fastest the best placement's spline allows within the joint limits),
+or, where the path's orientation rate jumps (a tangent tool where a line meets an arc),
+a blend at that junction, e.g. orientation: {type: tangent, blend_mm: 20}.
 
 Written files (only when a feasible placement that passes validation is found; every
 path is checked before the search starts, exit 2 when one cannot be written):
@@ -96,6 +102,13 @@ def progress_status(st: GenerationStats) -> str:
     )
 
 
+def deviation_line(position: float, orientation: float) -> str:
+    """The summary's dense deviation line ('-' for a figure not evaluated)."""
+    p = f"{position * 1e3:.4f} mm" if np.isfinite(position) else "- mm"
+    o = f"{np.degrees(orientation):.5f} deg" if np.isfinite(orientation) else "- deg"
+    return f"deviation   max {p}, {o} (dense)"
+
+
 def format_summary(res: OptimizationResult, written: list[Path]) -> str:
     """The short final table printed on stdout."""
     ev, ini, cfg = res.best.evaluation, res.initial_best.evaluation, res.config
@@ -120,8 +133,7 @@ def format_summary(res: OptimizationResult, written: list[Path]) -> str:
         + (f"{res.ratio:.4f}" if np.isfinite(res.ratio) else "-")
         + f"  (best at generation {res.best_generation})",
         f"nodes       {len(ev.nodes)}" + (f"  branch {st.branch}" if st.branch else ""),
-        f"deviation   max {ev.max_position_deviation * 1e3:.4f} mm, "
-        f"{np.degrees(ev.max_orientation_deviation):.5f} deg (dense)",
+        deviation_line(ev.max_position_deviation, ev.max_orientation_deviation),
         f"base pos    [{', '.join(f'{v:.4f}' for v in st.pos)}] m",
         f"base quat   [{', '.join(f'{v:.6f}' for v in st.quat)}] (w, x, y, z)",
         f"q_start     [{', '.join(f'{v:.3f}' for v in np.degrees(ev.q_start))}] deg",
@@ -129,6 +141,11 @@ def format_summary(res: OptimizationResult, written: list[Path]) -> str:
         f"{res.evaluations} evaluations ({res.candidate_evaluations} candidates), "
         f"{res.wall_time_s:.2f} s",
     ]
+    if isinstance(res.validation, Verdict):
+        lines.append(f"validated   {res.validation.summary()}")
+        note = res.validation.note()
+        if note:
+            lines.append(f"            {note}")
     if res.starts:
         lines.append(
             f"agreement   {res.agreeing} of {res.starts} local searches ended within "
@@ -202,31 +219,37 @@ def infeasible_message(res: OptimizationResult) -> str:
     )
 
 
-def validated(scene: Scene, res: OptimizationResult, *, quiet: bool) -> OptimizationResult | None:
-    """The result whose best placement passes `placement validate`: the search's best, or
-    else the best of the other basins that passes (it then becomes the result's best);
-    None, after one line on stderr, when none does (nothing may be written then)."""
-    tried = []
-    for cand in (res.best, *res.runner_ups):
-        report = validate(scene, cand.evaluation)
-        if report.passed:
-            if cand is not res.best and not quiet:
-                print(
-                    f"placement: note: the best placement found (AMMVR "
-                    f"{res.best.evaluation.ammvr:.6f}) fails `placement validate` "
-                    f"({', '.join(tried[0])}); writing the best one that passes, AMMVR "
-                    f"{cand.evaluation.ammvr:.6f}",
-                    file=sys.stderr,
-                )
-            return res if cand is res.best else dataclasses.replace(res, best=cand)
-        tried.append(report.failed)
-    print(
+def placement_lines(cand: Candidate) -> list[str]:
+    """A placement in three lines: AMMVR, base pose, q_start (and branch)."""
+    ev, st = cand.evaluation, cand.stored
+    pos = ", ".join(f"{v:.4f}" for v in st.pos)
+    quat = ", ".join(f"{v:.6f}" for v in st.quat)
+    q = ", ".join(f"{v:.3f}" for v in np.degrees(ev.q_start))
+    return [
+        f"AMMVR {ev.ammvr:.6f}" + (f", branch {st.branch}" if st.branch else ""),
+        f"base pos [{pos}] m, quat [{quat}] (w, x, y, z)",
+        f"q_start [{q}] deg",
+    ]
+
+
+def refused_lines(scene: Scene, res: OptimizationResult) -> list[str]:
+    """What a run prints when no placement passes validation: the error, the diagnosis
+    (what binds, where, what to change) and the best placement under the search's checks."""
+    verdict = res.validation
+    assert isinstance(verdict, Verdict)
+    tried = len(verdict.attempts)
+    head = (
         f"placement: error: {scene.file}: no placement found passes `placement validate` "
-        f"(the best fails {', '.join(tried[0])}); nothing written; fix: check the cell and "
-        "the limits, or raise the budget",
-        file=sys.stderr,
+        f"(the best fails {', '.join(verdict.attempts[0].failed)}"
+        + (f"; {tried - 1} other basins fail too" if tried > 1 else "")
+        + "); nothing written"
     )
-    return None
+    out = [head]
+    if verdict.diagnosis is not None:
+        out += [f"placement: {line}" for line in verdict.diagnosis.lines()]
+    out.append("placement: the best placement found (it passes the search's checks):")
+    out += [f"placement:   {line}" for line in placement_lines(res.best)]
+    return out
 
 
 def interrupted_lines(exc: SearchInterrupted) -> list[str]:
@@ -281,7 +304,7 @@ def cmd_optimize(args: argparse.Namespace) -> int:
             def progress(st: GenerationStats) -> None:
                 bar.update(st.generation + 1, progress_status(st))
 
-            res = search.optimize(scene, cfg, evaluator=args.evaluator, progress=progress)
+            res = solve(scene, cfg, evaluator=args.evaluator, progress=progress)
     except OptionError as exc:
         raise usage_error(exc) from None
     except SearchInterrupted as exc:
@@ -294,9 +317,15 @@ def cmd_optimize(args: argparse.Namespace) -> int:
     if not res.feasible:
         print(f"placement: error: {infeasible_message(res)}", file=sys.stderr)
         return 1
-    res = validated(scene, res, quiet=args.quiet)
-    if res is None:
+    verdict = res.validation
+    assert isinstance(verdict, Verdict)
+    if not verdict.passed:
+        for line in refused_lines(scene, res):
+            print(line, file=sys.stderr)
         return 1
+    note = verdict.note()
+    if note and not args.quiet:
+        print(f"placement: note: {note}", file=sys.stderr)
     done = write_outputs(scene, res, out, result, replace=args.replace, digest=digest)
     if done.refused:
         print(f"placement: {done.message}", file=sys.stderr)

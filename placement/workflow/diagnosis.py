@@ -218,11 +218,11 @@ class Diagnosis:
         out = [j.message() for j in self.junctions]
         if self.needs_duration and self.min_duration is not None:
             slowest = math.ceil(self.min_duration * 100.0) / 100.0
-            head = "or, slower" if self.junctions else "the best placement's spline is"
+            head = "or slow down: the" if self.junctions else "the"
             out.append(
-                f"{head} within the joint speed and acceleration limits from a duration of "
-                f"{self.min_duration:.2f} s (now {self.duration:.2f} s); fix: "
-                f"{self.speed_key} >= {slowest:.2f} s"
+                f"{head} best placement's spline keeps within the joint speed and acceleration "
+                f"limits from a duration of {self.min_duration:.2f} s (now "
+                f"{self.duration:.2f} s); fix: {self.speed_key} >= {slowest:.2f} s"
             )
         if not out:
             out.append(
