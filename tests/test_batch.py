@@ -24,8 +24,12 @@ from placement.runs.batch import (
     check_scheduler,
     make_jobs,
     parse_seeds,
+    passed,
     run_batch,
+    run_job,
+    stored_row,
     up_to_date,
+    write_summary,
 )
 from placement.scene.scene import load_scene
 
@@ -53,6 +57,15 @@ def test_local_batch_equals_single_runs(local):
         saved = json.loads(job.out.read_text())
         assert saved["ammvr"] == row["ammvr"] == single.best.evaluation.ammvr > 0
         assert saved["q_start"] == single.to_result_dict()["q_start"]
+        assert (
+            row["validated"]
+            == single.validation.summary()
+            == (
+                "passed"
+                if saved["validation"]["passed"]
+                else "failed: " + ", ".join(saved["validation"]["failed"])
+            )
+        )
         compared += 1
     assert compared == 4
 
@@ -300,3 +313,24 @@ def test_resume_skips_exactly_the_up_to_date_jobs(tmp_path):
     for job in changed:
         assert json.loads(job.out.read_text())["job_digest"] == job.digest
     assert changed[2].digest != jobs[2].digest
+
+
+def test_a_job_none_of_whose_placements_passes_is_rejected_with_the_fix(tmp_path):
+    """A batch job runs the workflow: on the S-curve too fast for the accelerations it
+    writes its result with the verdict and the diagnosis, and its row says rejected, the
+    checks that failed, and the duration to set (the CSV too)."""
+    s_curve = ROOT / "tests" / "data" / "s_curve_fast.yaml"
+    (job,) = make_jobs([s_curve], seeds=[0], methods=["multistart"], out_dir=tmp_path)
+    row = run_job(job)
+    assert row["status"] == "rejected" and row["feasible"] is True, row
+    assert row["validated"].startswith("failed: joint_acceleration")
+    assert "speed.duration >=" in row["note"] and "no placement found passes" in row["reason"]
+    saved = json.loads(job.out.read_text())
+    assert saved["validation"]["passed"] is False
+    assert saved["validation"]["diagnosis"]["fixes"] == row["note"].split(" | ")
+    assert stored_row(job)["validated"] == row["validated"], "a resumed row keeps the verdict"
+    write_summary(tmp_path, [row])
+    with (tmp_path / "summary.csv").open() as f:
+        (csv_row,) = list(csv.DictReader(f))
+    assert csv_row["validated"] == row["validated"] and csv_row["note"] == row["note"]
+    assert not passed(row)

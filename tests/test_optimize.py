@@ -96,9 +96,20 @@ def test_result_dict_matches_the_schema(paper):
         "q_start", "base", "branch", "nodes", "initial_best", "history", "best_generation",
         "generations", "evaluations", "wall_time_s", "stop_reason", "max_position_deviation",
         "max_orientation_deviation", "candidates", "date", "search", "runner_ups",
-        "cycle_time",
+        "cycle_time", "validation",
     }  # fmt: skip
     assert set(d) == expected
+    # The library's optimize validates (the workflow of `placement optimize`) unless asked.
+    v = d["validation"]
+    assert v["passed"] == r.validation.passed and v["report"]["passed"] == v["passed"]
+    assert v["tried"][0]["candidate"] == "best"
+    unvalidated = optimize(
+        paper, method="ga", population=16, generations=4, seed=2, evaluator="serial",
+        validate=False,
+    )  # fmt: skip
+    assert unvalidated.validation is None and set(unvalidated.to_result_dict()) == expected - {
+        "validation"
+    }
     assert set(d["cycle_time"]) == {"paths", "cell"} and len(d["cycle_time"]["paths"]) == 1
     assert set(d["initial_best"]) == {"ammvr", "q_start", "base", "branch"}
     assert set(d["history"]) == {"best", "mean", "feasible_share"}
