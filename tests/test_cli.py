@@ -95,7 +95,10 @@ def test_optimize_help_documents_write_back_locking_and_exit_codes(capsys):
     with pytest.raises(SystemExit):
         main(["optimize", "--help"])
     text = capsys.readouterr().out
-    for word in ("--replace", ".<scene>.lock", "1e-9", "exits 130", "digest", "--quiet"):
+    words = ("--replace", ".<scene>.lock", "1e-9", "exits 130", "digest", "--quiet")
+    # ... and what it does when the best placement fails validation, or every one does.
+    words += ("other basins", "speed.duration", "blend_mm: 20")
+    for word in words:
         assert word in text, word
 
 

@@ -224,7 +224,7 @@ class Diagnosis:
                 f"limits from a duration of {self.min_duration:.2f} s (now "
                 f"{self.duration:.2f} s); fix: {self.speed_key} >= {slowest:.2f} s"
             )
-        if not out:
+        if not out and self.binds != "nothing":
             out.append(
                 f"{self.binds} is not relieved by a slower traversal; fix: check the cell, "
                 "the limits and the tolerances, or raise the search's budget"
@@ -290,9 +290,16 @@ def diagnose(problem: Problem, report: ValidationReport | CellReport) -> Diagnos
     r, p = reports[index], paths[index]
     name, message, t = _first_failure(r)
     if not name and isinstance(report, CellReport):
-        name, message = "collisions", next(m.message for m in report.moves if not m.passed)
-    if len(paths) > 1:
+        move = next((m for m in report.moves if not m.passed), None)
+        if move is not None:
+            name, message = (
+                f"move {move.figures['from_path']}-{move.figures['to_path']}",
+                move.message,
+            )
+    elif name and len(paths) > 1:
         name = f"path {index + 1}: {name}"
+    if not name:
+        name, message = "nothing", "every check passes"
     s = None if t is None else float(p.speed_law.arc_length(t, p.path.length))
     return Diagnosis(
         binds=name,
