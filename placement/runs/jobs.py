@@ -164,9 +164,11 @@ def run_job(job: Job) -> dict[str, Any]:
     """Runs one job (in a worker): the workflow, the result file, its summary row.
 
     Never raises for the job's own errors: they become a ``failed`` row with a one-line
-    reason (and any older result file at the job's path is removed).
+    reason (and any older result file at the job's path is removed). A run of the job
+    whose worker died before (a Dask retry) left temporary files: they go first.
     """
     t0 = time.perf_counter()
+    remove_temp_files(job)
     try:
         res = optimize(
             load_scene(job.scene), method=job.method, seed=job.seed, **dict(job.overrides)
