@@ -284,6 +284,7 @@ def run_table1(
             "init": ga.init,
             "evaluator": evaluator,
             "top": 1,
+            "validate": False,  # Table 1 is the GA's own best, as in the paper
         }
         on_generation = None if step is None else functools.partial(step, row.number)
         for k in range(REDRAWS + 1):
