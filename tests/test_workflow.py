@@ -24,7 +24,7 @@ from placement.path.path import Path as ToolPath
 from placement.path.speed_law import ConstantSpeed
 from placement.scene.path_section import path_from_dict
 from placement.scene.scene import load_scene
-from placement.workflow.diagnosis import junctions
+from placement.workflow.diagnosis import junctions, problem_junctions
 from placement.workflow.solve import Verdict, solve
 
 from conftest import ROOT
@@ -278,3 +278,15 @@ def test_the_command_line_writes_nothing_and_prints_the_diagnosis(tmp_path, caps
     assert "the best placement found" in err and "base pos [" in err and "q_start [" in err
     assert "nan" not in err.lower()
     assert sorted(p.name for p in tmp_path.iterdir()) == before
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "scenes").glob("*.yaml")), ids=lambda p: p.stem)
+def test_no_shipped_scene_has_a_junction(path):
+    """The shipped paths are smooth where it matters (the UR5e bead's line-arc joins are
+    tangent and its nozzle fixed), so `placement optimize` warns of none before the
+    search; the tangent check is exact at a join, not off by the arc's curvature."""
+    scene = load_scene(path)
+    assert problem_junctions(scene) == []
+    joins = [p.path.curve for p in scene.paths if hasattr(p.path.curve, "joins")]
+    if path.stem == "ur5e_dispense":
+        assert joins and len(joins[0].joins) >= 4, "the bead has joins to check"

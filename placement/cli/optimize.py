@@ -33,6 +33,7 @@ from placement.search.config import METHODS, multistart_budget
 from placement.search.engine import GenerationStats
 from placement.search.optimize import SearchInterrupted
 from placement.search.result import AGREEMENT, Candidate, OptimizationResult
+from placement.workflow.diagnosis import problem_junctions
 from placement.workflow.solve import Verdict, solve
 
 HELP = """\
@@ -292,6 +293,9 @@ def cmd_optimize(args: argparse.Namespace) -> int:
             "and the placement may hit the cell (`placement validate` will tell)",
             file=sys.stderr,
         )
+    if not args.quiet:
+        for j in problem_junctions(scene):  # told before a long search, not only after
+            print(f"placement: warning: {scene.file}: {j.message()}", file=sys.stderr)
     opts = overrides(args)
     try:
         cfg = check_options(scene, evaluator=args.evaluator, **opts)

@@ -41,7 +41,7 @@ from placement.path.path import Path
 from placement.path.speed_law import Trapezoidal
 from placement.sim.validate import CellReport, ValidationReport
 
-__all__ = ["Diagnosis", "Junction", "diagnose", "junctions"]
+__all__ = ["Diagnosis", "Junction", "diagnose", "junctions", "problem_junctions"]
 
 RATE_JUMP = 1e-3
 """Smallest jump of the orientation rate |d omega_s| reported as a junction [rad/m]."""
@@ -167,7 +167,13 @@ def junctions(path: Path, *, label: str = "path", prefix: str = "path") -> list[
     out = []
     for s in path.breakpoints()[1:-1]:
         before, after = path.dpose_ds(np.array([s - eps, s]))
-        t0, t1 = before[:3], after[:3]
+        seg = _segment_of(path.curve, float(s))
+        if seg is not None:  # a join: the earlier segment's own end, exactly
+            prev = path.curve.curves[seg[0] - 1]  # type: ignore[attr-defined]
+            t0 = prev.tangent(prev.length)
+        else:  # first order across eps: the curvature turns the tangent by |k| eps
+            t0 = before[:3] + eps * path.curve.curvature_vector(s - eps)
+        t1 = after[:3]
         turn = float(np.arctan2(np.linalg.norm(np.cross(t0, t1)), float(np.dot(t0, t1))))
         rate = float(np.linalg.norm(after[3:] - before[3:]))
         if rate < RATE_JUMP and turn < TANGENT_JUMP:
@@ -276,15 +282,23 @@ def _min_duration(problem: Problem, report: ValidationReport) -> float | None:
     return float(ct.constant_time)
 
 
-def diagnose(problem: Problem, report: ValidationReport | CellReport) -> Diagnosis:
-    """What binds in the best placement's report, where, and what to change (see the
-    module docstring); in a cell, the first path that fails (its junctions included with
-    those of every other path)."""
+def problem_junctions(problem: Problem) -> list[Junction]:
+    """:func:`junctions` of every path of the problem, named by their keys in the scene
+    (``path``, or ``paths[k]``); cheap, so a caller may warn before the search."""
     paths = problem.paths
     found: list[Junction] = []
     for k, p in enumerate(paths):
         prefix = "path" if len(paths) == 1 else f"paths[{k}]"
         found += junctions(p.path, label=p.label, prefix=prefix)
+    return found
+
+
+def diagnose(problem: Problem, report: ValidationReport | CellReport) -> Diagnosis:
+    """What binds in the best placement's report, where, and what to change (see the
+    module docstring); in a cell, the first path that fails (its junctions included with
+    those of every other path)."""
+    paths = problem.paths
+    found = problem_junctions(problem)
     reports = report.reports if isinstance(report, CellReport) else (report,)
     index = next((k for k, r in enumerate(reports) if not r.passed), 0)
     r, p = reports[index], paths[index]
