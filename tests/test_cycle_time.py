@@ -341,8 +341,8 @@ def test_the_commands_report_the_cycle_time(capsys, tmp_path):
     result = res.to_result_dict()
     best = cycle_time(scene, res.best.evaluation)
     assert result["cycle_time"]["cell"]["trapezoid_time"] == pytest.approx(best.trapezoid_time)
-    from placement.runs.batch import _trapezoid_time
+    from placement.runs.summary import trapezoid_time
 
-    assert _trapezoid_time(json.loads(json.dumps(json_ready(result)))) == pytest.approx(
+    assert trapezoid_time(json.loads(json.dumps(json_ready(result)))) == pytest.approx(
         best.trapezoid_time
     )

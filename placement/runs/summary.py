@@ -26,6 +26,7 @@ __all__ = [
     "passed",
     "result_row",
     "row",
+    "trapezoid_time",
     "write_summary",
 ]
 
@@ -83,7 +84,7 @@ def passed(r: dict[str, Any]) -> bool:
     return bool(r["feasible"]) and r.get("validated") == "passed"
 
 
-def _trapezoid_time(result: dict[str, Any]) -> float | None:
+def trapezoid_time(result: dict[str, Any]) -> float | None:
     """The cell's fastest trapezoid traversal [s] (result ``cycle_time``), or None."""
     ct = result.get("cycle_time")
     try:
@@ -131,7 +132,7 @@ def result_row(
         feasible=feasible,
         validated=validated,
         ammvr=float(result["ammvr"]) if feasible else 0.0,
-        cycle_time_s=_trapezoid_time(result),
+        cycle_time_s=trapezoid_time(result),
         initial_ammvr=float(result["initial_best"]["ammvr"]),
         evaluations=int(result["evaluations"]),
         wall_time_s=float(result["wall_time_s"]),
