@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from placement.api import (
+        CellReport,
         Evaluation,
         OptimizationResult,
         Placed,
@@ -29,12 +30,17 @@ if TYPE_CHECKING:
         load_scene,
         optimize,
         placed,
+        placed_paths,
         render,
         validate,
     )
-    from placement.errors import PlacementError, SceneError
+    from placement.errors import ArgumentError, PlacementError, SceneError
 
+# The api's names (placement.api.__all__, kept equal by tests/test_architecture.py) and the
+# error kinds a user catches; listed here so that the root loads nothing until first use.
 __all__ = [
+    "ArgumentError",
+    "CellReport",
     "Evaluation",
     "OptimizationResult",
     "Placed",
@@ -47,6 +53,7 @@ __all__ = [
     "load_scene",
     "optimize",
     "placed",
+    "placed_paths",
     "render",
     "validate",
 ]

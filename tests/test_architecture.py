@@ -53,16 +53,23 @@ def _imports(name: str, path: Path, modules: dict[str, Path]) -> set[str]:
                 for _ in range(node.level - 1):
                     b = b.rpartition(".")[0]
                 mod = f"{b}.{mod}" if mod else b
-            targets = [mod] + [f"{mod}.{a.name}" for a in node.names]
+            # `from placement.sim import render` imports the module placement.sim.render;
+            # `from placement import optimize` imports the package root (the api): the name
+            # is then no module, and the import counts as one of `placement` itself.
+            targets = [
+                f"{mod}.{a.name}" if f"{mod}.{a.name}" in modules else mod for a in node.names
+            ]
         for t in targets:
             while t and t not in modules:
                 t = t.rpartition(".")[0]
-            if t.startswith("placement") and t not in (name, "placement"):
+            if t.startswith("placement") and t != name:
                 found.add(t)
     return found
 
 
 def _layer(name: str) -> int:
+    if name == "placement":  # the root re-exports the api: importing it is importing the api
+        return next(i for i, roots in enumerate(LAYERS) if "placement.api" in roots)
     for i, roots in enumerate(LAYERS):
         if any(name == r or name.startswith(r + ".") for r in roots):
             return i
@@ -120,6 +127,66 @@ def test_the_layer_test_can_fail():
     assert bad == ["placement.fitness.evaluation imports placement.scene.scene, a layer above it"]
 
 
+FAKE_GEOMETRY = """
+import placement
+import placement.errors
+from placement import errors
+from placement.geometry import rotations
+from placement import optimize
+
+
+def f():
+    from placement.api import render
+    import placement.api
+"""
+
+
+@pytest.mark.parametrize(
+    ("line", "caught"),
+    [
+        ("import placement", True),
+        ("from placement import optimize", True),
+        ("from placement.api import render", True),
+        ("import placement.api", True),
+        ("import placement.errors", False),
+        ("from placement import errors", False),
+        ("from placement.geometry import rotations", False),
+    ],
+)
+def test_an_import_of_the_package_root_from_below_the_api_is_caught(tmp_path, line, caught):
+    """A fake geometry module that imports the root (``from placement import optimize``,
+    which loads the api) is an upward import; a leaf or its own layer by the root's name
+    (``from placement import errors``) is not. Fails if `_imports` drops bare ``placement``
+    again (the blind spot of the first version) or mistakes a submodule for the root."""
+    fake = tmp_path / "fake.py"
+    fake.write_text(line + "\n")
+    name = "placement.geometry.fake"
+    deps = _imports(name, fake, {**MODULES, name: fake})
+    bad, checked = _upward({name: deps})
+    assert checked == 1, deps
+    assert bool(bad) is caught, (line, deps, bad)
+
+
+def test_the_fake_module_with_every_import_kind_is_caught_once_per_upward_import(tmp_path):
+    """All the kinds in one file: ``import placement``, ``from placement import optimize``
+    (both the root) and the api imported inside a function are upward; the rest are not."""
+    fake = tmp_path / "fake.py"
+    fake.write_text(FAKE_GEOMETRY)
+    name = "placement.geometry.fake"
+    deps = _imports(name, fake, {**MODULES, name: fake})
+    assert deps == {
+        "placement",
+        "placement.api",
+        "placement.errors",
+        "placement.geometry.rotations",
+    }
+    bad, _ = _upward({name: deps})
+    assert sorted(bad) == [
+        "placement.geometry.fake imports placement, a layer above it",
+        "placement.geometry.fake imports placement.api, a layer above it",
+    ]
+
+
 def test_every_exception_class_derives_from_placement_error():
     found = 0
     for path in MODULES.values():
@@ -138,7 +205,27 @@ def test_every_exception_class_derives_from_placement_error():
 
 @pytest.mark.parametrize("name", placement.__all__)
 def test_the_library_api_exports(name):
-    assert getattr(placement, name) is not None
+    """Each name of the root is the api's (or the errors') own object, a class or a
+    function, documented; fails if the root's lazy loader points a name elsewhere."""
+    import placement.api
+
+    home = placement.errors if name.endswith("Error") else placement.api
+    obj = getattr(placement, name)
+    assert obj is getattr(home, name)
+    assert inspect.isclass(obj) or inspect.isfunction(obj), (name, obj)
+    assert (obj.__doc__ or "").strip(), f"{name}: no docstring"
+
+
+def test_the_root_exports_the_api_and_the_error_base():
+    """One list of the public API: the root's names are ``api.__all__`` plus the error
+    kinds a user catches, so that the two lists cannot drift apart again."""
+    import placement.api
+
+    errors = {n for n in placement.__all__ if n.endswith("Error")}
+    assert set(placement.__all__) - errors == set(placement.api.__all__)
+    assert "PlacementError" in errors and errors <= set(placement.errors.__all__)
+    with pytest.raises(AttributeError, match="no attribute 'bogus'"):
+        placement.bogus  # noqa: B018
 
 
 def test_the_readme_library_example_runs(tmp_path, monkeypatch):

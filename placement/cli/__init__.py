@@ -1,4 +1,13 @@
-"""The ``placement`` command line, one module per subcommand; :func:`main` runs it."""
+"""The cli layer: the ``placement`` command line, one module per subcommand; :func:`main` runs it.
+
+Holds one module per subcommand (each with ``register(sub)``), the shared readers of the
+command line (:mod:`~placement.cli.sources`), the progress display
+(:mod:`~placement.cli.progress`) and :mod:`~placement.cli.main`, the one place a
+:class:`~placement.errors.PlacementError` becomes one line on stderr and exit code 2 (and
+where library argument names become flags).
+
+May import: every layer (the top one).
+"""
 
 from __future__ import annotations
 

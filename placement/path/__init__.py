@@ -7,8 +7,11 @@ length s [m], with an orientation law (:mod:`placement.path.orientation`:
 :class:`TangentOrientation`) and optionally a speed law s(t) (:mod:`placement.path.speed_law`:
 :class:`ConstantSpeed`, :class:`Trapezoidal`). This layer holds the math only: the scene
 file's ``path:`` and ``speed:`` sections are read by the scene layer
-(:mod:`placement.scene.path_section`, :mod:`placement.scene.speed_section`). Modules of the
-package import the submodules directly, never this package, to keep imports acyclic.
+(:mod:`placement.scene.path_section`, :mod:`placement.scene.speed_section`).
+
+May import: ``errors``, ``files``, ``geometry``, ``robot``; never a layer above. Modules of
+the package import the submodules directly, never this package, to keep imports acyclic;
+this package re-exports the path types for a user.
 """
 
 from __future__ import annotations
