@@ -9,6 +9,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from placement.errors import ArgumentError
 from placement.fitness.approximation import hermite
 from placement.fitness.evaluation import NodeReport, make_solver
 from placement.fitness.problem import Problem
@@ -36,7 +37,7 @@ def nodes_from_dicts(nodes: Sequence[dict[str, Any]], *, where: str = "nodes") -
     """Nodes of a result file (``{s, q, dq_ds, qdot, mvr, ...}``) as NodeReport objects.
 
     Raises:
-        ValueError: Naming the node and the missing or malformed field.
+        ArgumentError: Naming the node and the missing or malformed field.
     """
     out = []
     for i, d in enumerate(nodes):
@@ -44,7 +45,11 @@ def nodes_from_dicts(nodes: Sequence[dict[str, Any]], *, where: str = "nodes") -
             out.append(d)
             continue
         if not isinstance(d, dict):
-            raise ValueError(f"{where}[{i}]: must be a mapping, got {type(d).__name__}")
+            raise ArgumentError(
+                f"{where}[{i}]",
+                f"must be a mapping, got {type(d).__name__}",
+                "give the nodes of an Evaluation or of a result file",
+            )
         try:
             out.append(
                 NodeReport(
@@ -59,9 +64,13 @@ def nodes_from_dicts(nodes: Sequence[dict[str, Any]], *, where: str = "nodes") -
                 )
             )
         except KeyError as exc:
-            raise ValueError(f"{where}[{i}].{exc.args[0]}: missing") from None
+            raise ArgumentError(
+                f"{where}[{i}].{exc.args[0]}", "missing", "give s, q and dq_ds for every node"
+            ) from None
         except (TypeError, ValueError):
-            raise ValueError(f"{where}[{i}]: malformed numbers") from None
+            raise ArgumentError(
+                f"{where}[{i}]", "malformed numbers", "give s as a number, q and dq_ds as lists"
+            ) from None
     return out
 
 
@@ -82,7 +91,11 @@ class SplineTrajectory:
 
     def __init__(self, nodes: Sequence[NodeReport], length: float, speed_law: SpeedLaw):
         if len(nodes) < 2:
-            raise ValueError("a trajectory needs at least two nodes")
+            raise ArgumentError(
+                "nodes",
+                f"a trajectory needs at least two nodes, got {len(nodes)}",
+                "give the nodes of a feasible placement",
+            )
         self.s_nodes = np.array([n.s for n in nodes])
         self.q_nodes = np.array([n.q for n in nodes])
         self.dq_nodes = np.array([n.dq_ds for n in nodes])
@@ -288,7 +301,11 @@ class CellTrajectory:
         accel_limits: np.ndarray | None = None,
     ):
         if len(problems) != len(placements):
-            raise ValueError("placements: give one per path")
+            raise ArgumentError(
+                "placements",
+                f"{len(placements)} for {len(problems)} paths",
+                "give one placement per path",
+            )
         self.parts: list[SplineTrajectory | Transition] = []
         for k, (problem, placed) in enumerate(zip(problems, placements, strict=True)):
             spline = SplineTrajectory(list(placed.nodes), problem.path.length, problem.speed_law)

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from placement.errors import ArgumentError
 from placement.geometry.rotations import mat_to_quat, quat_to_mat
 
 
@@ -55,13 +56,16 @@ class Pose:
 
 
 def check_single_pose(base: object, name: str = "base") -> None:
-    """Raises a named TypeError/ValueError unless ``base`` is one finite :class:`Pose`
-    (pos (3,), rot (3, 3)), as the assembly, the replay and the renderer take."""
+    """Raises an :class:`~placement.errors.ArgumentError` naming ``name`` unless ``base``
+    is one finite :class:`Pose` (pos (3,), rot (3, 3)), as the assembly, the replay and the
+    renderer take."""
     if not isinstance(base, Pose):
-        raise TypeError(
-            f"{name}: must be a placement.geometry.pose.Pose, got {type(base).__name__}"
+        raise ArgumentError(
+            name,
+            f"must be a placement.geometry.pose.Pose, got {type(base).__name__}",
+            "give Pose(pos, rot) or Pose.from_quat(pos, quat)",
         )
     if np.shape(base.pos) != (3,) or np.shape(base.rot) != (3, 3):
-        raise ValueError(f"{name}: must be a single pose (pos (3,), rot (3, 3)); fix: index it")
+        raise ArgumentError(name, "must be a single pose (pos (3,), rot (3, 3))", "index it")
     if not (np.all(np.isfinite(base.pos)) and np.all(np.isfinite(base.rot))):
-        raise ValueError(f"{name}: pose is not finite; fix: check the placement")
+        raise ArgumentError(name, "pose is not finite", "check the placement")

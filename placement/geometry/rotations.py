@@ -18,6 +18,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from placement.errors import ArgumentError
+
 __all__ = [
     "EULER_CONVENTIONS",
     "axis_angle_to_quat",
@@ -96,12 +98,12 @@ def quat_normalize(q: ArrayLike) -> np.ndarray:
     """Unit quaternions, shape (..., 4).
 
     Raises:
-        ValueError: If a quaternion has (near) zero norm.
+        ArgumentError: If a quaternion has (near) zero norm.
     """
     q = _f(q)
     n = np.linalg.norm(q, axis=-1, keepdims=True)
     if np.any(n < 1e-12) or not np.all(np.isfinite(n)):
-        raise ValueError("quaternion: zero or non-finite norm; fix: give a non-zero (w, x, y, z)")
+        raise ArgumentError("quaternion", "zero or non-finite norm", "give a non-zero (w, x, y, z)")
     return q / n
 
 
@@ -240,7 +242,7 @@ def axis_angle_to_quat(axis: ArrayLike, angle: ArrayLike) -> np.ndarray:
     axis = _f(axis)
     n = np.linalg.norm(axis, axis=-1, keepdims=True)
     if np.any(n < 1e-12):
-        raise ValueError("axis: zero-length rotation axis; fix: give a non-zero axis vector")
+        raise ArgumentError("axis", "zero-length rotation axis", "give a non-zero axis vector")
     half = 0.5 * _f(angle)[..., None]
     return _join(np.cos(half), np.sin(half) * axis / n)
 
@@ -280,14 +282,15 @@ def euler_sequence(convention: str) -> tuple[tuple[int, int], ...]:
     1=y, 2=z. Useful to compute angular velocities from angle rates without a rate matrix.
 
     Raises:
-        ValueError: For an unknown convention.
+        ArgumentError: For an unknown convention.
     """
     try:
         return _EULER[convention]
     except (KeyError, TypeError):
-        raise ValueError(
-            f"convention: unknown Euler convention {convention!r}; "
-            f"fix: use one of {', '.join(EULER_CONVENTIONS)}"
+        raise ArgumentError(
+            "convention",
+            f"unknown Euler convention {convention!r}",
+            f"use one of {', '.join(EULER_CONVENTIONS)}",
         ) from None
 
 
@@ -306,7 +309,9 @@ def euler_to_mat(angles: ArrayLike, convention: str = "zyz") -> np.ndarray:
     seq = euler_sequence(convention)
     angles = _f(angles)
     if angles.shape[-1:] != (3,):
-        raise ValueError(f"angles: expected shape (..., 3), got {angles.shape}; fix: give 3 angles")
+        raise ArgumentError(
+            "angles", f"expected shape (..., 3), got {angles.shape}", "give 3 angles"
+        )
     R = _elementary(seq[0][0], angles[..., seq[0][1]])
     for axis, idx in seq[1:]:
         R = R @ _elementary(axis, angles[..., idx])

@@ -8,7 +8,8 @@ a scalar s or an array of s and returns batched results of shape s.shape + (3,):
 
 Degenerate curves are refused when built: a line, an arc, a helix or a spline chord shorter
 than :data:`MIN_LENGTH`, an arc or helix sweeping less than :data:`MIN_SWEEP`, a radius
-below :data:`MIN_LENGTH`, and any non-finite number. The errors are ``ValueError`` worded
+below :data:`MIN_LENGTH`, and any non-finite number. The errors are
+:class:`~placement.errors.ArgumentError` (a ``ValueError`` too) worded
 ``<parameter>: <problem>; fix: <fix>`` (the scene reader prefixes the dotted field).
 
 The private vector helpers here (``_vec3``, ``_unit``, ``_cross``, ``_dot``, ``_merge``) are
@@ -24,6 +25,9 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 from scipy.interpolate import CubicSpline
+
+from placement.checks import real
+from placement.errors import ArgumentError
 
 __all__ = [
     "MIN_LENGTH",
@@ -47,9 +51,12 @@ _GL_X, _GL_W = np.polynomial.legendre.leggauss(16)
 
 
 def _vec3(v: ArrayLike, name: str) -> np.ndarray:
-    a = np.asarray(v, dtype=float)
+    try:
+        a = np.asarray(v, dtype=float)
+    except (TypeError, ValueError):  # a string, a ragged list
+        a = np.full(0, np.nan)
     if a.shape != (3,) or not np.all(np.isfinite(a)):
-        raise ValueError(f"{name}: expected 3 finite numbers, got {v!r}; fix: give [x, y, z]")
+        raise ArgumentError(name, f"expected 3 finite numbers, got {v!r}", "give [x, y, z]")
     return a
 
 
@@ -57,7 +64,7 @@ def _unit(v: ArrayLike, name: str) -> np.ndarray:
     a = _vec3(v, name)
     n = np.linalg.norm(a)
     if n < 1e-12:
-        raise ValueError(f"{name}: zero-length direction; fix: give a non-zero vector")
+        raise ArgumentError(name, "zero-length direction", "give a non-zero vector")
     return a / n
 
 
@@ -133,9 +140,10 @@ class Curve(ABC):
             tol = 1e-9 * max(L, 1.0)
             lo, hi = np.min(a), np.max(a)
             if not (np.isfinite(lo) and np.isfinite(hi)) or lo < -tol or hi > L + tol:
-                raise ValueError(
-                    f"s: values must lie in [0, {L:.12g}] m, got [{lo:.12g}, {hi:.12g}]; "
-                    "fix: clip s to the path length"
+                raise ArgumentError(
+                    "s",
+                    f"values must lie in [0, {L:.12g}] m, got [{lo:.12g}, {hi:.12g}]",
+                    "clip s to the path length",
                 )
         return np.clip(a, 0.0, L)
 
@@ -149,9 +157,10 @@ class Line(Curve):
         d = self.end - self.start
         self._L = float(np.linalg.norm(d))
         if self._L < MIN_LENGTH:
-            raise ValueError(
-                f"end: {self._L:.3g} m from start is a degenerate line; fix: remove the line "
-                f"or end it at least {MIN_LENGTH:g} m from start"
+            raise ArgumentError(
+                "end",
+                f"{self._L:.3g} m from start is a degenerate line",
+                f"remove the line or end it at least {MIN_LENGTH:g} m from start",
             )
         self._u = d / self._L
 
@@ -237,22 +246,22 @@ class Arc(_Circular):
         self.start = _vec3(start, "start")
         c = _vec3(center, "center")
         self.center = c + ((self.start - c) @ self.normal) * self.normal
-        self.angle = float(angle)
-        if not math.isfinite(self.angle):
-            raise ValueError(f"angle: must be finite, got {angle}; fix: give the sweep [rad]")
+        self.angle = real("angle", angle, fix="give the sweep [rad]")
         rv = self.start - self.center
         self._r = float(np.linalg.norm(rv))
         if self._r < MIN_LENGTH:
-            raise ValueError(
-                f"start: lies {self._r:.3g} m from the arc axis (radius below {MIN_LENGTH:g} m); "
-                "fix: move start off the axis"
+            raise ArgumentError(
+                "start",
+                f"lies {self._r:.3g} m from the arc axis (radius below {MIN_LENGTH:g} m)",
+                "move start off the axis",
             )
         need = max(MIN_SWEEP, MIN_LENGTH / self._r)
         if abs(self.angle) < need:
-            raise ValueError(
-                f"angle: {self.angle:.3g} rad is degenerate (arc length "
-                f"{self._r * abs(self.angle):.3g} m); fix: remove the arc or give "
-                f"|angle| >= {need:.3g} rad"
+            raise ArgumentError(
+                "angle",
+                f"{self.angle:.3g} rad is degenerate (arc length "
+                f"{self._r * abs(self.angle):.3g} m)",
+                f"remove the arc or give |angle| >= {need:.3g} rad",
             )
         self._c, self._a, self._h, self._th0 = self.center, self.normal, 0.0, 0.0
         self._e1 = rv / self._r
@@ -302,20 +311,17 @@ class Helix(_Circular):
     ) -> None:
         self.center = _vec3(center, "center")
         self.axis = _unit(axis, "axis")
-        if not (math.isfinite(radius) and radius >= MIN_LENGTH):
-            raise ValueError(
-                f"radius: must be >= {MIN_LENGTH:g} m, got {radius}; fix: give a positive radius"
-            )
-        if not math.isfinite(pitch):
-            raise ValueError(f"pitch: must be finite, got {pitch}; fix: give the rise per turn")
-        if not (math.isfinite(turns) and turns > 0):
-            raise ValueError(f"turns: must be > 0, got {turns}; fix: give a positive count")
+        radius = real("radius", radius, minimum=MIN_LENGTH, fix="give a positive radius [m]")
+        pitch = real("pitch", pitch, fix="give the rise per turn [m]")
+        turns = real("turns", turns, above=0.0, fix="give a positive count")
+        start_angle = real("start_angle", start_angle, fix="give the angle of the start [rad]")
         length = 2.0 * math.pi * turns * math.hypot(radius, pitch / (2.0 * math.pi))
         if 2.0 * math.pi * turns < MIN_SWEEP or length < MIN_LENGTH:
-            raise ValueError(
-                f"turns: {turns:.3g} is degenerate (helix length {length:.3g} m); fix: remove "
-                f"the helix or give more turns (a sweep >= {MIN_SWEEP:g} rad, a length >= "
-                f"{MIN_LENGTH:g} m)"
+            raise ArgumentError(
+                "turns",
+                f"{turns:.3g} is degenerate (helix length {length:.3g} m)",
+                f"remove the helix or give more turns (a sweep >= {MIN_SWEEP:g} rad, a length "
+                f">= {MIN_LENGTH:g} m)",
             )
         self.radius, self.pitch, self.turns = float(radius), float(pitch), float(turns)
         self.start_angle = float(start_angle)
@@ -325,8 +331,8 @@ class Helix(_Circular):
             ref = _unit(reference, "reference")
             e1 = ref - (ref @ self.axis) * self.axis
             if np.linalg.norm(e1) < 1e-9:
-                raise ValueError(
-                    "reference: parallel to the axis; fix: give a direction across the axis"
+                raise ArgumentError(
+                    "reference", "parallel to the axis", "give a direction across the axis"
                 )
             e1 = e1 / np.linalg.norm(e1)
         self._c, self._a, self._e1 = self.center, self.axis, e1
@@ -363,11 +369,15 @@ class SplineCurve(Curve):
     _N_SUB = 8
 
     def __init__(self, waypoints: ArrayLike, closed: bool = False) -> None:
-        P = np.asarray(waypoints, dtype=float)
+        try:
+            P = np.asarray(waypoints, dtype=float)
+        except (TypeError, ValueError):  # strings, ragged lists
+            P = np.full((0,), np.nan)
         if P.ndim != 2 or P.shape[1] != 3 or P.shape[0] < 3 or not np.all(np.isfinite(P)):
-            raise ValueError(
-                f"waypoints: expected at least 3 points of 3 finite numbers, got shape "
-                f"{P.shape}; fix: give a list of [x, y, z] with >= 3 entries"
+            raise ArgumentError(
+                "waypoints",
+                f"expected at least 3 points of 3 finite numbers, got shape {P.shape}",
+                "give a list of [x, y, z] with >= 3 entries",
             )
         self.waypoints = P.copy()
         self.closed = bool(closed)
@@ -376,14 +386,17 @@ class SplineCurve(Curve):
                 P = P[:-1]
             P = np.vstack([P, P[:1]])
             if P.shape[0] < 4:
-                raise ValueError("waypoints: a closed spline needs >= 3 distinct points")
+                raise ArgumentError(
+                    "waypoints", "a closed spline needs >= 3 distinct points", "add a point"
+                )
         chords = np.linalg.norm(np.diff(P, axis=0), axis=1)
         if np.any(chords < MIN_LENGTH):
             i = int(np.argmax(chords < MIN_LENGTH))
             j = 0 if self.closed and i == len(chords) - 1 else i + 1
-            raise ValueError(
-                f"waypoints[{j}]: {chords[i]:.3g} m from waypoints[{i}] (coincident points); "
-                f"fix: remove one of them or keep consecutive points >= {MIN_LENGTH:g} m apart"
+            raise ArgumentError(
+                f"waypoints[{j}]",
+                f"{chords[i]:.3g} m from waypoints[{i}] (coincident points)",
+                f"remove one of them or keep consecutive points >= {MIN_LENGTH:g} m apart",
             )
         u = np.concatenate([[0.0], np.cumsum(chords)])
         cs = CubicSpline(u, P, axis=0, bc_type="periodic" if self.closed else "natural")
@@ -408,7 +421,9 @@ class SplineCurve(Curve):
         piece_end = np.append(self._sub_piece, n_pc - 1)
         self._G = self._speed(piece_end, self._U)
         if np.any(self._G < 1e-9):
-            raise ValueError("waypoints: the spline has a cusp (zero speed); fix: move waypoints")
+            raise ArgumentError(
+                "waypoints", "the spline has a cusp (zero speed)", "move the waypoints apart"
+            )
         self._cache: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self._breaks = _merge([0.0, self._L, *self._inflections()], self._L)
 
@@ -569,16 +584,22 @@ class Composite(Curve):
     def __init__(self, curves: Sequence[Curve]) -> None:
         self.curves = tuple(curves)
         if not self.curves:
-            raise ValueError("segments: empty; fix: give at least one curve")
+            raise ArgumentError("segments", "empty", "give at least one curve")
+        for i, c in enumerate(self.curves):
+            if not isinstance(c, Curve):
+                raise ArgumentError(
+                    f"segments[{i}]", f"not a Curve: {type(c).__name__}", "give a Line, Arc ..."
+                )
         for i in range(1, len(self.curves)):
             a = self.curves[i - 1].position(self.curves[i - 1].length)
             b = self.curves[i].position(0.0)
             gap = float(np.linalg.norm(b - a))
             if gap > 1e-9:
-                raise ValueError(
-                    f"segments[{i}]: starts {gap:.6g} m from the end of segments[{i - 1}] "
-                    f"(position continuity within 1e-9 m is required); fix: start it at "
-                    f"{np.round(a, 12).tolist()}"
+                raise ArgumentError(
+                    f"segments[{i}]",
+                    f"starts {gap:.6g} m from the end of segments[{i - 1}] (position "
+                    "continuity within 1e-9 m is required)",
+                    f"start it at {np.round(a, 12).tolist()}",
                 )
         self._off = np.concatenate([[0.0], np.cumsum([c.length for c in self.curves])])
         self._L = float(self._off[-1])

@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
+from placement.errors import ArgumentError
 from placement.geometry.rotations import mat_to_quat
 from placement.path.curves import MIN_LENGTH, Curve, _merge
 from placement.path.orientation import OrientationLaw
@@ -56,11 +57,28 @@ class Path:
     _MEMO_SIZE = 16384
 
     def __post_init__(self) -> None:
+        for name, value, kind in (
+            ("curve", self.curve, Curve),
+            ("orientation", self.orientation, OrientationLaw),
+        ):
+            if not isinstance(value, kind):
+                raise ArgumentError(
+                    name,
+                    f"expected a {kind.__name__}, got {type(value).__name__}",
+                    f"give one of placement.path's {kind.__name__} types",
+                )
+        if self.speed_law is not None and not isinstance(self.speed_law, SpeedLaw):
+            raise ArgumentError(
+                "speed_law",
+                f"expected a SpeedLaw or None, got {type(self.speed_law).__name__}",
+                "give ConstantSpeed(...), Trapezoidal(...) or None",
+            )
         L = self.curve.length
         if not (np.isfinite(L) and L >= MIN_LENGTH):
-            raise ValueError(
-                f"curve: the path is {L:.3g} m long, which is degenerate; fix: give a path "
-                f"at least {MIN_LENGTH:g} m long"
+            raise ArgumentError(
+                "curve",
+                f"the path is {L:.3g} m long, which is degenerate",
+                f"give a path at least {MIN_LENGTH:g} m long",
             )
         # Fail at load time, not in the middle of a GA run, if the frame is undefined.
         s = _merge(

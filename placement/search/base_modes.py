@@ -37,6 +37,7 @@ from typing import ClassVar
 
 import numpy as np
 
+from placement.errors import OptionError
 from placement.fitness.approximation import Infeasibility, free_base
 from placement.fitness.evaluation import (
     Evaluation,
@@ -453,6 +454,8 @@ def make_mode(
         return FreeBase(scene, constraints, score)
     if mode == "floor":
         if floor is None:
-            raise ValueError("floor: the floor mode needs a FloorSpec (optimizer.floor)")
+            raise OptionError(
+                "floor", "the floor mode needs a FloorSpec", "give optimizer.floor in the scene"
+            )
         return FloorBase(scene, floor, score)
-    raise ValueError(f"mode: unknown {mode!r}; fix: use one of {MODES}")
+    raise OptionError("mode", f"unknown {mode!r}", f"use one of {list(MODES)}")

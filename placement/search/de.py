@@ -14,16 +14,16 @@ from collections.abc import Callable
 import numpy as np
 from scipy.optimize import OptimizeResult, differential_evolution
 
+from placement.checks import integer
 from placement.search.engine import (
     ARCHIVE,
     Fitness,
     GaResult,
     GenerationStats,
     SearchRecord,
-    _check_bounds,
-    _check_init,
-    _check_int,
-    _evaluate,
+    check_bounds,
+    check_init,
+    checked_fitness,
 )
 
 # scipy >= 1.15 names the seed `rng`; older releases only know `seed`.
@@ -94,15 +94,15 @@ def run_de(
     Returns:
         A :class:`GaResult`; ``stop_reason`` is 'max_generations' or 'stall'.
     """
-    _check_int("population", population, 1, "give at least 1 member per generation")
-    _check_int("generations", generations, 1, "give at least 1 (the initial one)")
-    _check_int("seed", seed, 0, "give a non-negative integer")
+    integer("population", population, minimum=1, fix="give at least 1 member per generation")
+    integer("generations", generations, minimum=1, fix="give at least 1 (the initial one)")
+    integer("seed", seed, minimum=0, fix="give a non-negative integer")
     if stall is not None:
-        _check_int("stall", stall, 1, "give >= 1, or None to run the whole budget")
-    _check_int("archive", archive, 0, "give a count >= 0 (0 keeps none)")
-    lo, hi = _check_bounds(lower, upper)
+        integer("stall", stall, minimum=1, fix="give >= 1, or None to run the whole budget")
+    integer("archive", archive, minimum=0, fix="give a count >= 0 (0 keeps none)")
+    lo, hi = check_bounds(lower, upper)
     size = de_population_size(population, lo, hi)
-    seeds = _check_init(init, lo, hi, size)
+    seeds = check_init(init, lo, hi, size)
     n_free = max(1, int(np.count_nonzero(lo < hi)))
     maxiter = max(0, round(population * generations / size) - 1)
 
@@ -119,7 +119,7 @@ def run_de(
     def energy(xT: np.ndarray) -> np.ndarray:
         # scipy's vectorised call passes the batch as columns, (d, S).
         x = np.ascontiguousarray(xT.T)
-        f = _evaluate(fitness, x)
+        f = checked_fitness(fitness, x)
         first = rec.initial is None
         rec.scored(x, f)
         rec.improve(x, f, generation)

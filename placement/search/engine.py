@@ -8,36 +8,19 @@ whichever engine produced it.
 
 from __future__ import annotations
 
-import numbers
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
+from placement.errors import ArgumentError
+
 ARCHIVE = 2000
 """Default count of best distinct feasible candidates a run keeps (top-K placements)."""
 
 Fitness = Callable[[np.ndarray], np.ndarray]
 """Batch fitness: x (P, d) -> values (P,), >= 0, 0 = infeasible."""
-
-
-def _check_int(name: str, value: object, minimum: int, fix: str) -> None:
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise ValueError(f"{name}: must be an integer, got {value!r}; fix: {fix}")
-    if value < minimum:
-        raise ValueError(f"{name}: must be >= {minimum}, got {value}; fix: {fix}")
-
-
-def _check_probability(name: str, value: object) -> None:
-    if (
-        isinstance(value, bool)
-        or not isinstance(value, numbers.Real)
-        or not 0.0 <= float(value) <= 1.0
-    ):
-        raise ValueError(
-            f"{name}: must be a probability in [0, 1], got {value!r}; fix: e.g. {name}=0.5"
-        )
 
 
 @dataclass(frozen=True)
@@ -168,56 +151,86 @@ def _frozen(a: np.ndarray) -> np.ndarray:
     return a
 
 
-def _check_bounds(lower: np.ndarray, upper: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    lo = np.asarray(lower, dtype=float)
-    hi = np.asarray(upper, dtype=float)
+def check_bounds(lower: np.ndarray, upper: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The box [lower, upper] as float arrays (d,), checked finite, d >= 1, lower <= upper.
+
+    Raises:
+        ArgumentError: Naming ``lower/upper``.
+    """
+    try:
+        lo = np.asarray(lower, dtype=float)
+        hi = np.asarray(upper, dtype=float)
+    except (TypeError, ValueError):
+        raise ArgumentError(
+            "lower/upper", "not arrays of numbers", "give one bound per decision variable"
+        ) from None
     if lo.ndim != 1 or lo.size == 0 or lo.shape != hi.shape:
-        raise ValueError(
-            f"lower/upper: expected two 1-D arrays of equal length d >= 1, got shapes "
-            f"{lo.shape} and {hi.shape}; fix: give one bound per decision variable"
+        raise ArgumentError(
+            "lower/upper",
+            f"expected two 1-D arrays of equal length d >= 1, got shapes {lo.shape} and {hi.shape}",
+            "give one bound per decision variable",
         )
     if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
-        raise ValueError("lower/upper: bounds must be finite; fix: give a closed box")
+        raise ArgumentError("lower/upper", "bounds must be finite", "give a closed box")
     if np.any(lo > hi):
         j = int(np.argmax(lo > hi))
-        raise ValueError(
-            f"lower/upper: lower[{j}] = {lo[j]:.6g} > upper[{j}] = {hi[j]:.6g}; "
-            "fix: swap or correct the bounds"
+        raise ArgumentError(
+            "lower/upper",
+            f"lower[{j}] = {lo[j]:.6g} > upper[{j}] = {hi[j]:.6g}",
+            "swap or correct the bounds",
         )
     return lo, hi
 
 
-def _check_init(
+def check_init(
     init: np.ndarray | None, lower: np.ndarray, upper: np.ndarray, population: int
 ) -> np.ndarray | None:
+    """The seed vectors ``init`` as a (k, d) array inside the box, k <= ``population``.
+
+    Raises:
+        ArgumentError: Naming ``init``.
+    """
     if init is None:
         return None
-    a = np.atleast_2d(np.asarray(init, dtype=float))
+    try:
+        a = np.atleast_2d(np.asarray(init, dtype=float))
+    except (TypeError, ValueError):
+        a = np.full((0, 0, 0), np.nan)  # refused below
     if a.ndim != 2 or a.shape[1] != lower.size or len(a) > population:
-        raise ValueError(
-            f"init: expected (k, {lower.size}) with k <= population = {population}, got "
-            f"shape {np.shape(init)}; fix: give at most `population` seed vectors"
+        raise ArgumentError(
+            "init",
+            f"expected (k, {lower.size}) with k <= population = {population}, got shape "
+            f"{np.shape(init)}",
+            "give at most `population` seed vectors",
         )
     if not np.all(np.isfinite(a)) or np.any(a < lower) or np.any(a > upper):
-        raise ValueError(
-            "init: seed vectors must be finite and inside [lower, upper]; "
-            "fix: clip them to the bounds"
+        raise ArgumentError(
+            "init",
+            "seed vectors must be finite and inside [lower, upper]",
+            "clip them to the bounds",
         )
     return a
 
 
-def _evaluate(fitness: Fitness, x: np.ndarray) -> np.ndarray:
-    # A copy, so an evaluator that writes into its input cannot corrupt the population.
+def checked_fitness(fitness: Fitness, x: np.ndarray) -> np.ndarray:
+    """``fitness(x)`` (a copy of x, so that an evaluator that writes into its input cannot
+    corrupt the population), checked to be (P,) values >= 0.
+
+    Raises:
+        ArgumentError: Naming ``fitness``: a wrong shape or a negative or non-finite value.
+    """
     f = np.asarray(fitness(x.copy()), dtype=float)
     if f.shape != (len(x),):
-        raise ValueError(
-            f"fitness: returned shape {f.shape} for a batch of {len(x)}; fix: return one "
-            "value per row, shape (P,)"
+        raise ArgumentError(
+            "fitness",
+            f"returned shape {f.shape} for a batch of {len(x)}",
+            "return one value per row, shape (P,)",
         )
     if not np.all(np.isfinite(f)) or np.any(f < 0):
-        raise ValueError(
-            "fitness: returned negative or non-finite values; fix: return values >= 0, "
-            "0 for infeasible candidates (Eq. 25)"
+        raise ArgumentError(
+            "fitness",
+            "returned negative or non-finite values",
+            "return values >= 0, 0 for infeasible candidates (Eq. 25)",
         )
     return f
 

@@ -42,23 +42,22 @@ Departure from the paper: optional elitism (on by default), see :class:`GaSettin
 
 from __future__ import annotations
 
-import numbers
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
+from placement.checks import choice, integer, probability, real
+from placement.errors import ArgumentError, OptionError
 from placement.search.engine import (
     ARCHIVE,
     Fitness,
     GaResult,
     GenerationStats,
     SearchRecord,
-    _check_bounds,
-    _check_init,
-    _check_int,
-    _check_probability,
-    _evaluate,
+    check_bounds,
+    check_init,
+    checked_fitness,
 )
 
 CODINGS = ("real", "binary")
@@ -114,26 +113,32 @@ class GaSettings:
     bits: int = BITS
 
     def __post_init__(self) -> None:
-        _check_int("population", self.population, 2, "give at least 2 chromosomes")
-        _check_int("generations", self.generations, 1, "give at least 1 (the initial one)")
-        _check_probability("crossover", self.crossover)
-        _check_probability("mutation", self.mutation)
-        _check_int("stall", self.stall, 1, "give >= 1; stall >= generations disables it")
-        _check_int("seed", self.seed, 0, "give a non-negative integer")
+        counts = (
+            ("population", self.population, 2, "give at least 2 chromosomes"),
+            ("generations", self.generations, 1, "give at least 1 (the initial one)"),
+            ("stall", self.stall, 1, "give >= 1; stall >= generations disables it"),
+            ("seed", self.seed, 0, "give a non-negative integer"),
+            ("archive", self.archive, 0, "give a count >= 0 (0 keeps none)"),
+        )
+        for name, value, least, fix in counts:
+            integer(name, value, minimum=least, fix=fix, error=OptionError)
+        probability("crossover", self.crossover, error=OptionError)
+        probability("mutation", self.mutation, error=OptionError)
         if not isinstance(self.elitism, (bool, np.bool_)):
-            raise ValueError(f"elitism: must be True or False, got {self.elitism!r}")
-        _check_int("archive", self.archive, 0, "give a count >= 0 (0 keeps none)")
-        if self.coding not in CODINGS:
-            raise ValueError(f"coding: unknown {self.coding!r}; fix: use one of {list(CODINGS)}")
-        _check_int("bits", self.bits, 1, f"give 1 .. {MAX_BITS} bits per gene, e.g. {BITS}")
-        if self.bits > MAX_BITS:
-            raise ValueError(f"bits: must be <= {MAX_BITS}, got {self.bits}; fix: e.g. bits={BITS}")
-        s = self.mutation_scale
-        if isinstance(s, bool) or not isinstance(s, numbers.Real) or not 0.0 < float(s) < 1e6:
-            raise ValueError(
-                f"mutation_scale: must be a positive fraction of the range, got {s!r}; "
-                "fix: e.g. mutation_scale=0.1"
+            raise OptionError(
+                "elitism", f"must be True or False, got {self.elitism!r}", "give True or False"
             )
+        choice("coding", self.coding, CODINGS, error=OptionError)
+        bits = f"give 1 .. {MAX_BITS} bits per gene, e.g. bits={BITS}"
+        integer("bits", self.bits, minimum=1, maximum=MAX_BITS, fix=bits, error=OptionError)
+        real(
+            "mutation_scale",
+            self.mutation_scale,
+            above=0.0,
+            maximum=1e6,
+            fix="give a positive fraction of the range, e.g. mutation_scale=0.1",
+            error=OptionError,
+        )
 
 
 # --- operators (pure: inputs are not modified) -------------------------------------------
@@ -423,9 +428,11 @@ def run_ga(
     """
     s = GaSettings() if settings is None else settings
     if not isinstance(s, GaSettings):
-        raise ValueError(f"settings: expected GaSettings, got {type(s).__name__}")
-    lo, hi = _check_bounds(lower, upper)
-    seeds = _check_init(init, lo, hi, s.population)
+        raise ArgumentError(
+            "settings", f"expected GaSettings, got {type(s).__name__}", "give GaSettings(...)"
+        )
+    lo, hi = check_bounds(lower, upper)
+    seeds = check_init(init, lo, hi, s.population)
     rng = np.random.default_rng(s.seed)
     rec = SearchRecord(lo.size, s.archive, progress)
     binary = s.coding == "binary"
@@ -438,7 +445,7 @@ def run_ga(
         pop = decode(genes, lo, hi, s.bits)
     else:
         genes = pop = initial_population(lo, hi, s.population, rng, init=seeds)
-    f = _evaluate(fitness, pop)
+    f = checked_fitness(fitness, pop)
     rec.scored(pop, f)
     rec.improve(pop, f, 0)
     rec.record(f, 0)
@@ -458,7 +465,7 @@ def run_ga(
             child = child_genes = mutate(
                 child, rng, lower=lo, upper=hi, probability=s.mutation, scale=s.mutation_scale
             )
-        fc = _evaluate(fitness, child)
+        fc = checked_fitness(fitness, child)
         rec.scored(child, fc)
         if s.elitism:
             # Keep the previous best; its fitness is known, so no extra evaluation.

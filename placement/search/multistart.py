@@ -33,15 +33,15 @@ from dataclasses import dataclass
 import cma
 import numpy as np
 
+from placement.checks import integer, real
 from placement.search.engine import (
     ARCHIVE,
     Fitness,
     GaResult,
     GenerationStats,
     SearchRecord,
-    _check_bounds,
-    _check_int,
-    _evaluate,
+    check_bounds,
+    checked_fitness,
 )
 
 SEPARATION = 0.1
@@ -167,13 +167,12 @@ def run_multistart(
     Returns:
         The runs and the record of the whole search.
     """
-    _check_int("samples", samples, 1, "give at least 1 sample")
-    _check_int("starts", starts, 1, "give at least 1 start")
-    _check_int("iterations", iterations, 1, "give at least 1 iteration")
-    _check_int("seed", seed, 0, "give a non-negative integer")
-    if not 0.0 < sigma <= 1.0:
-        raise ValueError(f"sigma: must be in (0, 1], got {sigma!r}; fix: e.g. 0.03")
-    lo, hi = _check_bounds(lower, upper)
+    integer("samples", samples, minimum=1, fix="give at least 1 sample")
+    integer("starts", starts, minimum=1, fix="give at least 1 start")
+    integer("iterations", iterations, minimum=1, fix="give at least 1 iteration")
+    integer("seed", seed, minimum=0, fix="give a non-negative integer")
+    real("sigma", sigma, above=0.0, maximum=1.0, fix="give a fraction of the range, e.g. 0.03")
+    lo, hi = check_bounds(lower, upper)
     d = lo.size
     free = hi > lo
     span = np.where(free, hi - lo, 1.0)
@@ -184,7 +183,7 @@ def run_multistart(
     xs, fs = [], []
     for k in range(0, samples, CHUNK):
         x = rng.uniform(lo, hi, (min(CHUNK, samples - k), d))
-        f = _evaluate(fitness if screen is None else screen, x)
+        f = checked_fitness(fitness if screen is None else screen, x)
         rec.scored(x, f, archive=screen is None)
         xs.append(x)
         fs.append(f)
@@ -231,7 +230,7 @@ def run_multistart(
         asked = [s[0].ask() for s in active]
         z = np.vstack([np.asarray(a) for a in asked])
         x = to_x(z)
-        f = _evaluate(fitness, x)
+        f = checked_fitness(fitness, x)
         rec.scored(x, f)
         at = 0
         for s, a in zip(active, asked, strict=True):
@@ -281,7 +280,7 @@ def _confirm(
         todo = picks[~known[picks]]
         if todo.size == 0:
             break
-        real = _evaluate(fitness, x[todo])
+        real = checked_fitness(fitness, x[todo])
         rec.scored(x[todo], real)
         current[todo], known[todo] = real, True
     return np.where(known, current, 0.0)
