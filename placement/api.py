@@ -19,12 +19,17 @@ an :class:`~placement.fitness.evaluation.Evaluation`, or a
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from placement.errors import NoTrajectoryError, OptionError
-from placement.fitness.evaluation import Evaluation, evaluate
+import numpy as np
+
+from placement.checks import keywords
+from placement.errors import ArgumentError, NoTrajectoryError, OptionError
+from placement.fitness import evaluation as _evaluation
+from placement.fitness.evaluation import Evaluation
 from placement.fitness.evaluators import EVALUATORS
 from placement.fitness.problem import Problem
 from placement.fitness.trajectory import Placed
@@ -33,6 +38,7 @@ from placement.scene.scene import Scene, load_scene
 from placement.search import optimize as search
 from placement.search.engine import GenerationStats
 from placement.search.optimize import OptimizationResult, OptimizerConfig, with_options
+from placement.sim import render as _render
 from placement.sim.render import render_poster, render_video
 from placement.sim.validate import (
     CellReport,
@@ -64,6 +70,109 @@ PlacementLike = OptimizationResult | Evaluation | Placed | None
 """What the functions below accept as a placement (None: the scene's own)."""
 
 
+# --- argument checks: each function below calls one of these first ------------------------
+# Every mistake is an ArgumentError naming the argument, raised before any work starts.
+
+
+def _check_scene(scene: Any) -> None:
+    if not isinstance(scene, Problem):
+        raise ArgumentError(
+            "scene",
+            f"expected a Scene, got {type(scene).__name__}",
+            "give placement.load_scene(FILE)",
+        )
+
+
+def _check_placement(scene: Problem, placement: Any, name: str = "placement") -> None:
+    """``placement`` is one of :data:`PlacementLike` and, for a scene of several paths,
+    holds every path (a :class:`Placed` holds one)."""
+    if placement is not None and not isinstance(
+        placement, (OptimizationResult, Evaluation, Placed)
+    ):
+        raise ArgumentError(
+            name,
+            "expected an OptimizationResult, an Evaluation, a Placed or None, got "
+            f"{type(placement).__name__}",
+            "give the result of placement.optimize, an Evaluation, placement.placed(...) or "
+            "None (the scene's own)",
+        )
+    if scene.other_paths and placement is not None:
+        if isinstance(placement, Placed):
+            raise ArgumentError(
+                name,
+                f"a Placed holds one path, the scene has {len(scene.paths)}",
+                "give an OptimizationResult, an Evaluation of every path, or None",
+            )
+        ev = placement.best.evaluation if isinstance(placement, OptimizationResult) else placement
+        if len(ev.per_path) != len(scene.paths):
+            raise ArgumentError(
+                name,
+                f"evaluates {len(ev.per_path)} path(s), the scene has {len(scene.paths)}",
+                "give the evaluation of every path of this scene",
+            )
+
+
+def _keyword_options(*functions: Callable[..., Any]) -> set[str]:
+    """The keyword-only parameters of ``functions``: the options they take."""
+    return {
+        name
+        for f in functions
+        for name, p in inspect.signature(f).parameters.items()
+        if p.kind is inspect.Parameter.KEYWORD_ONLY
+    }
+
+
+def _check_q_start(scene: Problem, q_start: Any) -> None:
+    if q_start is None:
+        return
+    try:
+        q = np.asarray(q_start, dtype=float)
+    except (TypeError, ValueError):
+        q = np.full(0, np.nan)
+    if q.shape != (scene.robot.n,) or not np.all(np.isfinite(q)):
+        raise ArgumentError(
+            "q_start",
+            f"expected {scene.robot.n} finite joint values [rad], got {q_start!r}",
+            f"give a sequence of {scene.robot.n} numbers, or None for the scene's placement",
+        )
+
+
+def _check_progress(progress: Any) -> None:
+    if progress is not None and not callable(progress):
+        raise ArgumentError(
+            "progress",
+            f"must be callable or None, got {type(progress).__name__}",
+            "give a function of one GenerationStats",
+        )
+
+
+def _check_render(
+    scene: Any,
+    placement: Any,
+    out_path: Any,
+    compare: Any,
+    poster: Any,
+    options: dict[str, Any],
+) -> None:
+    """The arguments of :func:`render`, all checked before any model is built."""
+    _check_scene(scene)
+    _check_placement(scene, placement)
+    _check_placement(scene, compare, "compare")
+    if out_path is None and poster is None:
+        raise ArgumentError(
+            "out_path", "None and no poster: nothing to render", "give out_path or poster"
+        )
+    if out_path is not None:
+        _render.check_output("out_path", out_path, ".mp4")
+        _render.check_options(**options)
+    else:  # a poster only: a video option would be dropped silently
+        poster_only = set(_render.POSTER_OPTIONS) - {"at"}
+        keywords("render", options, poster_only)
+        _render.check_options(video=False, **options)
+    if poster is not None:
+        _render.check_output("poster", poster, ".png")
+
+
 def check_options(scene: Problem, *, evaluator: str = "batched", **options: Any) -> OptimizerConfig:
     """The settings :func:`optimize` would run with: the scene's ``optimizer:`` section
     (defaults for a bare problem) with ``options`` applied.
@@ -71,6 +180,7 @@ def check_options(scene: Problem, *, evaluator: str = "batched", **options: Any)
     Raises:
         OptionError: A keyword option or the evaluator is wrong.
     """
+    _check_scene(scene)
     if evaluator not in EVALUATORS:
         raise OptionError("evaluator", f"unknown {evaluator!r}", f"use one of {list(EVALUATORS)}")
     base = scene.optimizer if isinstance(scene, Scene) else OptimizerConfig()
@@ -99,9 +209,39 @@ def optimize(
 
     Raises:
         OptionError: A bad option.
+        ArgumentError: A bad scene or progress callback.
     """
+    _check_scene(scene)
+    _check_progress(progress)
     config = check_options(scene, evaluator=evaluator, **options)
     return search.optimize(scene, config, evaluator=evaluator, progress=progress)
+
+
+def evaluate(
+    scene: Problem,
+    q_start: Any = None,
+    *,
+    kinematics: Any = None,
+    dense: bool = True,
+    checker: Any = None,
+) -> Evaluation:
+    """Evaluates the scene's placement, or the free-base placement of ``q_start``
+    (:func:`placement.fitness.evaluation.evaluate`): the AMMVR (Eq. 23) under the checks
+    of Eq. 25.
+
+    Args:
+        scene: The scene.
+        q_start: Start configuration q_s [rad] (n,); None: the scene's placement.
+        kinematics: Kinematics to use (default: the MuJoCo reference).
+        dense: Also sample the spline densely (max deviations, dense MVR).
+        checker: A collision checker to reuse.
+
+    Raises:
+        ArgumentError: A bad scene or ``q_start``.
+    """
+    _check_scene(scene)
+    _check_q_start(scene, q_start)
+    return _evaluation.evaluate(scene, q_start, kinematics=kinematics, dense=dense, checker=checker)
 
 
 def placed(scene: Problem, placement: PlacementLike = None) -> Placed:
@@ -110,16 +250,18 @@ def placed(scene: Problem, placement: PlacementLike = None) -> Placed:
     Raises:
         NoTrajectoryError: The placement is infeasible before any spline exists.
         ValueError: The scene has no placement of its own and none is given.
+        ArgumentError: ``scene`` or ``placement`` is of a wrong type.
     """
+    _check_scene(scene)
+    _check_placement(scene, placement)
     if placement is None:
         return scene_placement(scene)[0]
     if isinstance(placement, Placed):
         return placement
     ev = placement.best.evaluation if isinstance(placement, OptimizationResult) else placement
     if not isinstance(ev, Evaluation):
-        raise TypeError(
-            f"placement: expected an OptimizationResult, an Evaluation, a Placed or None, got "
-            f"{type(placement).__name__}"
+        raise ArgumentError(  # unreachable after _check_placement; kept as the invariant
+            "placement", f"got {type(placement).__name__}", "give an OptimizationResult"
         )
     if not ev.feasible or len(ev.nodes) < 2:
         raise NoTrajectoryError(f"{scene.file}: the placement is infeasible: {ev.reason}")
@@ -132,16 +274,23 @@ def placed_paths(scene: Problem, placement: PlacementLike = None) -> list[Placed
     Raises:
         NoTrajectoryError: A path is infeasible before any spline exists.
         ValueError: As :func:`placed`.
+        ArgumentError: As :func:`placed`; also a :class:`Placed` for several paths.
     """
+    _check_scene(scene)
+    _check_placement(scene, placement)
     if not scene.other_paths:
         return [placed(scene, placement)]
     if placement is None:
         return scene_placements(scene)[0]
     if isinstance(placement, Placed):
-        raise TypeError("placement: a Placed holds one path; give an OptimizationResult or None")
+        raise ArgumentError(  # unreachable after _check_placement; kept as the invariant
+            "placement", "a Placed holds one path", "give an OptimizationResult or None"
+        )
     ev = placement.best.evaluation if isinstance(placement, OptimizationResult) else placement
     if not isinstance(ev, Evaluation) or len(ev.per_path) != len(scene.paths):
-        raise TypeError("placement: expected the evaluation of every path of this scene")
+        raise ArgumentError(  # unreachable after _check_placement; kept as the invariant
+            "placement", "not the evaluation of every path", "give an OptimizationResult"
+        )
     base = Pose.from_quat(ev.base_pos, ev.base_quat)
     out = []
     for k, e in enumerate(ev.per_path, 1):
@@ -167,7 +316,13 @@ def validate(
         The report; ``report.passed`` says whether every check passed. A scene with
         several paths gives a :class:`~placement.sim.validate.CellReport` (each path, and
         the joint moves between them).
+
+    Raises:
+        ArgumentError: A bad scene, placement or unknown option.
     """
+    _check_scene(scene)
+    _check_placement(scene, placement)
+    keywords("validate", options, _keyword_options(replay, validate_cell))
     if scene.other_paths:
         return validate_cell(scene, placed_paths(scene, placement), **options)
     p = placed(scene, placement)
@@ -196,13 +351,18 @@ def render(
 
     Returns:
         The video file, or None without one.
+
+    Raises:
+        ArgumentError: A bad argument or option (checked before anything is rendered);
+            with ``poster`` only, a video-only option.
     """
+    _check_render(scene, placement, out_path, compare, poster, options)
     side = placed_paths if scene.other_paths else placed  # several paths: all, in order
     sides: list[Any] = [side(scene, placement)]
     if compare is not None:
         sides.insert(0, side(scene, compare))
     video = render_video(scene, sides, out_path, **options) if out_path is not None else None
     if poster is not None:
-        keep = ("width", "height", "camera", "captions")
+        keep = ("width", "height", "camera", "captions", "quality")
         render_poster(scene, sides, poster, **{k: v for k, v in options.items() if k in keep})
     return video

@@ -19,7 +19,6 @@ name and renamed.
 from __future__ import annotations
 
 import itertools
-import numbers
 import os
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
@@ -30,7 +29,8 @@ import mujoco
 import numpy as np
 
 from placement.cell.workcell import Workcell, assemble, default_path_radius
-from placement.errors import RenderError
+from placement.checks import choice, integer, keywords, real
+from placement.errors import ArgumentError, RenderError, one_line
 from placement.files import atomic_path
 from placement.fitness.cycle_time import joint_accel_limits
 from placement.fitness.problem import Problem
@@ -64,25 +64,103 @@ or more with the model's multisampling and floor reflections too (high)."""
 # ----------------------------------------------------------------------------- validation
 
 
-def _positive_int(name: str, value: Any, *, even: bool = False, minimum: int = 1) -> int:
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < minimum:
-        raise ValueError(f"{name}: must be an integer >= {minimum}, got {value!r}")
-    if even and value % 2:
-        raise ValueError(
-            f"{name}: must be even for H.264 (yuv420p), got {value}; fix: use {value + 1}"
+def _size(name: str, value: Any, *, even: bool = False) -> int:
+    """A frame size [px]: an integer >= 1 (>= 2 and even for H.264 with yuv420p)."""
+    v = integer(name, value, minimum=2 if even else 1)
+    if even and v % 2:
+        raise ArgumentError(name, f"must be even for H.264 (yuv420p), got {v}", f"use {v + 1}")
+    return v
+
+
+def _check_camera(camera: Any) -> str | None:
+    if camera is not None and (not isinstance(camera, str) or not camera):
+        raise ArgumentError(
+            "camera",
+            f"must be a camera name of the cell or None, got {camera!r}",
+            "give a camera of the workcell, or None for a free camera",
         )
-    return int(value)
+    return camera
 
 
-def _positive_float(name: str, value: Any) -> float:
-    if (
-        isinstance(value, bool)
-        or not isinstance(value, numbers.Real)
-        or not np.isfinite(value)
-        or value <= 0
+def _check_quality(quality: Any) -> str:
+    return choice("quality", quality, QUALITY)
+
+
+VIDEO_OPTIONS = (
+    "width",
+    "height",
+    "fps",
+    "camera",
+    "duration",
+    "captions",
+    "quality",
+    "crf",
+    "progress",
+)
+"""The options of :func:`render_video` besides the scene, placements and file."""
+POSTER_OPTIONS = ("width", "height", "camera", "captions", "at", "quality")
+"""The options of :func:`render_poster` besides the scene, placements and file."""
+
+
+def check_options(*, video: bool = True, **options: Any) -> dict[str, Any]:
+    """The render options, checked as :func:`render_video` (``video``) or
+    :func:`render_poster` checks them, before any model is built: unknown names, wrong
+    types, non-positive sizes and rates, odd video sizes, unknown presets.
+
+    Returns:
+        The options, normalized (ints, floats).
+
+    Raises:
+        ArgumentError: Naming the option and the fix.
+    """
+    function = "render_video" if video else "render_poster"
+    keywords(function, options, VIDEO_OPTIONS if video else POSTER_OPTIONS)
+    out = dict(options)
+    for name in ("width", "height"):
+        if name in out:
+            out[name] = _size(name, out[name], even=video)
+    for name in ("fps", "crf"):
+        if name in out:
+            out[name] = real(name, out[name], above=0.0)
+    if out.get("duration") is not None:
+        out["duration"] = real("duration", out["duration"], above=0.0, fix="give seconds > 0")
+    if "at" in out:
+        out["at"] = real("at", out["at"], minimum=0.0, maximum=1.0, fix="give a fraction")
+    if "camera" in out:
+        out["camera"] = _check_camera(out["camera"])
+    if "quality" in out:
+        out["quality"] = _check_quality(out["quality"])
+    if out.get("progress") is not None and not callable(out["progress"]):
+        raise ArgumentError(
+            "progress", "must be callable or None", "give a function of (done, total)"
+        )
+    captions = out.get("captions")
+    if captions is not None and not (
+        isinstance(captions, str)
+        or (isinstance(captions, Sequence) and all(isinstance(c, str) for c in captions))
     ):
-        raise ValueError(f"{name}: must be a positive number, got {value!r}")
-    return float(value)
+        raise ArgumentError(
+            "captions", f"must be a string or strings, got {captions!r}", "give one per side"
+        )
+    return out
+
+
+def check_output(argument: str, out_path: Any, suffix: str) -> Path:
+    """The output file ``argument``, of type ``suffix`` (``.mp4``, ``.png``).
+
+    Raises:
+        ArgumentError: Not a file name, or not of that type.
+    """
+    if not isinstance(out_path, (str, os.PathLike)):
+        raise ArgumentError(
+            argument,
+            f"must be a file name, got {type(out_path).__name__}",
+            f"give NAME{suffix}",
+        )
+    out = Path(out_path)
+    if out.suffix.lower() != suffix:
+        raise ArgumentError(argument, f"{out} is not a {suffix} file", f"name it NAME{suffix}")
+    return out
 
 
 def _check_placements(scene: Problem, placements: Any) -> list[Any]:
@@ -90,16 +168,24 @@ def _check_placements(scene: Problem, placements: Any) -> list[Any]:
     path for each side."""
     if scene.other_paths:
         if not isinstance(placements, Sequence) or not placements:
-            raise ValueError("placements: give one list of per-path placements per side")
+            raise ArgumentError(
+                "placements",
+                "give one list of per-path placements per side",
+                "use placement.placed_paths(scene, ...)",
+            )
         if isinstance(placements[0], Placed):
             placements = [placements]  # one side
         if not 1 <= len(placements) <= 2:
-            raise ValueError(f"placements: one or two sides, got {len(placements)}")
+            raise ArgumentError(
+                "placements", f"one or two sides, got {len(placements)}", "give one or two"
+            )
         sides = []
         for i, side in enumerate(placements):
             if not isinstance(side, Sequence) or len(side) != len(scene.paths):
-                raise ValueError(
-                    f"placements[{i}]: give one placement per path ({len(scene.paths)})"
+                raise ArgumentError(
+                    f"placements[{i}]",
+                    f"not one placement per path ({len(scene.paths)})",
+                    "use placement.placed_paths(scene, ...)",
                 )
             sides.append(
                 [_check_placements(p, [pl])[0] for p, pl in zip(scene.paths, side, strict=True)]
@@ -110,28 +196,41 @@ def _check_placements(scene: Problem, placements: Any) -> list[Any]:
     ):
         placements = [placements]
     if not isinstance(placements, Sequence) or not 1 <= len(placements) <= 2:
-        raise ValueError(
-            "placements: give one or two (q_start, base, nodes) triples; "
+        raise ArgumentError(
+            "placements",
             f"got {type(placements).__name__}"
-            + (f" of length {len(placements)}" if isinstance(placements, Sequence) else "")
+            + (f" of length {len(placements)}" if isinstance(placements, Sequence) else ""),
+            "give one or two (q_start, base, nodes) triples (placement.placed)",
         )
     out = []
     for i, p in enumerate(placements):
         if not isinstance(p, tuple) or len(p) != 3:
-            raise ValueError(f"placements[{i}]: must be a (q_start, base, nodes) triple")
+            raise ArgumentError(
+                f"placements[{i}]", "not a (q_start, base, nodes) triple", "use placement.placed"
+            )
         q, base, nodes = p
-        q = np.asarray(q, dtype=float)
+        try:
+            q = np.asarray(q, dtype=float)
+        except (TypeError, ValueError):
+            q = np.full(0, np.nan)
         if q.shape != (scene.robot.n,) or not np.all(np.isfinite(q)):
-            raise ValueError(
-                f"placements[{i}].q_start: must be {scene.robot.n} finite joint values [rad]"
+            raise ArgumentError(
+                f"placements[{i}].q_start",
+                f"must be {scene.robot.n} finite joint values [rad]",
+                "give the placement's start configuration",
             )
         if not isinstance(base, Pose):
-            raise ValueError(f"placements[{i}].base: must be a placement.geometry.pose.Pose")
+            raise ArgumentError(
+                f"placements[{i}].base",
+                f"must be a placement.geometry.pose.Pose, got {type(base).__name__}",
+                "give Pose(pos, rot)",
+            )
         nodes = nodes_from_dicts(list(nodes), where=f"placements[{i}].nodes")
         if len(nodes) < 2:
-            raise ValueError(
-                f"placements[{i}].nodes: a trajectory needs >= 2 nodes, got {len(nodes)}; "
-                "fix: evaluate the placement (evaluate_at) to get its nodes"
+            raise ArgumentError(
+                f"placements[{i}].nodes",
+                f"a trajectory needs >= 2 nodes, got {len(nodes)}",
+                "evaluate the placement (evaluate_at) to get its nodes",
             )
         out.append(Placed(q, base, nodes))
     return out
@@ -143,16 +242,12 @@ def _check_captions(captions: Any, count: int) -> list[str] | None:
     if isinstance(captions, str):
         captions = [captions]
     if not isinstance(captions, Sequence) or len(captions) != count:
-        raise ValueError(f"captions: give one string per placement ({count}), got {captions!r}")
+        raise ArgumentError(
+            "captions", f"{captions!r} for {count} placements", f"give {count} strings"
+        )
     if not all(isinstance(c, str) for c in captions):
-        raise ValueError("captions: every caption must be a string")
+        raise ArgumentError("captions", "every caption must be a string", "give strings")
     return list(captions)
-
-
-def _check_camera(camera: Any) -> str | None:
-    if camera is not None and (not isinstance(camera, str) or not camera):
-        raise ValueError(f"camera: must be a camera name of the cell or None, got {camera!r}")
-    return camera
 
 
 # ------------------------------------------------------------------------------ rendering
@@ -163,17 +258,6 @@ def _umask_permissions(path: Path) -> None:
     mask = os.umask(0)
     os.umask(mask)
     os.chmod(path, 0o666 & ~mask)
-
-
-def _first_line(exc: BaseException) -> str:
-    text = str(exc).strip()
-    return text.splitlines()[0] if text else type(exc).__name__
-
-
-def _check_quality(quality: Any) -> str:
-    if not isinstance(quality, str) or quality not in QUALITY:
-        raise ValueError(f"quality: {quality!r} is not one of {sorted(QUALITY)}")
-    return quality
 
 
 def make_renderer(
@@ -202,9 +286,7 @@ def make_renderer(
         return mujoco.Renderer(model, height=height, width=width, max_geom=20000)
     except Exception as exc:
         which = "MuJoCo's default" if backend is None else f"MUJOCO_GL={backend}"
-        raise RenderError(
-            f"offscreen OpenGL ({which}) failed: {_first_line(exc)}; {GL_FIX}"
-        ) from None
+        raise RenderError(f"offscreen OpenGL ({which}) failed: {one_line(exc)}; {GL_FIX}") from None
 
 
 @dataclass
@@ -392,10 +474,10 @@ class _Stage:
                 scene, p.base, nodes=p.nodes, path_samples=path_samples, path_radius=radius
             )
             if camera is not None and camera not in cell.cameras:
+                where = cell.cell_file or "the default world"
                 raise RenderError(
-                    f"camera {camera!r}: no such camera in "
-                    f"{cell.cell_file or 'the default world'}; fix: use one of "
-                    f"{cell.cameras} or leave --camera out for a free camera"
+                    f"camera: no such camera {camera!r} in {where}; "
+                    f"fix: use one of {cell.cameras}, or None for a free camera"
                 )
             if multi:
                 traj = CellTrajectory(scene.paths, side, joint_accel_limits(scene.robot))
@@ -512,15 +594,14 @@ def iter_frames(
 
     Args: as :func:`render_video`.
     """
-    width = _positive_int("width", width)
-    height = _positive_int("height", height)
-    fps = _positive_float("fps", fps)
-    camera = _check_camera(camera)
-    if duration is not None:
-        duration = _positive_float("duration", duration)
+    o = check_options(
+        video=False, width=width, height=height, camera=camera, captions=captions
+    ) | check_options(fps=fps, duration=duration, quality=quality)
+    width, height, fps, camera, duration = (
+        o[k] for k in ("width", "height", "fps", "camera", "duration")
+    )
     placed = _check_placements(scene, placements)
     caps = _check_captions(captions, len(placed))
-    quality = _check_quality(quality)
     stage = _Stage(scene, placed, width, height, camera, caps, quality)
     try:
         times = _times(duration or stage.duration, fps, stage.duration)
@@ -572,17 +653,21 @@ def render_video(
         The written file.
 
     Raises:
-        ValueError: A bad option, named, before any rendering.
+        ArgumentError: A bad option, named, before any rendering.
         RenderError: No offscreen OpenGL, or an unknown camera (one line with the fix).
     """
-    width = _positive_int("width", width, even=True, minimum=2)
-    height = _positive_int("height", height, even=True, minimum=2)
-    fps = _positive_float("fps", fps)
-    crf = _positive_float("crf", crf)
-    quality = _check_quality(quality)
-    out = Path(out_path)
-    if out.suffix.lower() != ".mp4":
-        raise ValueError(f"out_path: {out} is not an .mp4 file; fix: name it NAME.mp4")
+    o = check_options(
+        width=width,
+        height=height,
+        fps=fps,
+        camera=camera,
+        duration=duration,
+        captions=captions,
+        quality=quality,
+        crf=crf,
+    )
+    width, height, fps, crf = o["width"], o["height"], o["fps"], o["crf"]
+    out = check_output("out_path", out_path, ".mp4")
     frames = iter_frames(
         scene,
         placements,
@@ -640,18 +725,26 @@ def render_poster(
 
     Returns:
         The written file.
+
+    Raises:
+        ArgumentError: A bad option, named, before any rendering.
+        RenderError: No offscreen OpenGL, or an unknown camera (one line with the fix).
     """
-    width = _positive_int("width", width)
-    height = _positive_int("height", height)
-    camera = _check_camera(camera)
-    if isinstance(at, bool) or not isinstance(at, numbers.Real) or not 0.0 <= at <= 1.0:
-        raise ValueError(f"at: must be a fraction in [0, 1], got {at!r}")
-    out = Path(out_path)
-    if out.suffix.lower() != ".png":
-        raise ValueError(f"out_path: {out} is not a .png file; fix: name it NAME.png")
+    o = check_options(
+        video=False,
+        width=width,
+        height=height,
+        camera=camera,
+        captions=captions,
+        at=at,
+        quality=quality,
+    )
+    width, height, camera, at, quality = (
+        o[k] for k in ("width", "height", "camera", "at", "quality")
+    )
+    out = check_output("out_path", out_path, ".png")
     placed = _check_placements(scene, placements)
     caps = _check_captions(captions, len(placed))
-    quality = _check_quality(quality)
     stage = _Stage(scene, placed, width, height, camera, caps, quality)
     try:
         image = stage.frame(float(at) * stage.duration)
