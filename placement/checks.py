@@ -48,14 +48,13 @@ def is_integer(value: Any) -> bool:
 
 
 def _bounds(minimum: float | None, maximum: float | None, above: float | None) -> str:
-    parts = []
-    if above is not None:
-        parts.append(f"> {above:g}")
-    if minimum is not None:
-        parts.append(f">= {minimum:g}")
-    if maximum is not None:
-        parts.append(f"<= {maximum:g}")
-    return " and ".join(parts)
+    """``in [a, b]``, ``in (a, b]``, ``>= a``, ``> a``, ``<= b`` or nothing."""
+    low = f"[{minimum:g}" if minimum is not None else (f"({above:g}" if above is not None else "")
+    if low and maximum is not None:
+        return f"in {low}, {maximum:g}]"
+    if low:
+        return f"{'>=' if low[0] == '[' else '>'} {low[1:]}"
+    return f"<= {maximum:g}" if maximum is not None else ""
 
 
 def real(
@@ -93,7 +92,7 @@ def real(
         or (minimum is not None and v < minimum)
         or (maximum is not None and v > maximum)
     ):
-        raise error(argument, f"must be {bounds}, got {value!r}", hint)
+        raise error(argument, f"must be {want}, got {value!r}", hint)
     return v
 
 
@@ -117,7 +116,7 @@ def integer(
     if not is_integer(value):
         raise error(argument, f"must be {want}, got {value!r}", hint)
     if (minimum is not None and value < minimum) or (maximum is not None and value > maximum):
-        raise error(argument, f"must be {bounds}, got {value!r}", hint)
+        raise error(argument, f"must be {want}, got {value!r}", hint)
     return int(value)
 
 

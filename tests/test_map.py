@@ -16,16 +16,16 @@ from placement.fitness.approximation import CHECKS
 from placement.fitness.evaluation import evaluate_at, start_configurations
 from placement.fitness.problem import Placement
 from placement.robot.kinematics import MujocoKinematics
-from placement.runs.placement_map import (
+from placement.runs.map_picture import write_map_png
+from placement.runs.map_result import REASONS
+from placement.runs.map_screen import (
     ALONG_PATH,
     COLLIDED,
-    REASONS,
     START_LIMIT,
     START_UNREACHABLE,
     FailureRecords,
-    placement_map,
-    write_map_png,
 )
+from placement.runs.placement_map import placement_map
 from placement.search.base_modes import FloorBase, stored_pose
 
 from conftest import ROOT
@@ -164,7 +164,7 @@ def test_the_best_cell_agrees_with_optimize(scene):
 def test_the_lazy_collision_screen_gives_the_full_screen_result(name, monkeypatch):
     """Collisions are screened only for the candidates that can set a cell's value; with
     every candidate screened (FULL_SCREEN_ROUND 0) the map is the same, bit for bit."""
-    import placement.runs.placement_map as pm
+    import placement.runs.map_screen as pm
     from placement.scene.scene import load_scene
 
     scene = load_scene(ROOT / "scenes" / f"{name}.yaml")

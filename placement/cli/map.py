@@ -53,14 +53,9 @@ def _cells(values: list[int] | None) -> int | tuple[int, int] | None:
 
 def cmd_map(args: argparse.Namespace) -> int:
     """``placement map``: compute, draw and write the placement map of a floor-mode scene."""
-    from placement.runs.placement_map import (
-        CELLS,
-        YAW_SAMPLES,
-        check_map_options,
-        floor_spec,
-        placement_map,
-        write_map_png,
-    )
+    from placement.runs.map_grid import CELLS, YAW_SAMPLES, check_map_options, floor_spec
+    from placement.runs.map_picture import write_map_png
+    from placement.runs.placement_map import placement_map
     from placement.scene.scene import load_scene
 
     if args.region is not None and not all(math.isfinite(v) for v in args.region):

@@ -25,7 +25,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
-from placement.errors import OutputError
+from placement.errors import ArgumentError, OutputError
 from placement.files import atomic_path
 
 DPI = 100
@@ -120,7 +120,11 @@ def plot_placement_map(
     x, y = np.asarray(x, float), np.asarray(y, float)
     ammvr, reason = np.asarray(ammvr, float), np.asarray(reason)
     if ammvr.shape != (len(y), len(x)) or reason.shape != ammvr.shape:
-        raise ValueError(f"ammvr/reason: shape {ammvr.shape}, expected {(len(y), len(x))}")
+        raise ArgumentError(
+            "ammvr/reason",
+            f"shape {ammvr.shape}, expected {(len(y), len(x))}",
+            "give one value per cell, rows along y",
+        )
     fig = Figure(figsize=size, layout="constrained")
     ax = fig.subplots()
     xe, ye = _edges(x), _edges(y)

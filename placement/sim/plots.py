@@ -34,6 +34,7 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
+from placement.errors import ArgumentError, ResultError
 from placement.files import atomic_path
 from placement.fitness.evaluation import Evaluation, evaluate, evaluate_at
 from placement.fitness.problem import Problem
@@ -290,10 +291,12 @@ def plot_placements(
         The written files.
 
     Raises:
-        ValueError: No feasible, densely evaluated placement to plot.
+        ArgumentError: No feasible, densely evaluated placement to plot.
     """
     if not isinstance(evaluations, Mapping) or not evaluations:
-        raise ValueError("evaluations: give a mapping label -> Evaluation, at least one")
+        raise ArgumentError(
+            "evaluations", "not a non-empty mapping", "give a mapping label -> Evaluation"
+        )
     if scene.other_paths:  # one folder of figures per path: path<k>_<name>/
         files: list[Path] = []
         for k, problem in enumerate(scene.paths):
@@ -307,8 +310,10 @@ def plot_placements(
         return files
     evals = {k: ev for k, ev in evaluations.items() if ev.feasible and ev.dense is not None}
     if not evals:
-        raise ValueError(
-            "evaluations: none is feasible with a dense profile; fix: evaluate with dense=True"
+        raise ArgumentError(
+            "evaluations",
+            "none is feasible with a dense profile",
+            "evaluate a feasible placement with dense=True",
         )
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -335,7 +340,7 @@ def result_placements(result: Mapping[str, Any]) -> list[tuple[str, np.ndarray, 
     """(label, q_start [rad], base pose) of a result's initial best (if any) and optimum.
 
     Raises:
-        ValueError: A malformed field, named.
+        ResultError: A malformed field, named.
     """
     out = []
     initial = result.get("initial_best")
@@ -354,9 +359,11 @@ def _q_and_base(d: Mapping[str, Any], where: str) -> tuple[np.ndarray, Pose]:
         quat = np.asarray(base["quat"], dtype=float)
     except (KeyError, TypeError, ValueError) as exc:
         field = exc.args[0] if isinstance(exc, KeyError) else "q_start/base"
-        raise ValueError(f"{pre}{field}: missing or malformed; fix: re-run optimize") from None
+        raise ResultError(f"{pre}{field}: missing or malformed; fix: re-run optimize") from None
     if pos.shape != (3,) or quat.shape != (4,) or not np.all(np.isfinite(quat)):
-        raise ValueError(f"{pre}base: needs pos [3] and quat [4] (w, x, y, z)")
+        raise ResultError(
+            f"{pre}base: needs pos [3] and quat [4] (w, x, y, z); fix: re-run optimize"
+        )
     return q, Pose.from_quat(pos, quat / np.linalg.norm(quat))
 
 
@@ -376,7 +383,10 @@ def plot_result(scene: Problem, result: Mapping[str, Any], out_dir: str | Path) 
     evals: dict[str, Evaluation] = {}
     for label, q, base in result_placements(result):
         if q.shape != (scene.robot.n,):
-            raise ValueError(f"{label}: q_start has {q.size} values, the arm {scene.robot.n}")
+            raise ResultError(
+                f"{label}: q_start has {q.size} values, the arm {scene.robot.n}; fix: give "
+                "the result of this scene"
+            )
         evals[label] = evaluate_at(scene, q, base, dense=True)
     history = result.get("history") if isinstance(result.get("history"), Mapping) else None
     return plot_placements(scene, evals, out_dir, history=history)

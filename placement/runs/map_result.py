@@ -1,0 +1,192 @@
+"""The result of a placement map: :class:`PlacementMap`, the grid of cells with each cell's
+best AMMVR, yaw and branch or the reason nothing there is feasible, and its file (JSON or
+NPZ, written atomically).
+
+The reason codes are the indices of :data:`REASONS` (those of
+:data:`placement.fitness.approximation.CHECKS`, 'base' named 'outside_region').
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from placement.errors import OptionError, OutputError
+from placement.files import atomic_path, json_ready, write_text_atomic
+from placement.fitness.approximation import CHECKS
+
+REASONS: tuple[str, ...] = tuple("outside_region" if c == "base" else c for c in CHECKS)
+"""Reason names by code: 0 'feasible', then the failures of the approximation's checks."""
+FEASIBLE = 0
+OUTSIDE = REASONS.index("outside_region")
+GRID_SUFFIXES = (".json", ".npz")
+
+
+@dataclass(frozen=True)
+class PlacementMap:
+    """The grid of a placement map. Arrays over cells are (ny, nx): row iy is y[iy].
+
+    Attributes:
+        scene: The scene's name.
+        scene_file: The scene file.
+        mount: The mounting plane ('floor', 'wall', 'ceiling' or 'rpy').
+        x: Cell centres along the plane's u axis (nx,) [m] (world x on a floor).
+        y: Cell centres along v (ny,) [m] (world y on a floor).
+        yaw: The yaw samples (nyaw,) [rad].
+        region: The mapped box (x0, x1, y0, y1) [m].
+        polygon: The scene's region polygon (K, 2) [m], or None for a box region.
+        ammvr: Best AMMVR per cell [-]; NaN where nothing is feasible.
+        best_yaw: Yaw of the best candidate [rad]; NaN where nothing is feasible.
+        best_branch: IK branch index of the best candidate (into ``branches``); -1 where
+            nothing is feasible (or Newton IK).
+        reason: Reason code per cell (index into :data:`REASONS`; 0 where feasible).
+        branches: Branch names of the closed-form IK (empty for Newton).
+        candidates: Candidates scored (yaws x branches that start within the limits, on
+            each path from the bases that passed the paths before it).
+        screened: Candidates of those screened for collisions (the lazy screen).
+        seconds: Computation time [s].
+        base_pos: World positions of the cell centres (ny, nx, 3) [m].
+        paths: The paths' labels (one for a single-path scene).
+        failed_path: Index of the path a cell's reason concerns (into ``paths``); -1 where
+            feasible or outside the region.
+    """
+
+    scene: str
+    scene_file: str
+    mount: str
+    x: np.ndarray
+    y: np.ndarray
+    yaw: np.ndarray
+    region: tuple[float, float, float, float]
+    polygon: np.ndarray | None
+    ammvr: np.ndarray
+    best_yaw: np.ndarray
+    best_branch: np.ndarray
+    reason: np.ndarray
+    branches: tuple[str, ...]
+    candidates: int
+    screened: int
+    seconds: float
+    base_pos: np.ndarray
+    paths: tuple[str, ...] = ()
+    failed_path: np.ndarray | None = None
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """(ny, nx)."""
+        return self.ammvr.shape
+
+    @property
+    def feasible(self) -> np.ndarray:
+        """Cells with a feasible candidate (ny, nx)."""
+        return self.reason == FEASIBLE
+
+    @property
+    def best_cell(self) -> tuple[int, int] | None:
+        """(iy, ix) of the best cell (the first in row order among ties), or None."""
+        if not self.feasible.any():
+            return None
+        iy, ix = np.unravel_index(int(np.nanargmax(self.ammvr)), self.shape)
+        return int(iy), int(ix)
+
+    def best(self) -> dict[str, Any] | None:
+        """The best cell: its indices, centre [m], yaw [rad], branch, AMMVR and world base
+        position [m]; None when no cell is feasible."""
+        cell = self.best_cell
+        if cell is None:
+            return None
+        iy, ix = cell
+        b = int(self.best_branch[iy, ix])
+        return {
+            "cell": [ix, iy],
+            "x": float(self.x[ix]),
+            "y": float(self.y[iy]),
+            "yaw": float(self.best_yaw[iy, ix]),
+            "branch": self.branches[b] if b >= 0 and self.branches else None,
+            "ammvr": float(self.ammvr[iy, ix]),
+            "base_pos": self.base_pos[iy, ix].tolist(),
+        }
+
+    def counts(self) -> dict[str, int]:
+        """Cells per reason (feasible included), reasons that occur only."""
+        codes, n = np.unique(self.reason, return_counts=True)
+        return {REASONS[int(c)]: int(k) for c, k in zip(codes, n, strict=True)}
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready fields (SI units, angles in rad; NaN as null)."""
+        return json_ready({
+            "scene": self.scene,
+            "scene_file": self.scene_file,
+            "mount": self.mount,
+            "cells": [len(self.x), len(self.y)],
+            "yaw_samples": len(self.yaw),
+            "region": list(self.region),
+            "polygon": None if self.polygon is None else self.polygon.tolist(),
+            "x": self.x,
+            "y": self.y,
+            "yaw": self.yaw,
+            "ammvr": self.ammvr,
+            "best_yaw": self.best_yaw,
+            "best_branch": self.best_branch,
+            "branches": list(self.branches),
+            "reason": self.reason,
+            "reason_names": list(REASONS),
+            "reason_rule": "the candidate that got furthest: later path, then collision > "
+            "failure along the path (larger s first) > start outside the joint ranges > "
+            "start unreachable",
+            "paths": list(self.paths),
+            "failed_path": self.failed_path,
+            "counts": self.counts(),
+            "best": self.best(),
+            "candidates": self.candidates,
+            "screened": self.screened,
+            "seconds": self.seconds,
+        })  # fmt: skip
+
+    def save(self, path: str | Path) -> Path:
+        """Writes the grid to ``path`` (atomically): ``.json`` (:meth:`to_dict`) or ``.npz``
+        (the arrays of :meth:`to_dict` under the same names, names as string arrays).
+
+        Raises:
+            OptionError: Another suffix.
+            OutputError: The file cannot be written.
+        """
+        path = Path(path)
+        suffix = path.suffix.lower()
+        if suffix not in GRID_SUFFIXES:
+            raise OptionError(
+                "grid", f"{path}: unknown format {path.suffix!r}", "end the name in .json or .npz"
+            )
+        try:
+            if suffix == ".json":
+                write_text_atomic(path, json.dumps(self.to_dict(), indent=1, allow_nan=False))
+            else:
+                with atomic_path(path) as tmp, open(tmp, "wb") as fh:
+                    np.savez_compressed(fh, **self._arrays())
+        except OSError as exc:
+            raise OutputError(
+                f"{path}: cannot write ({exc.strerror}); fix: check the folder"
+            ) from None
+        return path
+
+    def _arrays(self) -> dict[str, np.ndarray]:
+        return {
+            "x": self.x,
+            "y": self.y,
+            "yaw": self.yaw,
+            "region": np.array(self.region),
+            "ammvr": self.ammvr,
+            "best_yaw": self.best_yaw,
+            "best_branch": self.best_branch,
+            "reason": self.reason,
+            "reason_names": np.array(REASONS),
+            "branches": np.array(self.branches, dtype=str),
+            "base_pos": self.base_pos,
+            "scene": np.array(self.scene),
+            "paths": np.array(self.paths, dtype=str),
+            "failed_path": self.failed_path if self.failed_path is not None else np.zeros(0),
+        }
