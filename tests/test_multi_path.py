@@ -23,7 +23,8 @@ from placement.scene.scene import load_scene
 from placement.search.base_modes import make_mode
 from placement.sim.validate import validate_cell
 
-ROOT = Path(__file__).resolve().parents[1]
+from conftest import ROOT, scene_copy
+
 SCENE = ROOT / "scenes" / "cut_contour_puma560.yaml"
 
 
@@ -152,11 +153,7 @@ TWO_HOLES = ROOT / "scenes" / "cut_two_holes_puma560.yaml"
 
 
 def _variant(tmp_path: Path, old: str, new: str) -> Path:
-    text = TWO_HOLES.read_text().replace("model: ../", f"model: {ROOT}/")
-    assert old in text
-    out = tmp_path / "variant.yaml"
-    out.write_text(text.replace(old, new, 1))
-    return out
+    return scene_copy(tmp_path, TWO_HOLES, "variant", replace=[(old, new)])
 
 
 def test_a_scene_with_paths_reads_every_path():

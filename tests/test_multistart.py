@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -12,7 +10,8 @@ from placement.errors import OptionError
 from placement.scene.scene import load_scene
 from placement.search.multistart import distinct, run_multistart
 
-ROOT = Path(__file__).resolve().parents[1]
+from conftest import ROOT
+
 LOWER, UPPER = np.zeros(3), np.ones(3)
 PEAKS = np.array([[0.2, 0.2, 0.2], [0.8, 0.7, 0.6]])
 HEIGHTS = np.array([1.0, 2.0])  # the global peak is the second, in the smaller basin

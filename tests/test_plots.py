@@ -1,4 +1,5 @@
-"""Figures of Section 6: files exist and are real, non-constant images."""
+"""Figures of Section 6: each figure plots the evaluation's own data (its lines hold the
+dense profile, the tolerances and the history), and its PNG shows the series' colours."""
 
 from __future__ import annotations
 
@@ -9,12 +10,15 @@ import numpy as np
 import pytest
 
 from placement.cli.main import main
-from placement.fitness.evaluation import evaluate
+from placement.errors import ArgumentError
+from placement.fitness.evaluation import evaluate, evaluate_at
 from placement.scene.result import save_result
 from placement.scene.scene import load_scene
-from placement.sim.plots import plot_placements, plot_result, slug
+from placement.sim import plots
+from placement.sim.plots import COLORS, plot_placements, plot_result, result_placements, slug
 
-ROOT = Path(__file__).resolve().parents[1]
+from conftest import ROOT
+
 PIPE = ROOT / "scenes" / "pipe_weld_puma560.yaml"
 DQ = np.array([0.0, 0.0, 0.0, 0.3, -0.2, 0.0])
 EXPECTED = {
@@ -59,6 +63,7 @@ def result():
 
 
 def _assert_images(files: list[Path]) -> None:
+    assert files
     for f in files:
         assert f.is_file() and f.stat().st_size > 0
         img = mpimg.imread(f)
@@ -66,12 +71,114 @@ def _assert_images(files: list[Path]) -> None:
         assert img[..., :3].std() > 0.01, f"{f.name} is blank"
 
 
-def test_plot_result_writes_every_figure(result, tmp_path):
+def _colour_pixels(file: Path, colour: str) -> int:
+    """Pixels of ``file`` within 8/255 of ``colour`` (a "#rrggbb" series colour)."""
+    img = mpimg.imread(file)[..., :3]
+    rgb = np.array([int(colour[i : i + 2], 16) for i in (1, 3, 5)]) / 255.0
+    return int(np.count_nonzero(np.all(np.abs(img - rgb) < 8 / 255, axis=-1)))
+
+
+def _ydata(ax) -> list[np.ndarray]:
+    return [np.asarray(line.get_ydata(), dtype=float) for line in ax.get_lines()]
+
+
+def _holds(series: list[np.ndarray], want: np.ndarray) -> bool:
+    return any(s.shape == want.shape and np.allclose(s, want, rtol=1e-12) for s in series)
+
+
+@pytest.fixture(scope="module")
+def drawn(result, tmp_path_factory):
+    """plot_result with each figure kept (name -> Figure) beside its file, and the dense
+    evaluations of the result's two placements computed here, independently."""
     scene, res = result
-    files = plot_result(scene, res, tmp_path / "figs")
-    assert {f.name for f in files} == EXPECTED
-    _assert_images(files)
-    assert not [p for p in (tmp_path / "figs").iterdir() if p.name.startswith(".")]
+    figures = {}
+    save = plots._save
+
+    def keep(fig, path):
+        figures[path.name] = fig
+        return save(fig, path)
+
+    mp = pytest.MonkeyPatch()
+    mp.setattr(plots, "_save", keep)
+    try:
+        files = plot_result(scene, res, tmp_path_factory.mktemp("figs"))
+    finally:
+        mp.undo()
+    evals = {
+        label: evaluate_at(scene, q, base, dense=True) for label, q, base in result_placements(res)
+    }
+    return scene, res, figures, {f.name: f for f in files}, evals
+
+
+def test_the_joint_figures_plot_the_dense_profile_of_each_placement(drawn):
+    """Fig. 11-12: joint j's panel holds each placement's dense q_j [deg] and qdot_j
+    [deg/s]; fails if a panel plots another joint, another placement or radians."""
+    scene, _, figures, _, evals = drawn
+    checked = 0
+    for name, key in (("joint_angles.png", "q"), ("joint_speeds.png", "qdot")):
+        axes = [ax for ax in figures[name].axes if ax.get_visible()]
+        assert len(axes) == scene.robot.n
+        for j, ax in enumerate(axes):
+            for ev in evals.values():
+                assert _holds(_ydata(ax), np.degrees(getattr(ev.dense, key)[:, j])), (name, j)
+                checked += 1
+    assert checked == 2 * scene.robot.n * len(evals) == 24
+
+
+def test_the_deviation_and_mvr_figures_plot_the_checks(drawn):
+    """Fig. 6-8: the deviations [mm, deg] under the scene's tolerance lines, the MVR along
+    the spline and the AMMVR line at the evaluation's value; the optimum's MVR stays at or
+    above its AMMVR line at the nodes. Fails if a unit or a line is off."""
+    scene, _, figures, _, evals = drawn
+    ax_p, ax_o = figures["deviation.png"].axes
+    tol = scene.tolerance
+    assert _holds(_ydata(ax_p), np.full(2, tol.position * 1e3))
+    assert _holds(_ydata(ax_o), np.full(2, np.degrees(tol.orientation)))
+    for ev in evals.values():
+        d = ev.dense
+        assert _holds(_ydata(ax_p), d.position_deviation * 1e3)
+        assert _holds(_ydata(ax_o), np.degrees(d.orientation_deviation))
+        assert np.max(d.position_deviation) <= tol.position * 1.0001  # feasible: under it
+    ev = evals["optimum"]
+    (ax,) = figures["mvr_optimum.png"].axes
+    series = _ydata(ax)
+    assert _holds(series, ev.dense.mvr) and _holds(series, np.full(2, ev.ammvr))
+    nodes = np.array([n.mvr for n in ev.nodes])
+    assert _holds(series, nodes) and nodes.min() == pytest.approx(ev.ammvr, rel=1e-9)
+
+
+def test_the_convergence_figure_plots_the_history(drawn):
+    """Fig. 9: the best and mean AMMVR per generation and the feasible share, as given."""
+    _, res, figures, _, _ = drawn
+    ax, share = figures["convergence.png"].axes
+    h = res["history"]
+    assert _holds(_ydata(ax), np.array(h["best"])) and _holds(_ydata(ax), np.array(h["mean"]))
+    assert _holds(_ydata(share), np.array(h["feasible_share"]))
+    assert share.get_ylim() == pytest.approx((0.0, 1.05))
+
+
+def test_the_images_show_both_placements_in_their_colours(drawn):
+    """The PNGs are not blank and draw the initial best (red) and the optimum (teal) in
+    the figures that overlay them; the per-placement MVR figures each show one colour.
+    Fails if a series is not drawn (e.g. off the axes' range) or the colours swap."""
+    _, _, _, files, _ = drawn
+    _assert_images(list(files.values()))
+    red, teal = COLORS[0], COLORS[1]
+    for name in ("deviation.png", "joint_angles.png", "joint_speeds.png", "tcp_speed.png"):
+        assert _colour_pixels(files[name], red) > 200, name
+        assert _colour_pixels(files[name], teal) > 200, name
+    assert _colour_pixels(files["mvr_initial_best.png"], red) > 200
+    assert _colour_pixels(files["mvr_initial_best.png"], teal) < 50
+    assert _colour_pixels(files["mvr_optimum.png"], teal) > 200
+    assert _colour_pixels(files["mvr_optimum.png"], red) < 50
+
+
+def test_plot_result_writes_every_figure(drawn):
+    """Every figure, one file each, no temporary file left beside them."""
+    _, _, figures, files, _ = drawn
+    assert set(files) == set(figures) == EXPECTED
+    folder = next(iter(files.values())).parent
+    assert sorted(p.name for p in folder.iterdir()) == sorted(EXPECTED)
 
 
 def test_plot_without_history_or_initial_best(result, tmp_path):
@@ -86,7 +193,7 @@ def test_plot_without_history_or_initial_best(result, tmp_path):
 def test_infeasible_evaluations_are_refused(result, tmp_path):
     scene, _ = result
     bad = evaluate(scene, np.zeros(6))
-    with pytest.raises(ValueError, match="none is feasible"):
+    with pytest.raises(ArgumentError, match=r"^evaluations: none is feasible"):
         plot_placements(scene, {"zero": bad}, tmp_path)
 
 

@@ -24,7 +24,8 @@ from placement.sim.render import (
     render_video,
 )
 
-ROOT = Path(__file__).resolve().parents[1]
+from conftest import ROOT
+
 PIPE = ROOT / "scenes" / "pipe_weld_puma560.yaml"
 # A second feasible placement of the pipe scene (a wrist-perturbed start): other base, other AMMVR.
 DQ = np.array([0.0, 0.0, 0.0, 0.3, -0.2, 0.0])

@@ -58,8 +58,31 @@ def test_paper_settings_are_the_default():
     assert PAPER_SETTINGS.init == "random" and not PAPER_SETTINGS.elitism
     assert PAPER_SETTINGS.redraw and PAPER_SETTINGS.is_paper
     assert not GaChoice(init="feasible").is_paper and not GaChoice(elitism=True).is_paper
-    assert BEST_KNOWN[(1.0, 0.1)] == pytest.approx(1.798282)
     assert set(BEST_KNOWN) == {(r.position_mm, r.orientation_deg) for r in PAPER_ROWS}
+
+
+def test_best_known_bounds_what_the_paper_scene_stores():
+    """BEST_KNOWN at the scene's own tolerance (1 mm, 0.1 deg) is at least the AMMVR of
+    the stored base and of every optimum in its history, each evaluated again (not read
+    back), and the stored multistart optimum comes within 0.1 % of it. Fails if a better
+    placement is stored without BEST_KNOWN updated, or if BEST_KNOWN is mistyped."""
+    from placement.fitness.evaluation import evaluate_with_base
+    from placement.geometry.pose import Pose
+    from placement.scene.base_record import base_record, last_optimum
+
+    scene = load_scene(PAPER_SCENE)
+    tol = scene.tolerance
+    best = BEST_KNOWN[(round(tol.position * 1e3, 9), round(np.degrees(tol.orientation), 9))]
+    records = [base_record(scene), last_optimum(scene)]
+    assert all(r is not None and r.pos is not None for r in records)
+    values = [
+        evaluate_with_base(scene, Pose.from_quat(r.pos, r.quat), dense=False).ammvr
+        for r in records
+    ]
+    assert len(values) == 2 and all(v > 1.0 for v in values), values
+    assert max(values) <= best * (1 + 1e-9), (values, best)
+    assert values[0] >= best * (1 - 1e-3), (values[0], best)
+    assert values[0] == pytest.approx(records[0].ammvr, rel=1e-6)  # the stored value holds
 
 
 def test_quick_table_has_ten_rows_beside_the_paper(tmp_path, capsys):

@@ -8,8 +8,6 @@ singularity and the shoulder singularity, and say "out of reach" where it is.
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import mujoco
 import numpy as np
 import pytest
@@ -22,7 +20,8 @@ from placement.robot.kinematics import MujocoKinematics
 from placement.robot.model import Robot
 from placement.robot.ur import UR_BRANCHES, UrIK
 
-ROOT = Path(__file__).resolve().parents[1]
+from conftest import ROOT
+
 MODEL = ROOT / "models" / "ur5e" / "ur5e.xml"
 SCENE = ROOT / "models" / "ur5e" / "scene.xml"
 
