@@ -20,6 +20,7 @@ an :class:`~placement.fitness.evaluation.Evaluation`, or a
 from __future__ import annotations
 
 import inspect
+import os
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -34,7 +35,8 @@ from placement.fitness.evaluators import EVALUATORS
 from placement.fitness.problem import Problem
 from placement.fitness.trajectory import Placed
 from placement.geometry.pose import Pose
-from placement.scene.scene import Scene, load_scene
+from placement.scene import scene as _scene
+from placement.scene.scene import Scene
 from placement.search import optimize as search
 from placement.search.engine import GenerationStats
 from placement.search.optimize import OptimizationResult, OptimizerConfig, with_options
@@ -167,10 +169,29 @@ def _check_render(
         _render.check_options(**options)
     else:  # a poster only: a video option would be dropped silently
         poster_only = set(_render.POSTER_OPTIONS) - {"at"}
+        for name in options:
+            if name in _render.VIDEO_OPTIONS and name not in poster_only:
+                raise ArgumentError(
+                    name, "applies to the video only (out_path is None)", "give out_path or drop it"
+                )
         keywords("render", options, poster_only)
         _render.check_options(video=False, **options)
     if poster is not None:
         _render.check_output("poster", poster, ".png")
+
+
+def load_scene(path: str | os.PathLike[str]) -> Scene:
+    """Loads and validates a scene file (:func:`placement.scene.scene.load_scene`).
+
+    Raises:
+        ArgumentError: ``path`` is not a file name.
+        SceneError: One line naming the file, the field and the fix.
+    """
+    if not isinstance(path, (str, os.PathLike)):
+        raise ArgumentError(
+            "path", f"must be a file name, got {type(path).__name__}", "give the scene's YAML file"
+        )
+    return _scene.load_scene(path)
 
 
 def check_options(scene: Problem, *, evaluator: str = "batched", **options: Any) -> OptimizerConfig:
