@@ -76,8 +76,7 @@ def test_best_known_bounds_what_the_paper_scene_stores():
     records = [base_record(scene), last_optimum(scene)]
     assert all(r is not None and r.pos is not None for r in records)
     values = [
-        evaluate_with_base(scene, Pose.from_quat(r.pos, r.quat), dense=False).ammvr
-        for r in records
+        evaluate_with_base(scene, Pose.from_quat(r.pos, r.quat), dense=False).ammvr for r in records
     ]
     assert len(values) == 2 and all(v > 1.0 for v in values), values
     assert max(values) <= best * (1 + 1e-9), (values, best)
