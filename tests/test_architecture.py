@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import ast
 import inspect
+import re
 from pathlib import Path
 
 import pytest
@@ -243,3 +244,30 @@ def test_the_readme_library_example_runs(tmp_path, monkeypatch):
     assert printed[1].startswith("found: ") and float(printed[1].split()[1]) > 0
     assert printed[2] == "validate: PASS"
     assert video.stat().st_size > 1000
+
+
+def _listed_modules(text: str) -> list[str]:
+    """The modules of docs/architecture.md's "Modules by layer" list, in order."""
+    section = text.split("## Modules by layer", 1)[1].split("\n## ", 1)[0]
+    return re.findall(r"^- `(placement(?:\.[\w]+)*)`: \S", section, flags=re.MULTILINE)
+
+
+def test_architecture_md_lists_every_module_once_by_layer():
+    """docs/architecture.md lists each module of the tree once, one line each, under its
+    layer in bottom-to-top order; fails when a module is added, removed or renamed without
+    the list (so the list cannot rot)."""
+    listed = _listed_modules((PACKAGE.parent / "docs" / "architecture.md").read_text())
+    assert len(listed) == len(set(listed)), [m for m in listed if listed.count(m) > 1]
+    assert set(listed) == set(MODULES), {
+        "missing": sorted(set(MODULES) - set(listed)),
+        "gone": sorted(set(listed) - set(MODULES)),
+    }
+    layers = [_layer(m) if m != "placement" else 0 for m in listed]
+    assert layers == sorted(layers), "listed out of layer order"
+
+
+def test_the_module_list_test_can_fail():
+    """A module missing from the list, or listed twice, is found."""
+    text = "## Modules by layer\n- `placement.errors`: errors.\n- `placement.errors`: again.\n"
+    assert _listed_modules(text) == ["placement.errors", "placement.errors"]
+    assert "placement.geometry.pose" not in _listed_modules(text)
