@@ -218,3 +218,27 @@ def test_cli_render_errors_are_one_line(pipe, tmp_path, capsys, argv, fragment):
 def test_cli_render_missing_result(tmp_path, capsys):
     assert main(["render", str(tmp_path / "none.json")]) == 2
     assert "result file not found" in capsys.readouterr().err
+
+
+def test_cli_names_the_flag_of_a_renderer_error():
+    """The renderer speaks of arguments (``camera``); the command line of flags."""
+    from placement.cli.render import _as_flag
+    from placement.errors import ArgumentError, RenderError, UsageError
+
+    e = _as_flag(ArgumentError("fps", "must be > 0, got -1", "give a positive rate"))
+    assert (
+        isinstance(e, UsageError)
+        and str(e) == "--fps: must be > 0, got -1; fix: give a positive rate"
+    )
+    e = _as_flag(
+        RenderError(
+            "camera: no such camera 'x' in c.xml; fix: use one of ['a'], or None for a free camera"
+        )
+    )
+    assert isinstance(e, RenderError)
+    assert str(e) == (
+        "--camera: no such camera 'x' in c.xml; fix: use one of ['a'], "
+        "or leave --camera out for a free camera"
+    )
+    other = ArgumentError("placements", "got int", "use placement.placed")
+    assert _as_flag(other) is other

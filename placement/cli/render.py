@@ -24,8 +24,31 @@ import numpy as np
 
 from placement.cli.progress import Progress
 from placement.cli.sources import initial_source, load_source, source_placements
-from placement.errors import PlacementError, UsageError
+from placement.errors import ArgumentError, PlacementError, UsageError
 from placement.files import check_output_file
+
+FLAGS = {
+    "width": "--width",
+    "height": "--height",
+    "fps": "--fps",
+    "duration": "--duration",
+    "camera": "--camera",
+    "quality": "--quality",
+    "out_path": "-o",
+    "poster": "--poster",
+}
+"""The renderer's argument names and the flags that give them."""
+
+
+def _as_flag(exc: PlacementError) -> PlacementError:
+    """A renderer's error in the command line's words: the flag for the argument."""
+    text = str(exc)
+    if isinstance(exc, ArgumentError) and exc.argument in FLAGS:
+        return UsageError(f"{FLAGS[exc.argument]}: {exc.problem}; fix: {exc.fix}")
+    if text.startswith("camera: "):  # an unknown camera (RenderError): None is the flag left out
+        text = text.replace("or None for a free camera", "or leave --camera out for a free camera")
+        return type(exc)(f"--camera: {text.removeprefix('camera: ')}")
+    return exc
 
 
 def _check_size(args: argparse.Namespace) -> None:
@@ -119,8 +142,8 @@ def cmd_render(args: argparse.Namespace) -> int:
                 f"wrote {out} ({frames} frames, {args.width}x{args.height}, {args.fps:g} fps, "
                 f"{wall:.1f} s, {frames / wall:.1f} frames/s)"
             )
-    except PlacementError:
-        raise
+    except PlacementError as exc:
+        raise _as_flag(exc) from None
     except ValueError as exc:  # a bad render option, named by the renderer
         raise UsageError(str(exc)) from None
     return 0
