@@ -26,7 +26,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.interpolate import CubicSpline
 
-from placement.checks import real
+from placement.checks import is_real
 from placement.errors import ArgumentError
 
 __all__ = [
@@ -246,7 +246,9 @@ class Arc(_Circular):
         self.start = _vec3(start, "start")
         c = _vec3(center, "center")
         self.center = c + ((self.start - c) @ self.normal) * self.normal
-        self.angle = real("angle", angle, fix="give the sweep [rad]")
+        if not is_real(angle):
+            raise ArgumentError("angle", f"must be finite, got {angle!r}", "give the sweep [rad]")
+        self.angle = float(angle)
         rv = self.start - self.center
         self._r = float(np.linalg.norm(rv))
         if self._r < MIN_LENGTH:
@@ -311,10 +313,18 @@ class Helix(_Circular):
     ) -> None:
         self.center = _vec3(center, "center")
         self.axis = _unit(axis, "axis")
-        radius = real("radius", radius, minimum=MIN_LENGTH, fix="give a positive radius [m]")
-        pitch = real("pitch", pitch, fix="give the rise per turn [m]")
-        turns = real("turns", turns, above=0.0, fix="give a positive count")
-        start_angle = real("start_angle", start_angle, fix="give the angle of the start [rad]")
+        if not (is_real(radius) and radius >= MIN_LENGTH):
+            raise ArgumentError(
+                "radius", f"must be >= {MIN_LENGTH:g} m, got {radius!r}", "give a positive radius"
+            )
+        if not is_real(pitch):
+            raise ArgumentError("pitch", f"must be finite, got {pitch!r}", "give the rise per turn")
+        if not (is_real(turns) and turns > 0):
+            raise ArgumentError("turns", f"must be > 0, got {turns!r}", "give a positive count")
+        if not is_real(start_angle):
+            raise ArgumentError(
+                "start_angle", f"must be finite, got {start_angle!r}", "give it in [rad]"
+            )
         length = 2.0 * math.pi * turns * math.hypot(radius, pitch / (2.0 * math.pi))
         if 2.0 * math.pi * turns < MIN_SWEEP or length < MIN_LENGTH:
             raise ArgumentError(
