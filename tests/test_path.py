@@ -785,3 +785,11 @@ def test_speed_law_from_dict() -> None:
     for d, pattern in cases:
         with pytest.raises(ValueError, match=pattern):
             speed_law_from_dict(d)
+
+
+def test_a_spline_with_a_negligible_curvature_term_builds():
+    """Hypothesis found it: a waypoint x of 2e-151 made the leading coefficient of the
+    inflection quadratic 1e-151, which overflowed np.roots; it now counts as zero."""
+    c = SplineCurve([(0.0, 0.125, 1.0), (0.0, 0.0, 0.0), (2.2732182492265863e-151, 1.0, 0.0)])
+    assert np.isfinite(c.length) and c.length > 2.0
+    np.testing.assert_allclose(np.linalg.norm(c.tangent(np.linspace(0, c.length, 9)), axis=-1), 1)

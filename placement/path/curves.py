@@ -562,8 +562,12 @@ class SplineCurve(Curve):
             a, b, c = self._c[i, 0], self._c[i, 1], self._c[i, 2]
             # n . (p' x p'') of a cubic is the quadratic below in tau = u - x_i.
             coef = [-6.0 * n @ np.cross(a, b), 6.0 * n @ np.cross(c, a), 2.0 * n @ np.cross(c, b)]
-            if max(abs(x) for x in coef) == 0.0:
+            # A term negligible over the piece (tau in [0, h]) is dropped: a leading 1e-151
+            # would overflow np.roots' companion matrix.
+            size = [abs(coef[0]) * h * h, abs(coef[1]) * h, abs(coef[2])]
+            if max(size) == 0.0:
                 continue
+            coef = [x if m > 1e-13 * max(size) else 0.0 for x, m in zip(coef, size, strict=True)]
             for r in np.roots(np.trim_zeros(coef, "f")):
                 if abs(r.imag) <= 1e-12 * h and -1e-9 * h <= r.real <= h * (1 + 1e-9):
                     roots.append(self._x[i] + min(max(r.real, 0.0), h))
