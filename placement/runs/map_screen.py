@@ -141,30 +141,13 @@ class PathScorer:
         self.aware = BatchedEvaluator(problem) if aware else None
 
 
-def score_batch(
-    paths: Sequence[PathScorer],
-    bases: Pose,
-    nyaw: int,
-    chain: ChainKinematics,
-    span: float,
-) -> _Batch:
-    """Scores the bases (cells x yaws, cell-major) on every path (each path from the bases
-    that passed the paths before it: the smallest AMMVR over the paths, each on its best
-    branch), collisions screened lazily.
-
-    Every candidate is scored collision-blind first (a collision only removes candidates:
-    a clear candidate's AMMVR is its blind one). Then, per cell, the pose with the highest
-    blind bound (the smallest over the paths of the best branch not known to collide) has
-    the branches that set its bound screened; when they are all clear, that pose is the
-    cell's best, else the next round tries again with twice as many of the cell's best
-    unknown candidates besides (see :data:`FULL_SCREEN_ROUND`). Values and verdicts are
-    those of scoring every candidate with collisions; a cell left infeasible has every
-    candidate screened, so that its reason is too.
-    """
+def _blind(
+    paths: Sequence[PathScorer], bases: Pose, chain: ChainKinematics, records: list[tuple]
+) -> tuple[list[_PathCandidates], int]:
+    """Each path's candidates, from the poses that passed the paths before it, scored
+    collision-blind; the failures go to ``records`` (pose, path, stage, s, reason). Also
+    the count of candidates."""
     npose = len(bases.pos)
-    ncell = npose // nyaw
-    cell_of = np.arange(npose) // nyaw
-    records: list[tuple] = []  # (pose, path, stage, s, reason), filtered at the end
     alive = np.ones(npose, bool)
     per_path: list[_PathCandidates] = []
     total = 0
@@ -193,71 +176,105 @@ def score_batch(
         best = np.full(npose, -np.inf)
         np.maximum.at(best, pc.owner, pc.value)
         alive &= best > -np.inf
+    return per_path, total
 
-    def bounds() -> tuple[np.ndarray, list[np.ndarray]]:
+
+class _LazyScreen:
+    """The collision screen of one batch: which candidates to score with collisions, round
+    by round, until every cell's best pose has only clear candidates at its head.
+
+    Args:
+        paths: The paths' scorers.
+        per_path: Their candidates, scored collision-blind (statuses updated here).
+        cell_of: The cell of each pose (npose,).
+        ncell: The cells of the batch.
+    """
+
+    def __init__(
+        self,
+        paths: Sequence[PathScorer],
+        per_path: list[_PathCandidates],
+        cell_of: np.ndarray,
+        ncell: int,
+    ) -> None:
+        self.paths, self.per_path = paths, per_path
+        self.cell_of, self.ncell, self.npose = cell_of, ncell, len(cell_of)
+        self.screened = 0
+
+    def bounds(self) -> tuple[np.ndarray, list[np.ndarray]]:
         """Per pose the bound (-inf: dead) and, per path, its top live candidate (-1)."""
-        bound = np.full(npose, np.inf)
+        bound = np.full(self.npose, np.inf)
         tops = []
-        for pc in per_path:
+        for pc in self.per_path:
             live = np.where(pc.status != DEAD, pc.value, -np.inf)
-            top = _first_max(pc.owner, live, npose)
-            b = np.full(npose, -np.inf)
+            top = _first_max(pc.owner, live, self.npose)
+            b = np.full(self.npose, -np.inf)
             b[top >= 0] = live[top[top >= 0]]
             bound = np.minimum(bound, b)
             tops.append(top)
-        if not per_path:
+        if not self.per_path:
             bound[:] = -np.inf
         return bound, tops
 
-    screened = 0
-
-    def screen(path: int, idx: np.ndarray) -> None:
-        nonlocal screened
-        pc = per_path[path]
+    def screen(self, path: int, idx: np.ndarray) -> None:
+        """Scores the unknown candidates ``idx`` of ``path`` with collisions."""
+        pc = self.per_path[path]
         idx = idx[pc.status[idx] == UNKNOWN]
         if not idx.size:
             return
-        r = paths[path].aware.evaluate(pc.q[idx], pc.base[idx])
-        screened += len(idx)
+        r = self.paths[path].aware.evaluate(pc.q[idx], pc.base[idx])
+        self.screened += len(idx)
         pc.status[idx] = np.where(r.feasible, CLEAR, DEAD)
         pc.s_hit[idx] = r.s_fail
 
-    rounds = np.zeros(ncell, int)
-    while True:
-        bound, tops = bounds()
-        top_pose = _first_max(cell_of, bound, ncell)
-        open_cells = np.flatnonzero(top_pose >= 0)
-        unresolved = np.zeros(ncell, bool)
-        heads = []
-        for i, pc in enumerate(per_path):
-            head = tops[i][top_pose[open_cells]]  # >= 0: a finite bound has every path
-            unknown = pc.status[head] == UNKNOWN
-            unresolved[open_cells[unknown]] = True
-            heads.append(head[unknown])
-        if not unresolved.any():
-            break
+    def _round(self, unresolved: np.ndarray, heads: list[np.ndarray], rounds: np.ndarray) -> None:
+        """One round: the heads of each unresolved cell's best pose, and its 2^round - 1
+        best unknown candidates (all of them from FULL_SCREEN_ROUND on)."""
         full = unresolved & (rounds >= FULL_SCREEN_ROUND)
-        for i, pc in enumerate(per_path):
-            # The heads of each unresolved cell's best pose, and its 2^round best unknown
-            # candidates (all of them from FULL_SCREEN_ROUND on).
-            cells = cell_of[pc.owner]
+        for i, pc in enumerate(self.per_path):
+            cells = self.cell_of[pc.owner]
             idx = np.flatnonzero(unresolved[cells] & (pc.status == UNKNOWN))
             order = idx[np.lexsort((-pc.value[idx], cells[idx]))]
             g = cells[order]
             rank = np.arange(len(order)) - np.searchsorted(g, g, side="left")
             budget = np.where(full, len(pc.owner), 2**rounds - 1)[g]
-            screen(i, np.union1d(heads[i], order[rank < budget]).astype(int))
-        rounds[unresolved] += 1
-    bound, tops = bounds()
-    top_pose = _first_max(cell_of, bound, ncell)
-    good = top_pose >= 0
-    # A cell left infeasible: screen what is left, so that its records are complete.
-    if len(per_path) > 1 and (~good).any():
-        for i, pc in enumerate(per_path):
-            if paths[i].aware is not None:
-                screen(i, np.flatnonzero(~good[cell_of[pc.owner]] & (pc.status == UNKNOWN)))
-    # The collisions found, then the records of each path where the pose passed the
-    # paths before it (the full evaluation scores a path only from those).
+            self.screen(i, np.union1d(heads[i], order[rank < budget]).astype(int))
+
+    def run(self) -> tuple[np.ndarray, list[np.ndarray], np.ndarray]:
+        """Screens until resolved; the bounds, the tops and each cell's best pose (-1)."""
+        rounds = np.zeros(self.ncell, int)
+        while True:
+            bound, tops = self.bounds()
+            top_pose = _first_max(self.cell_of, bound, self.ncell)
+            open_cells = np.flatnonzero(top_pose >= 0)
+            unresolved = np.zeros(self.ncell, bool)
+            heads = []
+            for i, pc in enumerate(self.per_path):
+                head = tops[i][top_pose[open_cells]]  # >= 0: a finite bound has every path
+                unknown = pc.status[head] == UNKNOWN
+                unresolved[open_cells[unknown]] = True
+                heads.append(head[unknown])
+            if not unresolved.any():
+                return bound, tops, top_pose
+            self._round(unresolved, heads, rounds)
+            rounds[unresolved] += 1
+
+    def complete(self, good: np.ndarray) -> None:
+        """Screens what is left of the cells left infeasible, so that their records (the
+        reason of a later path) are complete."""
+        if len(self.per_path) > 1 and (~good).any():
+            for i, pc in enumerate(self.per_path):
+                if self.paths[i].aware is not None:
+                    left = ~good[self.cell_of[pc.owner]] & (pc.status == UNKNOWN)
+                    self.screen(i, np.flatnonzero(left))
+
+
+def _failures(
+    per_path: list[_PathCandidates], records: list[tuple], cell_of: np.ndarray, span: float
+) -> FailureRecords:
+    """The collisions found, then the records of each path where the pose passed the paths
+    before it (the full evaluation scores a path only from those), by cell."""
+    npose = len(cell_of)
     for i, pc in enumerate(per_path):
         hit = np.flatnonzero(np.isfinite(pc.value) & (pc.status == DEAD))
         records.append((pc.owner[hit], i, COLLIDED, pc.s_hit[hit], CHECKS.index("collision")))
@@ -273,6 +290,39 @@ def score_batch(
         shape = pose.shape
         stage, s = np.broadcast_to(stage, shape)[keep], np.broadcast_to(s, shape)[keep]
         fails.add(cell_of[pose[keep]], i, stage, s, np.broadcast_to(code, shape)[keep])
+    return fails
+
+
+def score_batch(
+    paths: Sequence[PathScorer],
+    bases: Pose,
+    nyaw: int,
+    chain: ChainKinematics,
+    span: float,
+) -> _Batch:
+    """Scores the bases (cells x yaws, cell-major) on every path (each path from the bases
+    that passed the paths before it: the smallest AMMVR over the paths, each on its best
+    branch), collisions screened lazily.
+
+    Every candidate is scored collision-blind first (a collision only removes candidates:
+    a clear candidate's AMMVR is its blind one). Then, per cell, the pose with the highest
+    blind bound (the smallest over the paths of the best branch not known to collide) has
+    the branches that set its bound screened; when they are all clear, that pose is the
+    cell's best, else the next round tries again with twice as many of the cell's best
+    unknown candidates besides (see :data:`FULL_SCREEN_ROUND`). Values and verdicts are
+    those of scoring every candidate with collisions; a cell left infeasible has every
+    candidate screened, so that its reason is too.
+    """
+    npose = len(bases.pos)
+    ncell = npose // nyaw
+    cell_of = np.arange(npose) // nyaw
+    records: list[tuple] = []  # (pose, path, stage, s, reason), filtered at the end
+    per_path, total = _blind(paths, bases, chain, records)
+    lazy = _LazyScreen(paths, per_path, cell_of, ncell)
+    bound, tops, top_pose = lazy.run()
+    good = top_pose >= 0
+    lazy.complete(good)
+    fails = _failures(per_path, records, cell_of, span)
     out_value = np.full(ncell, np.nan)
     out_value[good] = bound[top_pose[good]]
     out_branch = np.full(ncell, -1)
@@ -282,7 +332,7 @@ def score_batch(
         out_branch[good] = ik.branch_of(per_path[0].q[j])
     reason, path = fails.pick(ncell)
     reason[good], path[good] = FEASIBLE, -1
-    return _Batch(out_value, top_pose, out_branch, reason, path, total, screened)
+    return _Batch(out_value, top_pose, out_branch, reason, path, total, lazy.screened)
 
 
 def _first_max(group: np.ndarray, value: np.ndarray, groups: int) -> np.ndarray:
