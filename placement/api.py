@@ -166,7 +166,7 @@ def _check_render(
         )
     if out_path is not None:
         _render.check_output("out_path", out_path, ".mp4")
-        _render.check_options(**options)
+        _render.check_options(function="render", **options)
     else:  # a poster only: a video option would be dropped silently
         poster_only = set(_render.POSTER_OPTIONS) - {"at"}
         for name in options:
@@ -175,7 +175,7 @@ def _check_render(
                     name, "applies to the video only (out_path is None)", "give out_path or drop it"
                 )
         keywords("render", options, poster_only)
-        _render.check_options(video=False, **options)
+        _render.check_options(video=False, function="render", **options)
     if poster is not None:
         _render.check_output("poster", poster, ".png")
 

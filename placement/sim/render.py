@@ -102,10 +102,13 @@ POSTER_OPTIONS = ("width", "height", "camera", "captions", "at", "quality")
 """The options of :func:`render_poster` besides the scene, placements and file."""
 
 
-def check_options(*, video: bool = True, **options: Any) -> dict[str, Any]:
+def check_options(
+    *, video: bool = True, function: str | None = None, **options: Any
+) -> dict[str, Any]:
     """The render options, checked as :func:`render_video` (``video``) or
     :func:`render_poster` checks them, before any model is built: unknown names, wrong
-    types, non-positive sizes and rates, odd video sizes, unknown presets.
+    types, non-positive sizes and rates, odd video sizes, unknown presets. ``function``
+    names the caller in the message of an unknown keyword.
 
     Returns:
         The options, normalized (ints, floats).
@@ -113,7 +116,7 @@ def check_options(*, video: bool = True, **options: Any) -> dict[str, Any]:
     Raises:
         ArgumentError: Naming the option and the fix.
     """
-    function = "render_video" if video else "render_poster"
+    function = function or ("render_video" if video else "render_poster")
     keywords(function, options, VIDEO_OPTIONS if video else POSTER_OPTIONS)
     out = dict(options)
     for name in ("width", "height"):
