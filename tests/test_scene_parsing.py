@@ -21,7 +21,7 @@ from placement.cell.workcell import assemble
 from placement.errors import SceneError, one_line
 from placement.geometry.pose import Pose
 from placement.path.curves import Arc, Helix, Line, SplineCurve
-from placement.path.path import ToolPath
+from placement.path.path import Path as ToolPath
 from placement.scene.scene import load_scene
 from placement.scene.yaml_file import parse_yaml, read_yaml
 

@@ -26,7 +26,7 @@ import numbers
 import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from pathlib import Path
+from pathlib import Path as FilePath
 from typing import Any, Protocol
 
 import mujoco
@@ -35,7 +35,7 @@ import numpy as np
 from placement.errors import SceneError, one_line
 from placement.geometry.pose import Pose, check_single_pose
 from placement.geometry.rotations import mat_to_quat, quat_to_mat
-from placement.path.path import ToolPath
+from placement.path.path import Path
 from placement.robot.model import Robot
 
 ROBOT_PREFIX = "robot/"
@@ -83,7 +83,7 @@ class WorkcellConfig:
             the world.
     """
 
-    model: Path | None = None
+    model: FilePath | None = None
     frame: str | None = None
 
 
@@ -113,9 +113,9 @@ class CellProblem(Protocol):
     has these attributes; the cell layer sits below it, so it names them here)."""
 
     name: str
-    file: Path
+    file: FilePath
     robot: Robot
-    path: ToolPath
+    path: Path
     workcell: WorkcellConfig
 
 
@@ -160,7 +160,7 @@ class Workcell:
     node_geoms: list[str]
     axis_geoms: list[str]
     cameras: list[str]
-    cell_file: Path | None
+    cell_file: FilePath | None
     mount: str | None
     mount_offset: Pose
     base: Pose
@@ -250,7 +250,7 @@ def default_path_radius(scene: CellProblem, bases: Sequence[Pose]) -> float:
     return max(0.0025 * extent, 5e-4)
 
 
-def _load_spec(file: Path, scene: CellProblem, field_name: str) -> mujoco.MjSpec:
+def _load_spec(file: FilePath, scene: CellProblem, field_name: str) -> mujoco.MjSpec:
     try:
         return mujoco.MjSpec.from_file(str(file))
     except Exception as exc:  # MuJoCo raises ValueError with a multi-line text

@@ -14,14 +14,14 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass, field
 from functools import cached_property
-from pathlib import Path
+from pathlib import Path as FilePath
 
 import numpy as np
 
 from placement.cell.workcell import WorkcellConfig, has_collision_geometry
 from placement.fitness.approximation import ApproximationOptions, Tolerance
 from placement.fitness.mvr import MvrWeights
-from placement.path.path import ToolPath
+from placement.path.path import Path
 from placement.path.speed_law import SpeedLaw
 from placement.robot.ik import ClosedFormIK, analytic_ik
 from placement.robot.model import Robot
@@ -103,10 +103,10 @@ class Problem:
     """
 
     name: str
-    file: Path
+    file: FilePath
     robot: Robot
     ik: str
-    path: ToolPath
+    path: Path
     speed_law: SpeedLaw
     weights: MvrWeights
     options: ApproximationOptions

@@ -13,7 +13,7 @@ frame is checked against the cell when the cell is assembled
 
 from __future__ import annotations
 
-from pathlib import Path
+from pathlib import Path as FilePath
 from typing import Any
 
 from placement.cell.workcell import WorkcellConfig
@@ -23,7 +23,7 @@ from placement.scene.fields import Fields
 WORKCELL_KEYS = {"model", "frame"}
 
 
-def workcell_from_dict(data: Any, file: Path) -> WorkcellConfig:
+def workcell_from_dict(data: Any, file: FilePath) -> WorkcellConfig:
     """Reads and validates the ``workcell:`` section (None: the plain default world).
 
     Args:

@@ -18,7 +18,7 @@ import difflib
 import math
 import numbers
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from pathlib import Path
+from pathlib import Path as FilePath
 from typing import Any, NoReturn, TypeVar
 
 import numpy as np
@@ -164,7 +164,7 @@ class Fields:
 
     def __init__(
         self,
-        file: Path | None,
+        file: FilePath | None,
         prefix: str,
         data: Any,
         allowed: Iterable[str] | None = None,

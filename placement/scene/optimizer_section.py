@@ -9,7 +9,7 @@ integer value (``samples: 2e4``, a float in YAML 1.2). Errors name ``optimizer.<
 
 from __future__ import annotations
 
-from pathlib import Path
+from pathlib import Path as FilePath
 from typing import Any
 
 import numpy as np
@@ -23,12 +23,12 @@ from placement.search.optimize import OPTIONS, OptimizerConfig, option_problem
 SECTION_KEYS = {*OPTIONS, "constraints", "floor"}
 
 
-def section(file: Path, prefix: str, data: Any, allowed: set[str]) -> Fields:
+def section(file: FilePath, prefix: str, data: Any, allowed: set[str]) -> Fields:
     """A reader of one mapping of the ``optimizer:`` section; errors name its fields."""
     return Fields(file, prefix, data, allowed, error=SceneError)
 
 
-def optimizer_from_dict(data: Any, file: Path) -> OptimizerConfig:
+def optimizer_from_dict(data: Any, file: FilePath) -> OptimizerConfig:
     """The validated ``optimizer:`` section (None or empty: every default).
 
     Raises:
@@ -53,7 +53,7 @@ def optimizer_from_dict(data: Any, file: Path) -> OptimizerConfig:
     return OptimizerConfig(**values)
 
 
-def parse_constraints(file: Path, data: Any) -> FreeConstraints:
+def parse_constraints(file: FilePath, data: Any) -> FreeConstraints:
     """Reads ``optimizer.constraints`` (free mode)."""
     if data is None:
         return FreeConstraints()
@@ -65,7 +65,7 @@ def parse_constraints(file: Path, data: Any) -> FreeConstraints:
     return FreeConstraints(base_z, tilt)
 
 
-def parse_floor(file: Path, data: Any) -> FloorSpec:
+def parse_floor(file: FilePath, data: Any) -> FloorSpec:
     """Reads ``optimizer.floor`` (floor mode)."""
     if data is None:
         raise SceneError(

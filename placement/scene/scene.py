@@ -43,7 +43,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
-from pathlib import Path
+from pathlib import Path as FilePath
 from typing import Any
 
 import numpy as np
@@ -53,7 +53,7 @@ from placement.errors import RobotModelError, SceneError, one_line
 from placement.fitness.approximation import ApproximationOptions, Tolerance
 from placement.fitness.mvr import MvrWeights
 from placement.fitness.problem import IK_SOLVERS, CollisionOptions, Placement, Problem
-from placement.path.path import ToolPath
+from placement.path.path import Path
 from placement.path.speed_law import SpeedLaw
 from placement.robot.ik import FAMILY_NUMERICS, analytic_ik, ik_family
 from placement.robot.model import Robot
@@ -98,7 +98,7 @@ class Scene(Problem):
     raw: dict[str, Any] = field(default_factory=dict, repr=False)
 
 
-def _fields(file: Path, prefix: str, data: Any, allowed: set[str] | None) -> Fields:
+def _fields(file: FilePath, prefix: str, data: Any, allowed: set[str] | None) -> Fields:
     return Fields(file, prefix, data, allowed, error=SceneError)
 
 
@@ -108,12 +108,12 @@ class _PathEntry:
     tolerance (the scene's ``speed:`` and ``tolerance:`` unless the entry gives its own)."""
 
     name: str
-    path: ToolPath
+    path: Path
     speed_law: SpeedLaw
     tolerance: Tolerance
 
 
-def _tolerance(file: Path, where: str, data: Any) -> Tolerance:
+def _tolerance(file: FilePath, where: str, data: Any) -> Tolerance:
     tf = _fields(file, where, data, {"position", "position_mm", "orientation", "orientation_deg"})
     pos_tol = tf.number("position", positive=True, scale={"_mm": 1e-3})
     ori_tol = tf.number("orientation", positive=True, scale={"_deg": np.pi / 180.0})
@@ -126,7 +126,7 @@ def _tolerance(file: Path, where: str, data: Any) -> Tolerance:
     return Tolerance(pos_tol, ori_tol)
 
 
-def _path_entries(file: Path, raw: dict[str, Any], top: Fields) -> list[_PathEntry]:
+def _path_entries(file: FilePath, raw: dict[str, Any], top: Fields) -> list[_PathEntry]:
     """The scene's paths: ``path:`` (one) or ``paths:`` (a list; one base serves them all)."""
     if "paths" in raw:
         items = top.sequence(
@@ -167,7 +167,7 @@ def _path_entries(file: Path, raw: dict[str, Any], top: Fields) -> list[_PathEnt
     return out
 
 
-def load_scene(path: str | Path) -> Scene:
+def load_scene(path: str | FilePath) -> Scene:
     """Loads and validates a scene file.
 
     Args:
@@ -176,11 +176,11 @@ def load_scene(path: str | Path) -> Scene:
     Raises:
         SceneError: One line naming the file, the field and the fix.
     """
-    file = Path(path)
+    file = FilePath(path)
     return scene_from_dict(read_yaml(file), file)
 
 
-def scene_from_dict(raw: Any, file: Path) -> Scene:
+def scene_from_dict(raw: Any, file: FilePath) -> Scene:
     """Builds a scene from its parsed YAML; ``file`` anchors relative paths and errors."""
     if raw is None:
         raise SceneError(
