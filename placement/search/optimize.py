@@ -57,7 +57,7 @@ from placement.search.base_modes import (
     make_mode,
 )
 from placement.search.de import de_population_size, run_de
-from placement.search.engine import ARCHIVE, GenerationStats, SearchHistory, SearchResult
+from placement.search.engine import ARCHIVE, GaHistory, GaResult, GenerationStats
 from placement.search.ga import CODINGS, GaSettings, run_ga
 from placement.search.multistart import LocalRun, MultistartResult, run_multistart
 
@@ -241,7 +241,7 @@ class OptimizationResult:
     runner_ups: tuple[Candidate, ...]
     starts: int
     agreeing: int
-    history: SearchHistory = field(repr=False)
+    history: GaHistory = field(repr=False)
     best_generation: int
     generations: int
     evaluations: int
@@ -424,7 +424,7 @@ def _search(
     progress: Callable[[GenerationStats], None] | None,
     screen: BaseMode | None = None,
     fitness: Callable[[np.ndarray], np.ndarray] | None = None,
-) -> SearchResult | MultistartResult:
+) -> GaResult | MultistartResult:
     fitness = fitness if fitness is not None else mode.fitness
     if cfg.method == "multistart":
         samples, starts, iterations = multistart_budget(cfg, mode.lower.size)
@@ -541,7 +541,7 @@ def _reference(mode: BaseMode, x: np.ndarray, *, dense: bool) -> Candidate:
     return Candidate(np.array(x), ev, stored)
 
 
-def _best(mode: BaseMode, res: SearchResult) -> Candidate:
+def _best(mode: BaseMode, res: GaResult) -> Candidate:
     """The search's best, reference-evaluated; the next archive entries if it fails there."""
     first = _reference(mode, res.best_x, dense=True)
     if first.evaluation.feasible or res.best_fitness <= 0:
