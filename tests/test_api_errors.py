@@ -21,7 +21,6 @@ from conftest import ROOT
 
 PAPER = ROOT / "scenes" / "paper_puma560.yaml"
 CELL = ROOT / "scenes" / "cut_two_holes_puma560.yaml"
-SIM_VALIDATE = "sim/validate.py converts its input checks (another branch of issue 19)"
 
 
 @pytest.fixture(scope="module")
@@ -66,24 +65,9 @@ PROBES = [
     ("validate", lambda s, tmp: ((s, 3), {}), "placement"),
     ("validate", lambda s, tmp: ((3,), {}), "scene"),
     ("validate", lambda s, tmp: ((s,), {"bogus": 1}), "bogus"),
-    pytest.param(
-        "validate",
-        lambda s, tmp: ((s,), {"dt": 0}),
-        "dt",
-        marks=pytest.mark.xfail(reason=SIM_VALIDATE),
-    ),
-    pytest.param(
-        "validate",
-        lambda s, tmp: ((s,), {"dt": "fast"}),
-        "dt",
-        marks=pytest.mark.xfail(reason=SIM_VALIDATE),
-    ),
-    pytest.param(
-        "validate",
-        lambda s, tmp: ((s,), {"tracking_tolerance": "tight"}),
-        "tracking_tolerance",
-        marks=pytest.mark.xfail(reason=SIM_VALIDATE),
-    ),
+    ("validate", lambda s, tmp: ((s,), {"dt": 0}), "dt"),
+    ("validate", lambda s, tmp: ((s,), {"dt": "fast"}), "dt"),
+    ("validate", lambda s, tmp: ((s,), {"tracking_tolerance": "tight"}), "tracking_tolerance"),
     ("render", lambda s, tmp: ((s, None, None), {"fps": -1}), "out_path"),
     ("render", lambda s, tmp: ((s, None, tmp / "v.mp4"), {"fps": -1}), "fps"),
     ("render", lambda s, tmp: ((s, None, tmp / "v.mp4"), {"fps": 0}), "fps"),
