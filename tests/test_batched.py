@@ -56,7 +56,7 @@ def test_batched_equals_serial_on_600_candidates(path):
     scene = load_scene(path).paths[0]  # the evaluator scores one path
     q, base = _candidates(scene, 600, seed=0)
     feasible = _assert_batched_is_serial(scene, q, base)
-    assert feasible >= 20  # the mix must exercise the feasible path too
+    assert feasible >= 12  # the mix must exercise the feasible path too
 
 
 def _assert_batched_is_serial(scene, q, base) -> int:

@@ -69,6 +69,18 @@ class ApproximationOptions:
             the MVR at its middle check point dips more than this fraction below the
             smaller MVR of its two end nodes, so that the node minimum (the AMMVR) follows the
             spline's true minimum; None is the paper's rule (deviations only).
+        ammvr_check_points: The AMMVR is the minimum MVR over the nodes and the deviation
+            check points of the final segments (True), or over the nodes only (False, the
+            paper's Eq. 23, always kept as ``Evaluation.node_ammvr``).
+        ammvr_tolerance: The stated bound on how far the AMMVR may lie above the dense
+            minimum MVR along the spline (a fraction; measured on the shipped scenes with
+            the defaults, docs/performance.md), reported with each evaluation.
+        spline_limits: Also hold the spline between the nodes to the joint ranges, speeds,
+            accelerations (the model's ``joint_accel_limits``) and torques
+            (``actuatorfrcrange``), as ``placement validate`` does
+            (:mod:`placement.fitness.dynamics`); False checks the nodes only (the paper).
+        torque_margin: Share of the torque limits the evaluated points of the spline must
+            meet, so that the torque between them stays within the limit.
     """
 
     tolerance: Tolerance
@@ -77,7 +89,11 @@ class ApproximationOptions:
     deviation_checks: int = 5
     deviation_margin: float = 0.9
     march_samples: int = 16
-    mvr_tolerance: float | None = None
+    mvr_tolerance: float | None = 0.002
+    ammvr_check_points: bool = True
+    ammvr_tolerance: float = 0.01
+    spline_limits: bool = True
+    torque_margin: float = 0.98
 
     def mid_check(self) -> int:
         """Index of the check point nearest the segment's middle, where MVR dips are tested
@@ -120,8 +136,11 @@ CHECKS: tuple[str, ...] = (
     "max_nodes",
     "collision",
     "base",
+    "joint_acceleration",
+    "joint_torque",
 )
-"""Failure kinds (:attr:`Infeasibility.check`); the batched evaluator reports their index."""
+"""Failure kinds (:attr:`Infeasibility.check`); the batched evaluator reports their index
+(append new kinds, never reorder)."""
 
 
 @dataclass(frozen=True)
@@ -157,6 +176,32 @@ class Approximation:
         return self.failure is None
 
 
+def hermite_coefficients(
+    h: np.ndarray, q0: np.ndarray, q1: np.ndarray, d0: np.ndarray, d1: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The cubic Hermite of Eq. (8)-(9) for S segments: q(x) = q_A + q_B x + q_C x^2 + q_D x^3.
+
+    x = s - s0, h = s1 - s0, q_A = q0, q_B = dq/ds(s0),
+    q_C = 3 (q1 - q0) / h^2 - (dq/ds(s1) + 2 dq/ds(s0)) / h,
+    q_D = -2 (q1 - q0) / h^3 + (dq/ds(s1) + dq/ds(s0)) / h^2 (the paper writes s_f for h).
+    The one source of the formula (the batched evaluator, the cycle time and the limits
+    between the nodes use it).
+
+    Args:
+        h: Segment lengths (S,) [m].
+        q0, q1: Joint values at both ends (S, n) [rad].
+        d0, d1: dq/ds at both ends (S, n) [rad/m].
+
+    Returns:
+        q_A [rad], q_B [rad/m], q_C [rad/m^2], q_D [rad/m^3], each (S, n).
+    """
+    hh = np.asarray(h)[:, None]
+    dq = q1 - q0
+    qc = 3.0 * dq / hh**2 - (d1 + 2.0 * d0) / hh
+    qd = -2.0 * dq / hh**3 + (d1 + d0) / hh**2
+    return q0, d0, qc, qd
+
+
 def hermite_segments(
     h: np.ndarray,
     q0: np.ndarray,
@@ -165,11 +210,8 @@ def hermite_segments(
     d1: np.ndarray,
     t: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Cubic Hermite in joint space, Eq. (8)-(9), for S segments at local fractions t.
-
-    q(s) = q_A + q_B s' + q_C s'^2 + q_D s'^3 with s' = s - s0, h = s1 - s0,
-    q_A = q0, q_B = dq/ds(s0), q_C = 3 (q1 - q0) / h^2 - (dq/ds(s1) + 2 dq/ds(s0)) / h,
-    q_D = -2 (q1 - q0) / h^3 + (dq/ds(s1) + dq/ds(s0)) / h^2 (the paper writes s_f for h).
+    """Cubic Hermite in joint space, Eq. (8)-(9) (:func:`hermite_coefficients`), for S
+    segments at local fractions t.
 
     Args:
         h: Segment lengths (S,) [m].
@@ -180,10 +222,8 @@ def hermite_segments(
     Returns:
         q (S, m, n) [rad] and dq/ds (S, m, n) [rad/m].
     """
-    hh = h[:, None]
-    dq = q1 - q0
-    qc = 3.0 * dq / hh**2 - (d1 + 2.0 * d0) / hh
-    qd = -2.0 * dq / hh**3 + (d1 + d0) / hh**2
+    _, _, qc, qd = hermite_coefficients(h, q0, q1, d0, d1)
+    hh = np.asarray(h)[:, None]
     x = (np.asarray(t)[None, :] * hh)[:, :, None]
     q = q0[:, None] + d0[:, None] * x + qc[:, None] * x**2 + qd[:, None] * x**3
     dqds = d0[:, None] + 2.0 * qc[:, None] * x + 3.0 * qd[:, None] * x**2

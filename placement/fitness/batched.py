@@ -28,6 +28,13 @@ import numpy as np
 
 from placement.fitness.approximation import CHECKS, MIN_SEGMENT, hermite_segments, march_schedule
 from placement.fitness.collision import CollisionChecker
+from placement.fitness.dynamics import (
+    InverseDynamics,
+    SplineLimits,
+    Splines,
+    base_gravity,
+    check_splines,
+)
 from placement.fitness.mvr import mvr
 from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
@@ -81,6 +88,9 @@ class BatchedResult:
             candidate, the one the level-by-level bisection meets first.
         s_fail: Arc length of that failure [m] (nan where feasible or not tied to a
             point) (P,): how far along the path the candidate got.
+        node_ammvr: The paper's AMMVR, the minimum MVR at the nodes (Eq. 23), where
+            feasible, else 0 (P,); ``fitness`` adds the check points
+            (``ApproximationOptions.ammvr_check_points``).
     """
 
     fitness: np.ndarray
@@ -88,6 +98,7 @@ class BatchedResult:
     nodes: np.ndarray
     reason: np.ndarray
     s_fail: np.ndarray
+    node_ammvr: np.ndarray | None = None
 
 
 class _Verdicts:
@@ -147,6 +158,15 @@ class BatchedEvaluator:
         self.is_node, self.s_march = march_schedule(scene.path, self.opt.march_samples)
         self.t_check = self.opt.check_points()
         self.length = scene.path.length
+        self.limits = SplineLimits.of(scene.robot, self.opt.torque_margin)
+        self._dynamics: InverseDynamics | None = None
+
+    @property
+    def dynamics(self) -> InverseDynamics:
+        """The vectorized inverse dynamics of the arm (built on first use)."""
+        if self._dynamics is None:
+            self._dynamics = InverseDynamics(self.robot)
+        return self._dynamics
 
     @property
     def checker(self) -> CollisionChecker:
@@ -291,7 +311,8 @@ class BatchedEvaluator:
         count = np.full(npop, n0)
         # Every node created belongs to the final set: keep them for the collision check.
         collide = self.scene.collision_checked
-        kept = [(cand, s_flat, q0.reshape(-1, q_start.shape[1]), dq)] if collide else []
+        keep = collide or self.opt.spline_limits or self.opt.ammvr_check_points
+        kept = [(cand, s_flat, q0.reshape(-1, q_start.shape[1]), dq)] if keep else []
         dq = dq.reshape(npop, n0, -1)
 
         # Segment queue: candidate c, and s, q, dq/ds and MVR of both ends (a, b).
@@ -349,17 +370,73 @@ class BatchedEvaluator:
             ok &= okn
             verdict.kill(c[~ok], code[~ok], sm[~ok])
             np.minimum.at(ammvr, c, np.where(ok, rvm, np.inf))
-            if collide:
+            if keep:
                 kept.append((c[ok], sm[ok], qm[ok], dm[ok]))
             live = alive[c]
             seg, sm, qm, dm, rvm = _take(seg, live), sm[live], qm[live], dm[live], rvm[live]
             left = {**seg, "sb": sm, "qb": qm, "db": dm, "rb": rvm}
             right = {**seg, "sa": sm, "qa": qm, "da": dm, "ra": rvm}
             seg = {k: np.concatenate([left[k], right[k]]) for k in seg}
-        if collide:
-            self._reject_collisions(verdict, base, kept)
+        node_ammvr = ammvr.copy()
+        if keep and np.any(alive):
+            sp = self._final_splines(alive, kept)
+            if self.opt.spline_limits:
+                self._reject_limits(verdict, base, sp, npop)
+            if collide:
+                self._reject_collisions(verdict, base, kept)
+            if self.opt.ammvr_check_points:
+                self._check_point_mvr(ammvr, alive, base, sp)
         fitness = np.where(alive, ammvr, 0.0)
-        return BatchedResult(fitness, alive, np.where(alive, count, 0), verdict.reason, verdict.s)
+        return BatchedResult(
+            fitness, alive, np.where(alive, count, 0), verdict.reason, verdict.s,
+            np.where(alive, node_ammvr, 0.0),
+        )  # fmt: skip
+
+    @staticmethod
+    def _final_splines(alive: np.ndarray, kept: list) -> Splines:
+        """The final segments of the candidates alive (every node created is final)."""
+        c = np.concatenate([k[0] for k in kept])
+        live = alive[c]
+        sp, _ = Splines.from_nodes(
+            c[live],
+            np.concatenate([k[1] for k in kept])[live],
+            np.concatenate([k[2] for k in kept])[live],
+            np.concatenate([k[3] for k in kept])[live],
+        )
+        return sp
+
+    def _reject_limits(self, verdict: _Verdicts, base: Pose, sp: Splines, npop: int) -> None:
+        """Marks dead the candidates whose spline breaks a joint range, speed, acceleration
+        or torque limit between the nodes (:func:`placement.fitness.dynamics.check_splines`,
+        torques by the vectorized Newton-Euler pass)."""
+        gravity = base_gravity(self.robot, base.rot)
+
+        def torques(c, q, qd, qdd):
+            return self.dynamics.torques(q, qd, qdd, gravity[c])
+
+        out = check_splines(
+            sp, npop, self.scene.speed_law, self.length, self.limits, torques, self.t_check
+        )
+        bad = np.nonzero(out.code)[0]
+        verdict.kill(bad, out.code[bad], out.s[bad])
+
+    def _check_point_mvr(self, ammvr, alive, base: Pose, sp: Splines) -> None:
+        """Lowers each live candidate's AMMVR to the smallest MVR at the deviation check
+        points of its final segments (as the serial
+        :func:`placement.fitness.evaluation.check_point_mvr`)."""
+        live = alive[sp.c]
+        if not np.any(live):
+            return
+        c = sp.c[live]
+        q, dq = hermite_segments(
+            (sp.sb - sp.sa)[live], sp.qa[live], sp.qb[live], sp.da[live], sp.db[live],
+            self.t_check,
+        )  # fmt: skip
+        m, n = len(self.t_check), q.shape[-1]
+        rows = np.repeat(c, m)
+        _, jac = self.kin.forward_jacobian(q.reshape(-1, n), base[rows])
+        r = mvr(jac, np.einsum("kij,kj->ki", jac, dq.reshape(-1, n)), self.scene.weights)
+        np.minimum.at(ammvr, rows, r)
 
     def _reject_collisions(self, verdict: _Verdicts, base: Pose, kept: list) -> None:
         """Marks dead the feasible candidates whose motion touches the cell or itself.

@@ -61,6 +61,7 @@ from typing import Any
 import numpy as np
 
 from placement.errors import NoTrajectoryError, OptionError, RobotModelError
+from placement.fitness.approximation import hermite_coefficients
 from placement.fitness.problem import Problem
 from placement.path.speed_law import ConstantSpeed, SpeedLaw, Trapezoidal
 from placement.robot.model import Robot
@@ -254,13 +255,9 @@ class _Spline:
 
     @classmethod
     def of(cls, s: np.ndarray, q: np.ndarray, dq: np.ndarray) -> _Spline:
-        # The coefficients of placement.fitness.approximation.hermite_segments.
         h = np.diff(s)
-        hh = h[:, None]
-        dqn = q[1:] - q[:-1]
-        c = 3.0 * dqn / hh**2 - (dq[1:] + 2.0 * dq[:-1]) / hh
-        d = -2.0 * dqn / hh**3 + (dq[1:] + dq[:-1]) / hh**2
-        return cls(s[:-1], h, dq[:-1], c, d)
+        _, b, c, d = hermite_coefficients(h, q[:-1], q[1:], dq[:-1], dq[1:])
+        return cls(s[:-1], h, b, c, d)
 
     def derivatives(self, k: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """q' (P, n) and q'' (P, n) at local offsets x (P,) [m] of segments k (P,)."""
@@ -274,7 +271,7 @@ class _Spline:
         return k, np.clip(s - self.s0[k], 0.0, self.h[k])
 
 
-def _quadratic_roots(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> list[np.ndarray]:
+def quadratic_roots(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> list[np.ndarray]:
     """Real roots of a x^2 + b x + c (NaN where none), the linear case included."""
     with np.errstate(all="ignore"):
         disc = b * b - 4.0 * a * c
@@ -301,9 +298,9 @@ def _points(sp: _Spline, length: float, samples: int) -> tuple[np.ndarray, np.nd
     with np.errstate(all="ignore"):
         cands = [np.where(np.abs(d) > 0.0, -c / (3.0 * d), np.nan)]  # vertex of q'
     # Up ramp: f = q' + 2 s q'' = (B + 4 C s0) + (6 C + 12 D s0) x + 15 D x^2.
-    cands += _quadratic_roots(15.0 * d, 6.0 * c + 12.0 * d * s0, b + 4.0 * c * s0)
+    cands += quadratic_roots(15.0 * d, 6.0 * c + 12.0 * d * s0, b + 4.0 * c * s0)
     # Down ramp: g = 2 (L - s) q'' - q' = (4 C R - B) + (12 D R - 6 C) x - 15 D x^2.
-    cands += _quadratic_roots(-15.0 * d, 12.0 * d * rem - 6.0 * c, 4.0 * c * rem - b)
+    cands += quadratic_roots(-15.0 * d, 12.0 * d * rem - 6.0 * c, 4.0 * c * rem - b)
     x = np.concatenate([np.broadcast_to(v, (nseg, n)) for v in cands], axis=1)  # (S, 7 n)
     inside = np.isfinite(x) & (x > 0.0) & (x < sp.h[:, None])
     rows, cols = np.nonzero(inside)

@@ -20,9 +20,17 @@ from placement.fitness.approximation import (
     approximate,
     free_base,
     hermite,
+    hermite_segments,
     node_mvr,
 )
 from placement.fitness.collision import CollisionChecker
+from placement.fitness.dynamics import (
+    SplineLimits,
+    Splines,
+    base_gravity,
+    check_splines,
+    mj_inverse_torques,
+)
 from placement.fitness.mvr import condition_number, manipulability, mvr
 from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
@@ -97,7 +105,9 @@ class Evaluation:
 
     Attributes:
         feasible: All node checks passed and the tolerances were met.
-        ammvr: min of the node MVRs (Eq. 23); 0 when infeasible (Eq. 25).
+        ammvr: The minimum MVR along the spline: over the nodes (Eq. 23) and, by default
+            (``ApproximationOptions.ammvr_check_points``), the deviation check points of
+            every segment too; 0 when infeasible (Eq. 25).
         reason: One-line reason when infeasible, else None.
         failure: The structured failure, else None.
         base_pos: Base position [m].
@@ -110,6 +120,11 @@ class Evaluation:
             evaluation, the first path's first; the fields above are then the first
             path's, but ``feasible``, ``ammvr``, ``reason`` and ``failure`` are the cell's
             (:func:`combine`). Empty for one path.
+        node_ammvr: The paper's AMMVR, the minimum MVR at the nodes only (Eq. 23); 0
+            when infeasible.
+        ammvr_tolerance: How far ``ammvr`` may lie above the dense minimum MVR of the
+            spline (a fraction, ``ApproximationOptions.ammvr_tolerance``); None where the
+            AMMVR is the node minimum alone.
     """
 
     feasible: bool
@@ -123,6 +138,8 @@ class Evaluation:
     nodes: list[NodeReport]
     dense: DenseProfile | None = field(default=None, repr=False)
     paths: tuple[Evaluation, ...] = field(default=(), repr=False)
+    node_ammvr: float = 0.0
+    ammvr_tolerance: float | None = None
 
     @property
     def per_path(self) -> tuple[Evaluation, ...]:
@@ -151,6 +168,8 @@ class Evaluation:
         return {
             "feasible": self.feasible,
             "ammvr": self.ammvr,
+            "node_ammvr": self.node_ammvr,
+            "ammvr_tolerance": self.ammvr_tolerance,
             "reason": self.reason,
             "failed_check": self.failure.check if self.failure else None,
             "base": {"pos": self.base_pos.tolist(), "quat": self.base_quat.tolist()},
@@ -184,13 +203,15 @@ def combine(scene: Problem, evaluations: list[Evaluation]) -> Evaluation:
     bad = next((i for i, e in enumerate(evaluations) if not e.feasible), None)
     if bad is None:
         ammvr = min(e.ammvr for e in evaluations)
-        return dataclasses.replace(first, ammvr=ammvr, paths=tuple(evaluations))
+        node = min(e.node_ammvr for e in evaluations)
+        return dataclasses.replace(first, ammvr=ammvr, node_ammvr=node, paths=tuple(evaluations))
     name = scene.paths[bad].label
     e = evaluations[bad]
     return dataclasses.replace(
         first,
         feasible=False,
         ammvr=0.0,
+        node_ammvr=0.0,
         reason=f"path {bad + 1} ({name}): {e.reason}",
         failure=e.failure,
         paths=tuple(evaluations),
@@ -243,6 +264,44 @@ def node_reports(scene: Problem, nodes: list[Node]) -> list[NodeReport]:
         )
         for i, n in enumerate(nodes)
     ]
+
+
+def spline_failure(scene: Problem, base: Pose, nodes: list[Node]) -> Infeasibility | None:
+    """The first limit the spline between the nodes breaks (ranges, speeds, accelerations,
+    torques by ``mj_inverse``: :func:`placement.fitness.dynamics.check_splines`), or None."""
+    opt = scene.options
+    c = np.zeros(len(nodes), dtype=int)
+    sp, _ = Splines.from_nodes(
+        c, np.array([n.s for n in nodes]), np.array([n.q for n in nodes]),
+        np.array([n.dq_ds for n in nodes]),
+    )  # fmt: skip
+    gravity = base_gravity(scene.robot, base.rot)
+
+    def torques(cand, q, qd, qdd):
+        return mj_inverse_torques(scene.robot, q, qd, qdd, np.broadcast_to(gravity, q[:, :3].shape))
+
+    limits = SplineLimits.of(scene.robot, opt.torque_margin)
+    out = check_splines(
+        sp, 1, scene.speed_law, scene.path.length, limits, torques, opt.check_points()
+    )
+    return out.infeasibility(0)
+
+
+def check_point_mvr(scene: Problem, kinematics: Kinematics, base: Pose, nodes: list[Node]) -> float:
+    """The smallest MVR (Eq. 22, along dX/ds as :func:`node_mvr`) at the deviation check
+    points of the segments between the nodes."""
+    if len(nodes) < 2:
+        return float("inf")
+    s = np.array([n.s for n in nodes])
+    q0 = np.array([n.q for n in nodes])
+    d0 = np.array([n.dq_ds for n in nodes])
+    q, dq = hermite_segments(
+        np.diff(s), q0[:-1], q0[1:], d0[:-1], d0[1:], scene.options.check_points()
+    )
+    n = q0.shape[1]
+    _, jac = kinematics.forward_jacobian(q.reshape(-1, n), base)
+    direction = np.einsum("kij,kj->ki", jac, dq.reshape(-1, n))
+    return float(np.min(mvr(jac, direction, scene.weights)))
 
 
 def dense_profile(
@@ -316,6 +375,10 @@ def evaluate_at(
     if not approx.feasible:
         f = approx.failure
         return Evaluation(False, 0.0, f.message, f, base.pos, base.quat, q_start, name, [])
+    if scene.options.spline_limits:
+        f = spline_failure(scene, base, approx.nodes)
+        if f is not None:
+            return Evaluation(False, 0.0, f.message, f, base.pos, base.quat, q_start, name, [])
     if scene.collision_checked:
         contact = (checker or CollisionChecker(scene)).check_nodes(base, approx.nodes)
         if contact is not None:
@@ -326,10 +389,15 @@ def evaluate_at(
             return Evaluation(False, 0.0, f.message, f, base.pos, base.quat, q_start, name, [])
     reports = node_reports(scene, approx.nodes)
     profile = dense_profile(scene, kin, base, approx.nodes) if dense else None
-    ammvr = min(r.mvr for r in reports)  # Eq. (23)
+    node_ammvr = min(r.mvr for r in reports)  # Eq. (23)
+    ammvr, tol = node_ammvr, None
+    if scene.options.ammvr_check_points:
+        ammvr = min(node_ammvr, check_point_mvr(scene, kin, base, approx.nodes))
+        tol = scene.options.ammvr_tolerance
     return Evaluation(
-        True, float(ammvr), None, None, base.pos, base.quat, q_start, name, reports, profile
-    )
+        True, float(ammvr), None, None, base.pos, base.quat, q_start, name, reports, profile,
+        node_ammvr=float(node_ammvr), ammvr_tolerance=tol,
+    )  # fmt: skip
 
 
 def evaluate(

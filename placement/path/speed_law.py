@@ -51,6 +51,19 @@ class SpeedLaw(ABC):
         """Path speed sdot = ds/dt [m/s] at arc lengths ``s`` [m] (clipped to [0, L])."""
 
     @abstractmethod
+    def acceleration(self, s: ArrayLike, length: float) -> np.ndarray:
+        """Path acceleration s_ddot = d^2 s / dt^2 [m/s^2] at arc lengths ``s`` [m].
+
+        A law keeps s_ddot constant between its :meth:`breakpoints`, so that s_dot^2 is
+        affine in s there (d(s_dot^2)/ds = 2 s_ddot): the limits between the nodes
+        (:mod:`placement.fitness.dynamics`) rest on it. At a breakpoint either side's value.
+        """
+
+    @abstractmethod
+    def breakpoints(self, length: float) -> np.ndarray:
+        """Arc lengths [m] inside (0, L) where s_ddot jumps, sorted (may be empty)."""
+
+    @abstractmethod
     def time(self, s: ArrayLike, length: float) -> np.ndarray:
         """Time t [s] at which arc length ``s`` [m] (clipped to [0, L]) is reached."""
 
@@ -98,6 +111,14 @@ class ConstantSpeed(SpeedLaw):
 
     def speed(self, s: ArrayLike, length: float) -> np.ndarray:
         return _out(np.full(np.shape(s), self._v(length)))
+
+    def acceleration(self, s: ArrayLike, length: float) -> np.ndarray:
+        _check_length(length)
+        return _out(np.zeros(np.shape(s)))
+
+    def breakpoints(self, length: float) -> np.ndarray:
+        _check_length(length)
+        return np.zeros(0)
 
     def time(self, s: ArrayLike, length: float) -> np.ndarray:
         return _out(np.clip(np.asarray(s, dtype=float), 0.0, length) / self._v(length))
@@ -149,6 +170,18 @@ class Trapezoidal(SpeedLaw):
         s = np.clip(np.asarray(s, dtype=float), 0.0, L)
         # sdot^2 = 2 a s on the ramps; the cap at v is the cruise.
         return _out(np.minimum(np.sqrt(2.0 * a * np.minimum(s, L - s)), v))
+
+    def acceleration(self, s: ArrayLike, length: float) -> np.ndarray:
+        L, ta, v, a = self._params(length)
+        s = np.asarray(s, dtype=float)
+        ramp = 0.5 * v * ta
+        # +a while speeding up, -a while slowing down (the triangle's apex: the descent).
+        return _out(np.where(s < ramp, a, np.where(s >= L - ramp, -a, 0.0)))
+
+    def breakpoints(self, length: float) -> np.ndarray:
+        L, ta, v, _ = self._params(length)
+        ramp = 0.5 * v * ta
+        return np.unique([ramp, L - ramp])
 
     def time(self, s: ArrayLike, length: float) -> np.ndarray:
         L, ta, v, a = self._params(length)

@@ -16,7 +16,10 @@ A scene is a YAML file (keys below; lengths in m, angles in rad unless a key end
     mvr: {wx: [1, 1, 1, 1, 1, 1], wq: [1, 1, 1, 1, 1, 1]}   # diagonal W_x, W_q
     checks: {sigma_min: 0.001, max_nodes: 128, deviation_checks: 5, deviation_margin: 0.9,
              march_samples: 16,
-             mvr_tolerance: 0.01}               # split where the MVR dips between nodes
+             mvr_tolerance: 0.002,              # split where the MVR dips (false: never)
+             ammvr_check_points: true,          # AMMVR over the check points too
+             spline_limits: true,               # limits between the nodes, torques too
+             torque_margin: 0.98}               # defaults: ApproximationOptions
     base:                                   # the placement under study (optional)
       q_start_deg: [...]                    # start configuration q_s (free base, Fig. 2)
       pos: [x, y, z]                        # and/or a base pose; with a pose and no q_s,
@@ -276,17 +279,35 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
             "deviation_margin",
             "march_samples",
             "mvr_tolerance",
+            "ammvr_check_points",
+            "spline_limits",
+            "torque_margin",
         },
     )
+    d = ApproximationOptions(tolerance=tolerance)  # the defaults, defined there only
+    mvr_tol = d.mvr_tolerance
+    if cf.data.get("mvr_tolerance") is False:
+        mvr_tol = None  # the paper's rule: split on deviations only
+    else:
+        mvr_tol = cf.number("mvr_tolerance", mvr_tol, positive=True)
     options = ApproximationOptions(
         tolerance=tolerance,
-        sigma_min=cf.number("sigma_min", 1e-3, positive=True),
-        max_nodes=cf.integer("max_nodes", 128, maximum=100_000),
-        deviation_checks=cf.integer("deviation_checks", 5, maximum=1000),
-        deviation_margin=cf.number("deviation_margin", 0.9, positive=True),
-        march_samples=cf.integer("march_samples", 16),
-        mvr_tolerance=cf.number("mvr_tolerance", None, positive=True),
+        sigma_min=cf.number("sigma_min", d.sigma_min, positive=True),
+        max_nodes=cf.integer("max_nodes", d.max_nodes, maximum=100_000),
+        deviation_checks=cf.integer("deviation_checks", d.deviation_checks, maximum=1000),
+        deviation_margin=cf.number("deviation_margin", d.deviation_margin, positive=True),
+        march_samples=cf.integer("march_samples", d.march_samples),
+        mvr_tolerance=mvr_tol,
+        ammvr_check_points=cf.boolean("ammvr_check_points", d.ammvr_check_points),
+        spline_limits=cf.boolean("spline_limits", d.spline_limits),
+        torque_margin=cf.number("torque_margin", d.torque_margin, positive=True),
     )
+    if not 0.0 < options.torque_margin <= 1.0:
+        cf.fail(
+            "torque_margin",
+            f"must be in (0, 1], got {options.torque_margin:g}",
+            "use e.g. 0.98: the share of the torque limits the evaluated points must meet",
+        )
     if not 0.0 < options.deviation_margin <= 1.0:
         cf.fail(
             "deviation_margin",
