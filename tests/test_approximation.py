@@ -46,8 +46,18 @@ def test_dense_deviations_stay_within_tolerance(scene):
 def test_ammvr_agrees_with_the_dense_minimum_of_the_mvr(scene):
     ev = evaluate(scene)
     dense_min = ev.dense_min_mvr
-    assert abs(ev.ammvr - dense_min) <= 0.02 * dense_min
-    assert ev.ammvr == min(n.mvr for n in ev.nodes)  # Eq. (23)
+    assert ev.ammvr_tolerance == scene.options.ammvr_tolerance == 0.01
+    assert abs(ev.ammvr - dense_min) <= ev.ammvr_tolerance * dense_min
+    assert ev.node_ammvr == min(n.mvr for n in ev.nodes)  # the paper's Eq. (23)
+    assert ev.ammvr <= ev.node_ammvr
+    d = ev.to_dict()
+    assert (d["ammvr"], d["node_ammvr"], d["ammvr_tolerance"]) == (
+        ev.ammvr,
+        ev.node_ammvr,
+        ev.ammvr_tolerance,
+    )
+    paper = evaluate(_with_tolerance(scene, scene.tolerance, ammvr_check_points=False))
+    assert paper.ammvr == paper.node_ammvr == ev.node_ammvr and paper.ammvr_tolerance is None
 
 
 def test_nodes_lie_on_the_path_and_carry_the_path_velocity(scene):
@@ -184,7 +194,8 @@ def test_dense_deviations_stay_within_tolerance_for_many_candidates():
     feasible = q[BatchedEvaluator(scene).evaluate(q).feasible][:60]
     assert len(feasible) >= 40
     # With checks.mvr_tolerance the node minimum also follows the spline's MVR minimum
-    # (without it, the paper's rule, we measured up to 2.8% on these candidates).
+    # (without it, the paper's rule, we measured up to 2.8% on these candidates); by
+    # default the check points are in the AMMVR too.
     refined = dataclasses.replace(
         scene, options=dataclasses.replace(scene.options, mvr_tolerance=0.01)
     )
@@ -194,6 +205,7 @@ def test_dense_deviations_stay_within_tolerance_for_many_candidates():
         ev = evaluate_at(scene, qi, base, kinematics=kin)
         assert ev.max_position_deviation <= scene.tolerance.position
         assert ev.max_orientation_deviation <= scene.tolerance.orientation
+        assert abs(ev.ammvr - ev.dense_min_mvr) <= ev.ammvr_tolerance * ev.dense_min_mvr
         ev = evaluate_at(refined, qi, base, kinematics=kin)
         if not ev.feasible:  # a node added at an MVR dip may break a node check
             continue

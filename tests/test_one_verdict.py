@@ -8,14 +8,17 @@ that the dense replay runs alone; collisions are off in the fitness too.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import math
 
+import mujoco
 import numpy as np
 import pytest
 
 import placement.sim.validate as validate_module
 from placement.fitness.approximation import free_base
+from placement.fitness.cycle_time import ACCEL_LIMITS_NUMERIC
 from placement.fitness.evaluation import evaluate_at
 from placement.robot.kinematics import MujocoKinematics
 from placement.scene.scene import load_scene
@@ -73,13 +76,24 @@ def candidates(scene, count: int, seed: int):
     return [out[i] for i in order]
 
 
+def tightened(scene, accel: float, torque: float):
+    """The scene with its arm's acceleration and torque limits scaled (so that they bind)."""
+    robot = scene.robot
+    model = copy.copy(robot.model)
+    nid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_NUMERIC, ACCEL_LIMITS_NUMERIC)
+    adr = model.numeric_adr[nid]
+    model.numeric_data[adr : adr + robot.n] *= accel
+    robot = dataclasses.replace(robot, model=model, torque_limits=robot.torque_limits * torque)
+    return dataclasses.replace(scene, robot=robot)
+
+
 def compare(scene, pairs, monkeypatch) -> dict:
     """Fitness verdicts vs the replay's, for every candidate whose nodes exist.
 
     Returns counts: 'splines' compared, 'agree', 'fitness_only_fails' (the fitness
     rejects what the replay passes), 'replay_only_fails' (the reverse), and 'kinds' of
-    the fitness's spline failures; 'worst_margin' is the largest fraction of its limit
-    among the fitness-only failures.
+    the fitness's spline failures; each fitness-only failure is (check, value / limit (a
+    joint range: |value - bound| [rad]), reason).
     """
     monkeypatch.setattr(validate_module, "_collisions", lambda *a, **k: _stub("collisions")())
     monkeypatch.setattr(validate_module, "_closed_loop", lambda *a, **k: _stub("closed_loop")())
@@ -113,21 +127,30 @@ def compare(scene, pairs, monkeypatch) -> dict:
             out["replay_only_fails"].append((failed, [report.check(k).message for k in failed]))
         else:
             f = ev.failure
-            out["fitness_only_fails"].append((f.check, f.value / f.limit, ev.reason))
+            excess = abs(f.value - f.limit) if f.check == "joint_limit" else f.value / f.limit
+            out["fitness_only_fails"].append((f.check, excess, ev.reason))
     return out
 
 
-def _assert_one_verdict(path, count, seed, monkeypatch, min_splines):
+def _assert_one_verdict(path, count, seed, monkeypatch, min_splines, tight=None):
     scene = load_scene(path).paths[0]
+    if tight is not None:
+        scene = tightened(scene, *tight)
     res = compare(scene, candidates(scene, count, seed), monkeypatch)
     assert res["splines"] >= min_splines, res
     # Safe side, always: what the fitness accepts passes the replay.
     assert not res["replay_only_fails"], res["replay_only_fails"]
     # The other side: only the torques' documented margin (the torque between the
-    # evaluated points may be below the limit while a point is above the margin).
+    # evaluated points may be below the limit while a point is above the margin), or an
+    # exact maximum the replay's samples miss by a hair (they fall <= 0.1 % short at 1 ms).
     margin = scene.options.torque_margin
     for check, fraction, reason in res["fitness_only_fails"]:
-        assert check == "joint_torque" and margin < fraction <= 1.0 / margin, reason
+        if check == "joint_torque":
+            assert margin < fraction <= 1.0 / margin, reason
+        elif check == "joint_limit":
+            assert fraction <= 1e-4, reason  # [rad] past the bound
+        else:
+            assert 1.0 < fraction <= 1.01, reason
     assert len(res["fitness_only_fails"]) <= max(1, math.ceil(0.02 * res["splines"])), res
     return res
 
@@ -135,6 +158,18 @@ def _assert_one_verdict(path, count, seed, monkeypatch, min_splines):
 @pytest.mark.parametrize("path", SCENES, ids=[p.stem for p in SCENES])
 def test_the_fitness_and_the_replay_agree(path, monkeypatch):
     _assert_one_verdict(path, 40, 0, monkeypatch, min_splines=5)
+
+
+TIGHT = {"ur5e_dispense": (0.3, 0.3), "paper_puma560": (0.6, 0.45)}
+"""Acceleration and torque limit factors under which those limits bind on about half the
+candidates."""
+
+
+@pytest.mark.parametrize("name", sorted(TIGHT))
+def test_the_verdicts_agree_where_accelerations_and_torques_bind(name, monkeypatch):
+    path = next(p for p in SCENES if p.stem == name)
+    res = _assert_one_verdict(path, 40, 2, monkeypatch, min_splines=5, tight=TIGHT[name])
+    assert res["kinds"].get("joint_acceleration", 0) + res["kinds"].get("joint_torque", 0) >= 2
 
 
 @pytest.mark.slow

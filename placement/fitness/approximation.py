@@ -80,7 +80,9 @@ class ApproximationOptions:
             (``actuatorfrcrange``), as ``placement validate`` does
             (:mod:`placement.fitness.dynamics`); False checks the nodes only (the paper).
         torque_margin: Share of the torque limits the evaluated points of the spline must
-            meet, so that the torque between them stays within the limit.
+            meet, so that the torque between them stays within the limit. Measured on the
+            feasible candidates of the shipped scenes, the dense maximum (1 ms) exceeded the
+            evaluated one by at most 0.09 %; 0.995 leaves five times that.
     """
 
     tolerance: Tolerance
@@ -89,11 +91,11 @@ class ApproximationOptions:
     deviation_checks: int = 5
     deviation_margin: float = 0.9
     march_samples: int = 16
-    mvr_tolerance: float | None = 0.002
+    mvr_tolerance: float | None = None
     ammvr_check_points: bool = True
     ammvr_tolerance: float = 0.01
     spline_limits: bool = True
-    torque_margin: float = 0.98
+    torque_margin: float = 0.995
 
     def mid_check(self) -> int:
         """Index of the check point nearest the segment's middle, where MVR dips are tested

@@ -16,10 +16,10 @@ A scene is a YAML file (keys below; lengths in m, angles in rad unless a key end
     mvr: {wx: [1, 1, 1, 1, 1, 1], wq: [1, 1, 1, 1, 1, 1]}   # diagonal W_x, W_q
     checks: {sigma_min: 0.001, max_nodes: 128, deviation_checks: 5, deviation_margin: 0.9,
              march_samples: 16,
-             mvr_tolerance: 0.002,              # split where the MVR dips (false: never)
+             mvr_tolerance: 0.01,               # split where the MVR dips (default off)
              ammvr_check_points: true,          # AMMVR over the check points too
              spline_limits: true,               # limits between the nodes, torques too
-             torque_margin: 0.98}               # defaults: ApproximationOptions
+             torque_margin: 0.995}              # defaults: ApproximationOptions
     base:                                   # the placement under study (optional)
       q_start_deg: [...]                    # start configuration q_s (free base, Fig. 2)
       pos: [x, y, z]                        # and/or a base pose; with a pose and no q_s,
