@@ -14,6 +14,7 @@ from placement.fitness.dynamics import (
     Splines,
     base_gravity,
     check_splines,
+    check_torques,
     mj_inverse_torques,
 )
 from placement.fitness.evaluation import evaluate
@@ -83,11 +84,10 @@ def test_the_kinematic_extremes_are_exact(law):
     t = np.linspace(0.0, traj.duration, 40001)
     _, qd, qdd = traj.at_time(t)
     vmax, amax = np.abs(qd).max(axis=0), np.abs(qdd).max(axis=0)
-    t_check = scene.options.check_points()
 
     def verdict(speed, accel):
         lim = SplineLimits(robot.lower, robot.upper, speed, accel, None, 1.0)
-        return check_splines(sp, 1, law, length, lim, None, t_check)
+        return check_splines(sp, 1, law, length, lim)[0]
 
     vmax, amax = vmax + 1e-9, amax + 1e-9  # a joint that keeps still: no rounding verdict
     assert verdict(vmax * 1.001, amax * 1.001).code[0] == 0
@@ -119,7 +119,7 @@ def test_a_joint_range_crossed_between_nodes_is_found():
     upper = robot.upper.copy()
     upper[j] = 0.5 * (q[:, j].max() + node_q[:, j].max())
     lim = SplineLimits(robot.lower, upper, robot.speed_limits, None, None, 1.0)
-    out = check_splines(sp, 1, scene.speed_law, scene.path.length, lim, None, np.array([0.5]))
+    out, _ = check_splines(sp, 1, scene.speed_law, scene.path.length, lim)
     fail = out.infeasibility(0)
     assert fail.check == "joint_limit" and fail.joint == j and fail.value > upper[j]
 
@@ -136,15 +136,27 @@ def test_torques_are_held_to_the_margin():
 
     t_check = scene.options.check_points()
     lim = SplineLimits(robot.lower, robot.upper, robot.speed_limits, None, robot.torque_limits, 1.0)
-    assert (
-        check_splines(sp, 1, scene.speed_law, scene.path.length, lim, torques, t_check).code[0] == 0
-    )
-    # Every segment: both ends and the check points, at least.
-    assert seen[0] >= len(sp.c) * (2 + len(t_check))
+
+    def verdict(limits):
+        out, points = check_splines(sp, 1, scene.speed_law, scene.path.length, limits)
+        assert out.code[0] == 0
+        check_torques(points, out, np.ones(1, dtype=bool), limits, torques, t_check)
+        return out
+
+    assert verdict(lim).code[0] == 0
+    # Every segment: both ends and the middle check point, at least; far below the
+    # limits (stage 1), not the other check points.
+    assert len(seen) == 1 and seen[0] >= len(sp.c) * 3
     traj = SplineTrajectory(nodes, scene.path.length, scene.speed_law)
     t = np.linspace(0.0, traj.duration, 4001)
     q, qd, qdd = traj.at_time(t)
     peak = np.abs(mj_inverse_torques(robot, q, qd, qdd, np.broadcast_to(gravity, (len(t), 3))))
     tight = dataclasses.replace(lim, torque=peak.max(axis=0) * 0.99)
-    out = check_splines(sp, 1, scene.speed_law, scene.path.length, tight, torques, t_check)
-    assert out.infeasibility(0).check == "joint_torque"
+    seen.clear()
+    fail = verdict(tight).infeasibility(0)
+    assert fail.check == "joint_torque" and "N m exceeds" in fail.message
+    # Near the limit, the other check points are evaluated too.
+    near = dataclasses.replace(lim, torque=peak.max(axis=0) * 1.004)
+    seen.clear()
+    assert verdict(near).code[0] == 0 and len(seen) == 2
+    assert seen[1] == len(sp.c) * (len(t_check) - 1)

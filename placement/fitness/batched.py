@@ -34,6 +34,7 @@ from placement.fitness.dynamics import (
     Splines,
     base_gravity,
     check_splines,
+    check_torques,
 )
 from placement.fitness.mvr import mvr
 from placement.fitness.problem import Problem
@@ -379,11 +380,17 @@ class BatchedEvaluator:
             seg = {k: np.concatenate([left[k], right[k]]) for k in seg}
         node_ammvr = ammvr.copy()
         if keep and np.any(alive):
+            # The cheaper checks first: kinematic limits, collisions, then the torques.
             sp = self._final_splines(alive, kept)
             if self.opt.spline_limits:
-                self._reject_limits(verdict, base, sp, npop)
+                failure, points = check_splines(
+                    sp, npop, self.scene.speed_law, self.length, self.limits
+                )
+                self._kill(verdict, failure)
             if collide:
                 self._reject_collisions(verdict, base, kept)
+            if self.opt.spline_limits:
+                self._reject_torques(verdict, base, failure, points)
             if self.opt.ammvr_check_points:
                 self._check_point_mvr(ammvr, alive, base, sp)
         fitness = np.where(alive, ammvr, 0.0)
@@ -405,20 +412,22 @@ class BatchedEvaluator:
         )
         return sp
 
-    def _reject_limits(self, verdict: _Verdicts, base: Pose, sp: Splines, npop: int) -> None:
-        """Marks dead the candidates whose spline breaks a joint range, speed, acceleration
-        or torque limit between the nodes (:func:`placement.fitness.dynamics.check_splines`,
-        torques by the vectorized Newton-Euler pass)."""
+    @staticmethod
+    def _kill(verdict: _Verdicts, failure) -> None:
+        bad = np.nonzero(failure.code)[0]
+        verdict.kill(bad, failure.code[bad], failure.s[bad])
+
+    def _reject_torques(self, verdict: _Verdicts, base: Pose, failure, points) -> None:
+        """Marks dead the candidates alive whose torques break a limit between the nodes
+        (:func:`placement.fitness.dynamics.check_torques`, by the vectorized Newton-Euler
+        pass)."""
         gravity = base_gravity(self.robot, base.rot)
 
         def torques(c, q, qd, qdd):
             return self.dynamics.torques(q, qd, qdd, gravity[c])
 
-        out = check_splines(
-            sp, npop, self.scene.speed_law, self.length, self.limits, torques, self.t_check
-        )
-        bad = np.nonzero(out.code)[0]
-        verdict.kill(bad, out.code[bad], out.s[bad])
+        check_torques(points, failure, verdict.alive, self.limits, torques, self.t_check)
+        self._kill(verdict, failure)
 
     def _check_point_mvr(self, ammvr, alive, base: Pose, sp: Splines) -> None:
         """Lowers each live candidate's AMMVR to the smallest MVR at the deviation check

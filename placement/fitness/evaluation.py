@@ -29,6 +29,7 @@ from placement.fitness.dynamics import (
     Splines,
     base_gravity,
     check_splines,
+    check_torques,
     mj_inverse_torques,
 )
 from placement.fitness.mvr import condition_number, manipulability, mvr
@@ -266,24 +267,28 @@ def node_reports(scene: Problem, nodes: list[Node]) -> list[NodeReport]:
     ]
 
 
-def spline_failure(scene: Problem, base: Pose, nodes: list[Node]) -> Infeasibility | None:
-    """The first limit the spline between the nodes breaks (ranges, speeds, accelerations,
-    torques by ``mj_inverse``: :func:`placement.fitness.dynamics.check_splines`), or None."""
+def spline_failure(
+    scene: Problem, base: Pose, nodes: list[Node], *, torques: bool = True
+) -> Infeasibility | None:
+    """The first limit the spline between the nodes breaks, or None: the joint ranges,
+    speeds and accelerations (exact), then with ``torques`` the torques by ``mj_inverse``
+    (:mod:`placement.fitness.dynamics`)."""
     opt = scene.options
     c = np.zeros(len(nodes), dtype=int)
     sp, _ = Splines.from_nodes(
         c, np.array([n.s for n in nodes]), np.array([n.q for n in nodes]),
         np.array([n.dq_ds for n in nodes]),
     )  # fmt: skip
-    gravity = base_gravity(scene.robot, base.rot)
-
-    def torques(cand, q, qd, qdd):
-        return mj_inverse_torques(scene.robot, q, qd, qdd, np.broadcast_to(gravity, q[:, :3].shape))
-
     limits = SplineLimits.of(scene.robot, opt.torque_margin)
-    out = check_splines(
-        sp, 1, scene.speed_law, scene.path.length, limits, torques, opt.check_points()
-    )
+    out, points = check_splines(sp, 1, scene.speed_law, scene.path.length, limits)
+    if out.code[0] == 0 and torques:
+        gravity = base_gravity(scene.robot, base.rot)
+
+        def tau(cand, q, qd, qdd):
+            g = np.broadcast_to(gravity, (len(q), 3))
+            return mj_inverse_torques(scene.robot, q, qd, qdd, g)
+
+        check_torques(points, out, np.ones(1, dtype=bool), limits, tau, opt.check_points())
     return out.infeasibility(0)
 
 
@@ -375,8 +380,10 @@ def evaluate_at(
     if not approx.feasible:
         f = approx.failure
         return Evaluation(False, 0.0, f.message, f, base.pos, base.quat, q_start, name, [])
+    # The limits between the nodes, the torques last: after the collisions, as the
+    # batched evaluator (the costliest check on the fewest candidates).
     if scene.options.spline_limits:
-        f = spline_failure(scene, base, approx.nodes)
+        f = spline_failure(scene, base, approx.nodes, torques=False)
         if f is not None:
             return Evaluation(False, 0.0, f.message, f, base.pos, base.quat, q_start, name, [])
     if scene.collision_checked:
@@ -386,6 +393,10 @@ def evaluate_at(
                 "collision", contact.s, -1, contact.depth, scene.collisions.margin,
                 f"collision at {contact.message}",
             )  # fmt: skip
+            return Evaluation(False, 0.0, f.message, f, base.pos, base.quat, q_start, name, [])
+    if scene.options.spline_limits:
+        f = spline_failure(scene, base, approx.nodes)
+        if f is not None:
             return Evaluation(False, 0.0, f.message, f, base.pos, base.quat, q_start, name, [])
     reports = node_reports(scene, approx.nodes)
     profile = dense_profile(scene, kin, base, approx.nodes) if dense else None
