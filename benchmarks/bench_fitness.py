@@ -1,7 +1,9 @@
 """Fitness-evaluation benchmark: serial reference vs batched, measured side by side.
 
-Run by hand (not a test):  python benchmarks/bench_fitness.py [--quick]
-Its output is pasted into docs/performance.md.
+Run by hand (not a test):  python benchmarks/bench_fitness.py [--quick] [--paper-checks]
+Its output is pasted into docs/performance.md. Section (e) prints the cost of the checks
+beyond the paper (the limits between the nodes, the AMMVR over the check points) on every
+shipped scene, on and off side by side; ``--paper-checks`` runs (a)-(d) with them off.
 """
 
 from __future__ import annotations
@@ -29,6 +31,73 @@ from placement.scene.scene import load_scene  # noqa: E402
 from placement.search.ga import GaSettings, run_ga  # noqa: E402
 
 SCENE = ROOT / "scenes" / "paper_puma560.yaml"
+PAPER_CHECKS = {"spline_limits": False, "ammvr_check_points": False}
+"""The options that turn the checks beyond the paper off (the node checks of Eq. 14-16)."""
+
+
+def with_options(scene, **options):
+    return dataclasses.replace(scene, options=dataclasses.replace(scene.options, **options))
+
+
+def search_samples(scene, count: int, seed: int):
+    """Candidates as the search draws them: genes of the scene's optimizer mode, a quarter
+    uniform over its box, the rest near the stored placement (q_start (M, n), base (M,))."""
+    from placement.fitness.approximation import free_base
+    from placement.geometry.pose import Pose
+    from placement.robot.kinematics import MujocoKinematics
+    from placement.search.base_modes import make_mode
+
+    rng = np.random.default_rng(seed)
+    cfg, p = scene.optimizer, scene.placement
+    mode = make_mode(scene, cfg.mode, constraints=cfg.constraints, floor=cfg.floor)
+    if cfg.mode == "free":
+        x0 = np.asarray(p.q_start, dtype=float)
+    else:
+        uv = mode.spec.mount.T @ (np.asarray(p.pos) - np.array([0.0, 0.0, mode.spec.height]))
+        x0 = np.array([uv[0], uv[1], 2.0 * np.arctan2(p.quat[3], p.quat[0])])
+    span = mode.upper - mode.lower
+    x = rng.uniform(mode.lower, mode.upper, (count, len(x0)))
+    near = count - count // 4
+    scale = rng.choice([0.005, 0.02, 0.08], size=(near, 1))
+    x[:near] = np.clip(x0 + scale * span * rng.normal(size=(near, len(x0))), mode.lower, mode.upper)
+    if cfg.mode == "free":
+        kin = MujocoKinematics(scene.robot)
+        bases = [free_base(scene.path, kin, xi) for xi in x]
+        return x, Pose(np.array([b.pos for b in bases]), np.array([b.rot for b in bases]))
+    cand = mode.candidates(x)
+    return cand.q_start, cand.base
+
+
+def new_checks_cost(quick: bool) -> None:
+    """(e): CPU time of the batched evaluator per population, the new checks off / on."""
+    count = 200 if quick else 1000
+    print(
+        f"\n## (e) the checks beyond the paper, batched, {count} search-drawn candidates per "
+        "scene, CPU time per call (best of 3)"
+    )
+    print(
+        f"{'scene':>24} {'feasible':>9} {'paper':>9} {'+limits':>9} {'+ammvr cp':>10} "
+        f"{'limits x':>9} {'both x':>7}"
+    )
+    for path in sorted((ROOT / "scenes").glob("*.yaml")):
+        scene = load_scene(path).paths[0]
+        q, base = search_samples(scene, count, 7)
+        times, feasible = [], 0.0
+        for opts in (PAPER_CHECKS, {"ammvr_check_points": False}, {}):
+            ev = BatchedEvaluator(with_options(scene, **opts))
+            ev.evaluate(q[:50], base[:50])  # warm the path cache
+            best = np.inf
+            for _ in range(3):
+                t = time.process_time()
+                out = ev.evaluate(q, base)
+                best = min(best, time.process_time() - t)
+            times.append(best)
+            feasible = out.feasible.mean()
+        print(
+            f"{path.stem:>24} {100 * feasible:>8.1f}% {1e3 * times[0]:>7.0f}ms "
+            f"{1e3 * times[1]:>7.0f}ms {1e3 * times[2]:>8.0f}ms "
+            f"{times[1] / times[0]:>9.2f} {times[2] / times[0]:>7.2f}"
+        )
 
 
 def with_tolerance(scene, position: float, orientation: float):
@@ -112,9 +181,19 @@ def c_level_cost(scene, rows: int = 20000) -> tuple[float, float]:
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="small sizes, for a smoke run")
+    ap.add_argument(
+        "--paper-checks", action="store_true",
+        help="(a)-(d) with the node checks alone (no limits between the nodes, AMMVR at the nodes)",
+    )  # fmt: skip
+    ap.add_argument("--only-new-checks", action="store_true", help="section (e) alone")
     args = ap.parse_args()
+    if args.only_new_checks:
+        new_checks_cost(args.quick)
+        return
     gens = 20 if args.quick else 500
     scene = load_scene(SCENE)
+    if args.paper_checks:
+        scene = with_options(scene, **PAPER_CHECKS)
     print(
         f"# bench_fitness on {SCENE.name}: tolerance {scene.tolerance.position * 1e3:g} mm / "
         f"{np.degrees(scene.tolerance.orientation):g} deg, numpy {np.__version__}, "
@@ -246,6 +325,7 @@ def main() -> None:
         f"floor at the batch C cost: {per_eval * batch[1] * 1e6:.0f} us/eval "
         f"= {1 / (per_eval * batch[1]):.0f} evals/s on one core; measured {batched_rate:.0f}"
     )
+    new_checks_cost(args.quick)
 
 
 if __name__ == "__main__":

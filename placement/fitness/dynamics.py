@@ -25,13 +25,15 @@ one-sided values, which bound the replay's central differences there.
 
 Joint torques tau = M(q) q_ddot + c(q, q_dot) + g(q) (+ armature q_ddot + damping q_dot,
 as ``mj_inverse`` with constraints off) have no closed-form extremes. They are evaluated at
-both one-sided ends of every piece (where the acceleration jumps), at each joint's
-acceleration vertex, and at the segment's deviation check points, and held to
-``ApproximationOptions.torque_margin`` of the limit, the measured gap between those points
-and the dense maximum (docs/performance.md). The serial reference computes them with
-``mj_inverse`` row by row (:func:`mj_inverse_torques`); the batched evaluator with
-:class:`InverseDynamics`, a recursive Newton-Euler pass vectorized over rows (held to
-``mj_inverse`` by the tests).
+both one-sided ends of every piece (where the acceleration jumps), at the vertices where a
+joint's |q_ddot| peaks inside a piece, and at the middle deviation check point; where that
+comes within :data:`TORQUE_SCREEN` of the margin, at the other check points too. They are
+held to ``ApproximationOptions.torque_margin`` of the limit, above the measured gap between
+those points and the dense maximum (docs/performance.md). They run last (after the
+collisions), on the candidates that pass every cheaper check. The serial reference
+computes them with ``mj_inverse`` row by row (:func:`mj_inverse_torques`); the batched
+evaluator with :class:`InverseDynamics`, a recursive Newton-Euler pass vectorized over rows
+(held to ``mj_inverse`` by the tests).
 """
 
 from __future__ import annotations
