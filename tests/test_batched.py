@@ -59,9 +59,10 @@ def test_batched_equals_serial_on_600_candidates(path):
     assert feasible >= 12  # the mix must exercise the feasible path too
 
 
-def _assert_batched_is_serial(scene, q, base) -> int:
-    """The batched verdicts, AMMVR, node counts and failure reasons are the serial
-    reference's for every candidate; returns the feasible count."""
+def _assert_batched_is_serial(scene, q, base, kinds: dict | None = None) -> int:
+    """The batched verdicts, AMMVR (and the paper's node AMMVR), node counts and failure
+    reasons are the serial reference's for every candidate; returns the feasible count
+    (and counts the agreeing failure kinds in ``kinds``)."""
     batched = BatchedEvaluator(scene).evaluate(q, base)
     kin = MujocoKinematics(scene.robot)
     feasible = agree = 0
@@ -69,16 +70,34 @@ def _assert_batched_is_serial(scene, q, base) -> int:
         ref = evaluate_at(scene, q[i], base[i], kinematics=kin, dense=False)
         assert batched.feasible[i] == ref.feasible, (i, ref.reason)
         assert abs(batched.fitness[i] - ref.fitness) <= 1e-9
+        assert abs(batched.node_ammvr[i] - (ref.node_ammvr if ref.feasible else 0.0)) <= 1e-9
         assert (batched.reason[i] == 0) == ref.feasible
         if ref.feasible:
             feasible += 1
             assert batched.nodes[i] == len(ref.nodes)
         else:
-            agree += CHECKS[batched.reason[i]] == ref.failure.check
+            same = CHECKS[batched.reason[i]] == ref.failure.check
+            agree += same
+            if same and kinds is not None:
+                kinds[ref.failure.check] = kinds.get(ref.failure.check, 0) + 1
     # The batched bisection runs breadth first, the serial one depth first: a candidate
     # with several failures may name another first, but most have one.
     assert agree >= 0.9 * (len(q) - feasible), (agree, len(q) - feasible)
     return feasible
+
+
+def test_batched_equals_serial_where_accelerations_and_torques_bind():
+    """The limits between the nodes: the batched Newton-Euler torques and the serial
+    mj_inverse ones give the same verdicts (the UR5e with tightened limits)."""
+    from test_one_verdict import candidates, tightened
+
+    scene = tightened(load_scene(SCENES_BY_NAME["ur5e_dispense"]).paths[0], 0.3, 0.3)
+    pairs = candidates(scene, 150, 4)
+    q = np.array([p[0] for p in pairs])
+    base = Pose(np.array([p[1].pos for p in pairs]), np.array([p[1].rot for p in pairs]))
+    kinds: dict = {}
+    assert _assert_batched_is_serial(scene, q, base, kinds) >= 10
+    assert kinds.get("joint_acceleration", 0) >= 10 and kinds.get("joint_torque", 0) >= 2, kinds
 
 
 def test_free_base_default_matches_explicit_base():

@@ -239,6 +239,10 @@ def _replay_passes(scene, base, nodes) -> bool:
 def seeded(request):
     """>= 200 seeded candidates that pass every check but collisions, with their nodes."""
     scene = load_scene(PAPER if request.param == "paper" else PIPE)
+    # The collision verdicts alone: no limits between the nodes (tests/test_dynamics.py).
+    scene = dataclasses.replace(
+        scene, options=dataclasses.replace(scene.options, spline_limits=False)
+    )
     blind = dataclasses.replace(scene, collisions=None)
     rng = np.random.default_rng(7)
     make = _paper_candidates if request.param == "paper" else _pipe_candidates
