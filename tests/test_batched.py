@@ -91,12 +91,14 @@ def test_batched_equals_serial_where_accelerations_and_torques_bind():
     mj_inverse ones give the same verdicts (the UR5e with tightened limits)."""
     from test_one_verdict import candidates, tightened
 
-    scene = tightened(load_scene(SCENES_BY_NAME["ur5e_dispense"]).paths[0], 0.3, 0.3)
-    pairs = candidates(scene, 150, 4)
-    q = np.array([p[0] for p in pairs])
-    base = Pose(np.array([p[1].pos for p in pairs]), np.array([p[1].rot for p in pairs]))
+    shipped = load_scene(SCENES_BY_NAME["ur5e_dispense"]).paths[0]
     kinds: dict = {}
-    assert _assert_batched_is_serial(scene, q, base, kinds) >= 10
+    for accel, torque in ((0.3, 1.0), (1.0, 0.25)):  # each binding in turn
+        scene = tightened(shipped, accel, torque)
+        pairs = candidates(scene, 100, 4)
+        q = np.array([p[0] for p in pairs])
+        base = Pose(np.array([p[1].pos for p in pairs]), np.array([p[1].rot for p in pairs]))
+        assert _assert_batched_is_serial(scene, q, base, kinds) >= 5
     assert kinds.get("joint_acceleration", 0) >= 10 and kinds.get("joint_torque", 0) >= 2, kinds
 
 
