@@ -16,24 +16,33 @@ from placement.fitness.problem import Problem
 from placement.fitness.trajectory import Placed
 from placement.geometry.pose import Pose
 
-REPLAYED_FAILURES = ("joint_speed", "collision")
+REPLAYED_FAILURES = (
+    "joint_limit",
+    "joint_speed",
+    "joint_acceleration",
+    "joint_torque",
+    "collision",
+)
 """Fitness verdicts that the replay checks itself (a placement rejected so is replayed)."""
 
 
 def _relaxed(scene: Problem) -> Problem:
-    """The scene without the node checks the replay makes itself (speeds, collisions)."""
+    """The scene without the checks the replay makes itself: node speeds, the limits
+    between the nodes (ranges, speeds, accelerations, torques) and collisions."""
     robot = dataclasses.replace(scene.robot, speed_limits=np.full(scene.robot.n, np.inf))
-    return dataclasses.replace(scene, robot=robot, collisions=None)
+    options = dataclasses.replace(scene.options, spline_limits=False)
+    return dataclasses.replace(scene, robot=robot, options=options, collisions=None)
 
 
 def scene_placement(scene: Problem) -> tuple[Placed, str | None]:
     """The scene's own placement and the nodes of its spline, as ``validate`` replays it.
 
     The nodes come from :func:`placement.fitness.evaluation.evaluate`. When the fitness rejects
-    the placement, the nodes are derived again with the two node checks that the replay
-    makes itself (joint speed, collisions) switched off, so that a placement rejected for
-    either is still replayed and the failing check named with its figures. With a base
-    pose and no branch, that picks the best IK branch feasible without those two checks.
+    the placement, the nodes are derived again with the checks that the replay makes
+    itself (speeds, the limits between the nodes, collisions) switched off, so that a
+    placement rejected for any of them is still replayed and the failing check named with
+    its figures. With a base pose and no branch, that picks the best IK branch feasible
+    without those checks.
 
     Args:
         scene: A scene with a ``base:`` placement.
