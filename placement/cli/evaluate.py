@@ -62,7 +62,8 @@ def format_evaluation(scene: Scene, ev: Evaluation) -> str:
     lines += [
         f"feasible   yes, {len(ev.nodes)} nodes",
         cycle_line(cycle_time(scene, ev)),
-        f"AMMVR      {ev.ammvr:.6f}   (dense min MVR along the spline {ev.dense_min_mvr:.6f})",
+        f"AMMVR      {ev.ammvr:.6f}   (nodes and check points; the paper's node value "
+        f"{ev.node_ammvr:.6f}, the dense minimum MVR along the spline {ev.dense_min_mvr:.6f})",
         f"deviation  max {ev.max_position_deviation * 1e3:.4f} mm, "
         f"{deg(ev.max_orientation_deviation):.5f} deg (dense)",
         "",

@@ -133,6 +133,8 @@ def format_summary(res: OptimizationResult, written: list[Path]) -> str:
         f"final       AMMVR {ev.ammvr:.6f}  ratio "
         + (f"{res.ratio:.4f}" if np.isfinite(res.ratio) else "-")
         + f"  (best at generation {res.best_generation})",
+        f"            over the nodes and check points; the paper's node value {ev.node_ammvr:.6f}, "
+        f"the dense minimum {ev.dense_min_mvr:.6f}",
         f"nodes       {len(ev.nodes)}" + (f"  branch {st.branch}" if st.branch else ""),
         deviation_line(ev.max_position_deviation, ev.max_orientation_deviation),
         f"base pos    [{', '.join(f'{v:.4f}' for v in st.pos)}] m",
