@@ -9,8 +9,9 @@ from typing import Any
 import numpy as np
 
 from placement.errors import UsageError
-from placement.fitness.cycle_time import CycleTime, cell_cycle_time, cycle_time, cycle_times
+from placement.fitness.cycle_time import CycleTime, cell_cycle_time
 from placement.fitness.evaluation import Evaluation, evaluate
+from placement.fitness.time_optimal import placements_of, resolve, timed_cycle_times
 from placement.scene.scene import Scene, load_scene
 
 
@@ -39,6 +40,7 @@ def cycle_line(ct: CycleTime) -> str:
         f"cycle      constant {ct.constant_speed * 1e3:.4g} mm/s -> {ct.constant_time:.3f} s "
         f"(joint {c.joint + 1} {c.check}); trapezoid {ct.trapezoid_speed * 1e3:.4g} mm/s, "
         f"{accel}-> {ct.trapezoid_time:.3f} s (joint {t.joint + 1} {t.check})"
+        + ("" if ct.time_optimal_time is None else f"; time-optimal {ct.time_optimal_time:.3f} s")
     )
 
 
@@ -61,7 +63,7 @@ def format_evaluation(scene: Scene, ev: Evaluation) -> str:
         return "\n".join(lines)
     lines += [
         f"feasible   yes, {len(ev.nodes)} nodes",
-        cycle_line(cycle_time(scene, ev)),
+        cycle_line(timed_cycle_times(scene, ev)[0]),
         f"AMMVR      {ev.ammvr:.6f}   (dense min MVR along the spline {ev.dense_min_mvr:.6f})",
         f"deviation  max {ev.max_position_deviation * 1e3:.4f} mm, "
         f"{deg(ev.max_orientation_deviation):.5f} deg (dense)",
@@ -87,10 +89,12 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
             "q_start_deg, or pass --q-start"
         )
     ev = evaluate(scene, q)
+    if ev.feasible:  # a time_optimal speed law is timed for this placement
+        scene = resolve(scene, placements_of(scene, ev))
     if args.json:
         extra: dict[str, Any] = {}
         if ev.feasible:
-            times = cycle_times(scene, ev)
+            times = timed_cycle_times(scene, ev)
             extra["cycle_time"] = {
                 "paths": [t.to_dict() for t in times],
                 "cell": cell_cycle_time(times).to_dict(),
@@ -101,11 +105,12 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
             f"== path {k}: {p.label}\n{format_evaluation(p, e)}"
             for k, (p, e) in enumerate(zip(scene.paths, ev.paths, strict=True), 1)
         ]
-        total = cell_cycle_time(cycle_times(scene, ev)) if ev.feasible else None
+        total = cell_cycle_time(timed_cycle_times(scene, ev)) if ev.feasible else None
         verdict = (
             f"cell       AMMVR {ev.ammvr:.6f} (the smallest of "
             + ", ".join(f"{e.ammvr:.6f}" for e in ev.paths)
             + f"); paths at the fastest trapezoids {total.trapezoid_time:.2f} s"
+            + f", time-optimal {total.time_optimal_time:.2f} s"
             + " (the moves between them not counted)"
             if total is not None
             else f"cell       INFEASIBLE: {ev.reason}"

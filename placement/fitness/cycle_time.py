@@ -135,6 +135,8 @@ class CycleTime:
         trapezoid_limit: What binds in it.
         accel_limited: Whether the model gives acceleration limits (without them only the
             joint speeds bind and the trapezoid is the constant speed, a = inf).
+        time_optimal_time: The time-optimal traversal [s] (toppra, with the torques:
+            :mod:`placement.fitness.time_optimal` fills it in), or None when not computed.
     """
 
     length: float
@@ -147,6 +149,7 @@ class CycleTime:
     trapezoid_ramp: float
     trapezoid_limit: Limit
     accel_limited: bool = True
+    time_optimal_time: float | None = None
 
     def constant_law(self) -> SpeedLaw:
         """The constant-speed profile as a scene speed law (s_dot = v*)."""
@@ -178,6 +181,9 @@ class CycleTime:
                 "ramp": self.trapezoid_ramp,
                 "limit": self.trapezoid_limit.to_dict(),
             },
+            "time_optimal": None
+            if self.time_optimal_time is None
+            else {"time": self.time_optimal_time},
         }
 
 
@@ -190,17 +196,21 @@ class CellCycleTime:
         trapezoid_time: Sum of the paths' trapezoid times and the moves [s].
         moves_time: The moves between the paths included in both [s] (0: not counted).
         paths: Number of paths.
+        time_optimal_time: Sum of the paths' time-optimal times and the moves [s], None
+            unless every path has one.
     """
 
     constant_time: float
     trapezoid_time: float
     moves_time: float
     paths: int
+    time_optimal_time: float | None = None
 
     def to_dict(self) -> dict[str, Any]:
         return {
             "constant_time": self.constant_time,
             "trapezoid_time": self.trapezoid_time,
+            "time_optimal_time": self.time_optimal_time,
             "moves_time": self.moves_time,
             "paths": self.paths,
         }
@@ -236,6 +246,9 @@ def cell_cycle_time(times: Sequence[CycleTime], *, moves: Sequence[float] = ()) 
         float(sum(t.trapezoid_time for t in times)) + extra,
         extra,
         len(times),
+        None
+        if any(t.time_optimal_time is None for t in times)
+        else float(sum(t.time_optimal_time for t in times)) + extra,
     )
 
 

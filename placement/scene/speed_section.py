@@ -5,11 +5,20 @@ Schema (YAML), also accepted as ``path.speed_law``::
     speed: {type: constant, duration: 5.0}            # T [s], speed L/T
     speed: {type: constant, speed: 1.0}               # sdot [m/s], T = L/speed
     speed: {type: trapezoidal, duration: 6.0, accel_fraction: 0.2}
+    speed: {type: time_optimal}                       # as fast as the limits allow
+    speed: {type: time_optimal, max_speed_mm_s: 200, rest: true}
 
 ``constant`` takes exactly one of ``duration`` [s] and ``speed`` [m/s]; the paper's s(t) = t
 is ``speed: 1.0``. ``trapezoidal`` accelerates uniformly over ``accel_fraction * duration``
 [s], cruises, and decelerates symmetrically; accel_fraction in (0, 0.5], 0.5 being a
-triangular profile. All numbers must be > 0; over the scene's path the traversal must take
+triangular profile. ``time_optimal`` (beyond the paper) is the fastest traversal of the
+placement's spline within the joint speed, acceleration and torque limits, by toppra
+(:mod:`placement.fitness.time_optimal`); optional ``max_speed`` [m/s] (or
+``max_speed_mm_s``) bounds the path speed, and ``rest: true`` starts and stops at rest
+(default false: the end speeds are free within the limits, as the constant law's). Its
+timing depends on the placement, so the scene holds a marker law that the search scores
+without the joint-speed check and that ``evaluate``, ``validate`` and ``render`` time for
+the placement at hand. All numbers must be > 0; over the scene's path the traversal must take
 from :data:`MIN_DURATION` to :data:`MAX_DURATION` (1 ms to 1 h: the replay of ``placement
 validate`` samples every millisecond), and accel_fraction must be at least
 :data:`MIN_ACCEL_FRACTION`. Unknown keys are errors (with a ``did you mean`` hint). Errors
@@ -22,6 +31,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
+from placement.fitness.time_optimal import TimeOptimalSpeed
 from placement.path.speed_law import ConstantSpeed, SpeedLaw, Trapezoidal
 from placement.scene.fields import Fields, bound_text
 
@@ -50,6 +60,7 @@ SPEED_EXAMPLE = "{type: constant, duration: 5.0}"
 _FIELDS = {
     "constant": ("duration", "speed"),
     "trapezoidal": ("duration", "accel_fraction"),
+    "time_optimal": ("max_speed", "max_speed_mm_s", "rest"),
 }
 
 
@@ -64,6 +75,14 @@ def speed_law_from_fields(f: Fields) -> SpeedLaw:
     """
     kind = f.choice("type", tuple(_FIELDS))
     f.check_keys({"type", *_FIELDS[kind]}, context=f"type {kind}")
+    if kind == "time_optimal":
+        top = f.number(
+            "max_speed",
+            scale={"_mm_s": 1e-3},
+            positive=True,
+            fix="give the largest path speed, e.g. max_speed_mm_s: 200",
+        )
+        return f.construct(TimeOptimalSpeed, top, rest=f.boolean("rest", False))
     if kind == "constant":
         given = [k for k in ("duration", "speed") if k in f.data]
         if len(given) != 1:
@@ -109,8 +128,8 @@ def check_timing(f: Fields, law: SpeedLaw | None, length: float) -> None:
         law: The law read from ``f``; None checks nothing.
         length: The path's length [m].
     """
-    if law is None:
-        return
+    if law is None or (isinstance(law, TimeOptimalSpeed) and not law.resolved):
+        return  # timed per placement
     duration = law.duration(length)
     if MIN_DURATION <= duration <= MAX_DURATION:
         return

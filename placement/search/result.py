@@ -10,9 +10,10 @@ from typing import Any
 
 import numpy as np
 
-from placement.fitness.cycle_time import cell_cycle_time, cycle_times
+from placement.fitness.cycle_time import cell_cycle_time
 from placement.fitness.evaluation import Evaluation
 from placement.fitness.problem import Problem
+from placement.fitness.time_optimal import timed_cycle_times
 from placement.search.base_modes import Stored
 from placement.search.config import OptimizerConfig
 from placement.search.engine import GaHistory
@@ -217,7 +218,7 @@ def _cycle_time_dict(scene: Problem, ev: Evaluation) -> dict[str, Any] | None:
     and the cell's sum (the moves between paths not included); None when infeasible."""
     if not ev.feasible:
         return None
-    times = cycle_times(scene, ev)
+    times = timed_cycle_times(scene, ev)
     return {
         "paths": [t.to_dict() for t in times],
         "cell": cell_cycle_time(times).to_dict(),
