@@ -84,6 +84,10 @@ def cmd_render(args: argparse.Namespace) -> int:
                 "--compare: not for a scene with several paths; fix: render each on its own"
             )
         placements = [source_placements(main, scene)]
+    from placement.fitness.time_optimal import resolve
+
+    # A time_optimal speed law is timed by the main placement (a --compare side follows it).
+    scene = resolve(scene, placements[0] if scene.other_paths else placements[-1])
     captions = [f"{s.label}: AMMVR {s.ammvr:.4f}" for s in sources]
     options = {"width": args.width, "height": args.height, "camera": args.camera}
     try:

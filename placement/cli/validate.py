@@ -65,6 +65,33 @@ def _load(path_text: str, force: bool = False) -> tuple[Any, Any, str | None]:
     return scene, source_placements(source, scene), None
 
 
+def _time_optimal(scene: Any, placements: list[Any]) -> tuple[Any, Any]:
+    """The scene with a ``time_optimal`` speed law timed for its placements (the replay
+    follows that profile), and a function that adds every path's time-optimal traversal
+    time to a report's ``cycle_time`` (:mod:`placement.fitness.time_optimal`)."""
+    import dataclasses
+
+    from placement.fitness.time_optimal import resolve, traversal
+
+    resolved = resolve(scene, placements)
+    times = [traversal(p, x).time for p, x in zip(scene.paths, placements, strict=True)]
+
+    def one(r: Any, t: float) -> Any:
+        if r.cycle_time is None:
+            return r
+        return dataclasses.replace(
+            r, cycle_time=dataclasses.replace(r.cycle_time, time_optimal_time=t)
+        )
+
+    def add(report: Any) -> Any:
+        if hasattr(report, "reports"):  # a cell
+            reports = tuple(one(r, t) for r, t in zip(report.reports, times, strict=True))
+            return dataclasses.replace(report, reports=reports)
+        return one(report, times[0])
+
+    return resolved, add
+
+
 def cmd_validate(args: argparse.Namespace) -> int:
     """``placement validate``: replay and check a placement (every path of a multi-path
     scene, and the moves between); exit 1 when a check fails."""
@@ -78,6 +105,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
         else:
             print(f"FAIL: {note}")
         return 1
+    scene, report_times = _time_optimal(scene, placements)
     tracking = None if args.tracking_tolerance is None else args.tracking_tolerance * 1e-3
     placed = placements[0]
     try:
@@ -90,6 +118,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
             )  # fmt: skip
     except (TypeError, ValueError) as exc:
         raise _usage(f"{args.source}: {exc}") from None
+    report = report_times(report)
     if args.json:
         out: dict[str, Any] = {"source": args.source, "note": note}
         if not scene.other_paths:
@@ -101,6 +130,14 @@ def cmd_validate(args: argparse.Namespace) -> int:
         print(json.dumps({**out, **report.to_dict()}, indent=2, allow_nan=False))
     else:
         print(format_cell_report(report) if scene.other_paths else format_report(report))
+        cts = [r.cycle_time for r in getattr(report, "reports", (report,))]
+        if all(c is not None and c.time_optimal_time is not None for c in cts):
+            law = type(scene.speed_law).__name__
+            print(
+                "time-optimal traversal (toppra: joint speeds, accelerations, torques) "
+                + " + ".join(f"{c.time_optimal_time:.3f}" for c in cts)
+                + f" s; replayed under {law}"
+            )
         if note:
             print(f"note: {note}")
     return 0 if report.passed else 1

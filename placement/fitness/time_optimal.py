@@ -2,10 +2,11 @@
 
 A feasible placement fixes the joint spline q(s) (the cubic Hermite of Eq. 8-9 through its
 nodes, in arc length s [m]); this module finds the fastest s(t) along it within the joint
-speed limits (``Robot.speed_limits``, Eq. 16), the joint acceleration limits (:func:`placement.fitness.cycle_time.joint_accel_limits`, when the model gives
-them), the joint torque limits (finite ``Robot.torque_limits``: inverse dynamics by
-``mj_inverse`` with the base-frame gravity ``base.rot.T g``, as the validation's replay)
-and an optional bound on the path speed s_dot [m/s]. The time-optimal path
+speed limits (``Robot.speed_limits``, Eq. 16), the joint acceleration limits
+(:func:`placement.fitness.cycle_time.joint_accel_limits`, when the model gives them), the
+joint torque limits (finite ``Robot.torque_limits``: inverse dynamics by ``mj_inverse``
+with the base-frame gravity ``base.rot.T g``, as the validation's replay) and an optional
+bound on the path speed s_dot [m/s]. The time-optimal path
 parameterization is toppra's (reachability analysis, Pham & Pham 2018), on a grid of
 :data:`GRID_PER_SEGMENT` intervals per spline segment (at least :data:`GRID_POINTS` in
 all) with a point just before every

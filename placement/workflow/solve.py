@@ -28,6 +28,7 @@ import numpy as np
 from placement.errors import NoTrajectoryError, OptionError
 from placement.fitness.evaluation import Evaluation
 from placement.fitness.problem import Problem
+from placement.fitness.time_optimal import resolve
 from placement.fitness.trajectory import Placed
 from placement.geometry.pose import Pose
 from placement.search import optimize as search
@@ -81,11 +82,13 @@ def placed_paths_of(problem: Problem, evaluation: Evaluation) -> list[Placed]:
 
 
 def replay(problem: Problem, evaluation: Evaluation, **options: Any) -> Report:
-    """Validates one evaluated placement (every path of a multi-path problem)."""
+    """Validates one evaluated placement (every path of a multi-path problem; a
+    ``time_optimal`` speed law replayed as timed for this placement)."""
     if problem.other_paths:
-        return validate_cell(problem, placed_paths_of(problem, evaluation), **options)
+        placed = placed_paths_of(problem, evaluation)
+        return validate_cell(resolve(problem, placed), placed, **options)
     p = placed_of(problem, evaluation)
-    return validate_path(problem, p.q_start, p.base, p.nodes, **options)
+    return validate_path(resolve(problem, p), p.q_start, p.base, p.nodes, **options)
 
 
 def first_failure(report: Report) -> tuple[str, str]:
