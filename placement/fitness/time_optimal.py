@@ -43,6 +43,7 @@ import dataclasses
 import itertools
 import logging
 import math
+import numbers
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -404,7 +405,11 @@ def spline_traversal(
         raise OptionError("nodes", "need >= 2 nodes with s (N,), q and dq/ds (N, n)", "check them")
     if abs(s[0]) > 1e-12 or not np.all(np.diff(s) > 0.0):
         raise OptionError("nodes", "s must start at 0 and increase", "check the nodes")
-    if isinstance(grid_per_segment, bool) or int(grid_per_segment) != grid_per_segment < 1:
+    if (
+        isinstance(grid_per_segment, bool)
+        or not isinstance(grid_per_segment, numbers.Integral)
+        or grid_per_segment < 1
+    ):
         raise OptionError("grid_per_segment", f"{grid_per_segment!r}", "give an integer >= 1")
     length = float(s[-1])
     spline = CubicHermiteSpline(s, q, dq)
