@@ -26,6 +26,7 @@ from placement.errors import OptionError, UsageError
 from placement.files import check_output_file
 from placement.fitness.evaluators import EVALUATORS
 from placement.scene.digest import scene_digest
+from placement.scene.joint_margin import format_margin, smallest_margin
 from placement.scene.scene import Scene, load_scene
 from placement.scene.writeback import write_outputs
 from placement.search.base_modes import MODES
@@ -109,6 +110,12 @@ def deviation_line(position: float, orientation: float) -> str:
     return f"deviation   max {p}, {o} (dense)"
 
 
+def _asked_margin(scene: Any) -> float:
+    """The scene's ``checks.joint_margin`` [rad] (0: the paper's)."""
+    full = getattr(scene, "full_robot", None)
+    return 0.0 if full is None else float(np.max(scene.robot.lower - full.lower))
+
+
 def format_summary(res: OptimizationResult, written: list[Path]) -> str:
     """The short final table printed on stdout."""
     ev, ini, cfg = res.best.evaluation, res.initial_best.evaluation, res.config
@@ -137,6 +144,7 @@ def format_summary(res: OptimizationResult, written: list[Path]) -> str:
         f"base pos    [{', '.join(f'{v:.4f}' for v in st.pos)}] m",
         f"base quat   [{', '.join(f'{v:.6f}' for v in st.quat)}] (w, x, y, z)",
         f"q_start     [{', '.join(f'{v:.3f}' for v in np.degrees(ev.q_start))}] deg",
+        format_margin(smallest_margin(res.scene, ev), _asked_margin(res.scene)),
         f"budget      {res.generations}{asked} generations run (stop: {res.stop_reason}), "
         f"{res.evaluations} evaluations ({res.candidate_evaluations} candidates), "
         f"{res.wall_time_s:.2f} s",

@@ -105,7 +105,9 @@ def cmd_validate(args: argparse.Namespace) -> int:
         else:
             print(f"FAIL: {note}")
         return 1
-    scene, report_times = _time_optimal(scene, placements)
+    from placement.scene.joint_margin import true_limits
+
+    scene, report_times = _time_optimal(true_limits(scene), placements)
     tracking = None if args.tracking_tolerance is None else args.tracking_tolerance * 1e-3
     placed = placements[0]
     try:

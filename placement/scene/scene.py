@@ -16,7 +16,8 @@ A scene is a YAML file (keys below; lengths in m, angles in rad unless a key end
     mvr: {wx: [1, 1, 1, 1, 1, 1], wq: [1, 1, 1, 1, 1, 1]}   # diagonal W_x, W_q
     checks: {sigma_min: 0.001, max_nodes: 128, deviation_checks: 5, deviation_margin: 0.9,
              march_samples: 16,
-             mvr_tolerance: 0.01}               # split where the MVR dips between nodes
+             mvr_tolerance: 0.01,               # split where the MVR dips between nodes
+             joint_margin_deg: 0}               # off the limits: placement.scene.joint_margin
     base:                                   # the placement under study (optional)
       q_start_deg: [...]                    # start configuration q_s (free base, Fig. 2)
       pos: [x, y, z]                        # and/or a base pose; with a pose and no q_s,
@@ -59,7 +60,8 @@ from placement.robot.ik import FAMILY_NUMERICS, analytic_ik, ik_family
 from placement.robot.model import Robot
 from placement.robot.urdf import ToolFrame
 from placement.scene.cell_section import workcell_from_dict
-from placement.scene.fields import LENGTH, Fields
+from placement.scene.fields import ANGLE, LENGTH, Fields
+from placement.scene.joint_margin import narrowed
 from placement.scene.optimizer_section import optimizer_from_dict
 from placement.scene.path_section import path_from_dict
 from placement.scene.speed_section import check_timing, speed_law_from_dict
@@ -92,10 +94,13 @@ class Scene(Problem):
         optimizer: The search settings of the ``optimizer:`` section (defaults where the
             section is silent).
         raw: The parsed YAML (the write-back edits the file's text, not this).
+        full_robot: The robot with its true joint ranges; ``robot`` is it narrowed by
+            ``checks.joint_margin_deg`` (:mod:`placement.scene.joint_margin`).
     """
 
     optimizer: OptimizerConfig = field(default_factory=OptimizerConfig)
     raw: dict[str, Any] = field(default_factory=dict, repr=False)
+    full_robot: Robot | None = field(default=None, repr=False)
 
 
 def _fields(file: FilePath, prefix: str, data: Any, allowed: set[str] | None) -> Fields:
@@ -276,8 +281,16 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
             "deviation_margin",
             "march_samples",
             "mvr_tolerance",
+            "joint_margin",
+            "joint_margin_deg",
         },
     )
+    full_robot = robot
+    margin = cf.number("joint_margin", 0.0, minimum=0.0, units=ANGLE)
+    try:
+        robot = narrowed(robot, margin)
+    except RobotModelError as exc:
+        raise SceneError(f"{file}: {exc}") from None
     options = ApproximationOptions(
         tolerance=tolerance,
         sigma_min=cf.number("sigma_min", 1e-3, positive=True),
@@ -420,4 +433,5 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
         workcell=workcell,
         optimizer=optimizer,
         raw=raw,
+        full_robot=full_robot,
     )

@@ -31,6 +31,7 @@ from placement.fitness.problem import Problem
 from placement.fitness.time_optimal import resolve
 from placement.fitness.trajectory import Placed
 from placement.geometry.pose import Pose
+from placement.scene.joint_margin import true_limits
 from placement.search import optimize as search
 from placement.search.config import OptimizerConfig
 from placement.search.engine import GenerationStats
@@ -84,6 +85,7 @@ def placed_paths_of(problem: Problem, evaluation: Evaluation) -> list[Placed]:
 def replay(problem: Problem, evaluation: Evaluation, **options: Any) -> Report:
     """Validates one evaluated placement (every path of a multi-path problem; a
     ``time_optimal`` speed law replayed as timed for this placement)."""
+    problem = true_limits(problem)  # a joint margin narrows the search, not the replay
     if problem.other_paths:
         placed = placed_paths_of(problem, evaluation)
         return validate_cell(resolve(problem, placed), placed, **options)
