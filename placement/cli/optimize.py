@@ -110,6 +110,21 @@ def deviation_line(position: float, orientation: float) -> str:
     return f"deviation   max {p}, {o} (dense)"
 
 
+def _objective_lines(res: OptimizationResult) -> list[str]:
+    """With objective cycle_time: the answer's time and AMMVR, and the AMMVR-optimal
+    base's, so that the trade-off shows."""
+    o = res.objective
+    if not o:
+        return []
+    a = o["ammvr_optimal"]
+    return [
+        f"objective   cycle_time: time-optimal traversal {o['time_optimal_time']:.3f} s, "
+        f"AMMVR {o['ammvr']:.6f} ({o['timed']} placements timed, {o['wall_time_s']:.1f} s)",
+        f"            the AMMVR-optimal base: {a['time_optimal_time']:.3f} s, AMMVR "
+        f"{a['ammvr']:.6f}, base pos [{', '.join(f'{v:.4f}' for v in a['pos'])}] m",
+    ]
+
+
 def _asked_margin(scene: Any) -> float:
     """The scene's ``checks.joint_margin`` [rad] (0: the paper's)."""
     full = getattr(scene, "full_robot", None)
@@ -145,6 +160,7 @@ def format_summary(res: OptimizationResult, written: list[Path]) -> str:
         f"base quat   [{', '.join(f'{v:.6f}' for v in st.quat)}] (w, x, y, z)",
         f"q_start     [{', '.join(f'{v:.3f}' for v in np.degrees(ev.q_start))}] deg",
         format_margin(smallest_margin(res.scene, ev), _asked_margin(res.scene)),
+        *_objective_lines(res),
         f"budget      {res.generations}{asked} generations run (stop: {res.stop_reason}), "
         f"{res.evaluations} evaluations ({res.candidate_evaluations} candidates), "
         f"{res.wall_time_s:.2f} s",
@@ -190,6 +206,7 @@ def overrides(args: argparse.Namespace) -> dict[str, Any]:
         "mode": args.mode,
         "elitism": args.elitism,
         "init": args.init,
+        "objective": args.objective,
     }
     for key in INT_FLAGS + FLOAT_FLAGS:
         v = getattr(args, key)
@@ -369,6 +386,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress or notes on stderr")
     p.add_argument("--method", help=f"search: {' | '.join(METHODS)}")
     p.add_argument("--mode", help=f"base mode: {' | '.join(MODES)}")
+    p.add_argument(
+        "--objective",
+        help="ammvr (the paper's, default) | cycle_time (the shortest time-optimal traversal)",
+    )
     p.add_argument(
         "--init",
         help="generation 0: feasible (redraw infeasible members; default) | random (the paper's)",

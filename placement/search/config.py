@@ -22,6 +22,7 @@ The scene section (all keys optional; read by :mod:`placement.scene.optimizer_se
       init_rounds: 10
       top: 1                # how many distinct placements to report
       min_distance: 0.1     # [m] between the base positions of those placements
+      objective: ammvr      # ammvr (the paper's) | cycle_time (placement.search.objectives)
       constraints: {base_z: [lo, hi], max_tilt_deg: 20}           # free mode
       floor: {height: 0.0, mount: floor, region: {box: {x: [lo, hi], y: [lo, hi]}},
               yaw_deg: [-180, 180]}                               # floor mode
@@ -84,6 +85,8 @@ class OptimizerConfig:
             dimension).
         constraints: Base constraints of the free mode.
         floor: Plane and region of the floor mode (required by mode 'floor').
+        objective: 'ammvr' (the paper's, Eq. 24) or 'cycle_time' (the shortest
+            time-optimal traversal, :mod:`placement.search.objectives`).
     """
 
     method: str = "multistart"
@@ -106,6 +109,7 @@ class OptimizerConfig:
     local_iterations: int | None = None
     constraints: FreeConstraints = field(default_factory=FreeConstraints)
     floor: FloorSpec | None = None
+    objective: str = "ammvr"
 
 
 INITS = ("feasible", "random")
@@ -124,7 +128,13 @@ def option_problem(name: str, v: Any) -> tuple[str, str] | None:
     def is_num(x: Any) -> bool:
         return not isinstance(x, bool) and isinstance(x, numbers.Real) and bool(np.isfinite(x))
 
-    choices = {"method": METHODS, "mode": MODES, "init": INITS, "coding": CODINGS}
+    choices = {
+        "method": METHODS,
+        "mode": MODES,
+        "init": INITS,
+        "coding": CODINGS,
+        "objective": ("ammvr", "cycle_time"),
+    }
     minimum = {
         "population": 2,
         "generations": 1,

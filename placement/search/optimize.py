@@ -46,6 +46,7 @@ from placement.search.de import de_population_size, run_de
 from placement.search.engine import ARCHIVE, GaResult, GenerationStats
 from placement.search.ga import GaSettings, run_ga
 from placement.search.multistart import LocalRun, MultistartResult, run_multistart
+from placement.search.objectives import with_cycle_time
 from placement.search.result import (
     AGREEMENT,
     RUNNER_UPS,
@@ -363,4 +364,7 @@ def optimize(
         samples=found.samples if isinstance(found, MultistartResult) else 0,
     )
     note = budget_note(out, int(np.count_nonzero(base_mode.lower < base_mode.upper)))
-    return dataclasses.replace(out, notes=(*out.notes, note)) if note else out
+    out = dataclasses.replace(out, notes=(*out.notes, note)) if note else out
+    if cfg.objective == "cycle_time":  # beyond the paper: the fastest base, from this search
+        out = with_cycle_time(problem, cfg, out, evaluator=score.kind)
+    return out

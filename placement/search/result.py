@@ -82,6 +82,9 @@ class OptimizationResult:
             ``best`` (:class:`placement.workflow.solve.Verdict`, set by the workflow above
             this layer; None when the result was not validated). Anything with a
             ``to_dict()`` method is written to the result file's ``validation`` field.
+        objective: With ``optimizer.objective: cycle_time``, the outcome of that objective
+            (:meth:`placement.search.objectives.CycleTimeOutcome.to_dict`: the answer's
+            time-optimal time and the AMMVR-optimal base's), else None.
     """
 
     scene: Problem = field(repr=False)
@@ -105,6 +108,7 @@ class OptimizationResult:
     population: int = 0
     samples: int = 0
     validation: Any = field(default=None, repr=False)
+    objective: dict[str, Any] | None = None
 
     @property
     def feasible(self) -> bool:
@@ -174,6 +178,7 @@ class OptimizationResult:
             "runner_ups": [c.to_dict() for c in self.runner_ups],
             "date": self.date,
             **({"validation": self.validation.to_dict()} if self.validation is not None else {}),
+            **({"objective": self.objective} if self.objective is not None else {}),
         }
 
 
