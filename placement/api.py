@@ -33,7 +33,9 @@ from placement.errors import OptionError, PlacementError, SceneError
 from placement.fitness.evaluation import Evaluation, evaluate
 from placement.fitness.evaluators import EVALUATORS
 from placement.fitness.problem import Problem
+from placement.fitness.time_optimal import resolve
 from placement.fitness.trajectory import Placed
+from placement.scene.joint_margin import true_limits
 from placement.scene.scene import Scene, load_scene
 from placement.search.config import OptimizerConfig, with_options
 from placement.search.engine import GenerationStats
@@ -179,10 +181,12 @@ def validate(
         several paths gives a :class:`~placement.sim.validate.CellReport` (each path, and
         the joint moves between them).
     """
+    scene = true_limits(scene)  # a joint margin narrows the search, not the replay
     if scene.other_paths:
-        return validate_cell(scene, placed_paths(scene, placement), **options)
+        sides = placed_paths(scene, placement)
+        return validate_cell(resolve(scene, sides), sides, **options)
     p = placed(scene, placement)
-    return validate_path(scene, p.q_start, p.base, p.nodes, **options)
+    return validate_path(resolve(scene, p), p.q_start, p.base, p.nodes, **options)
 
 
 def render(
@@ -212,6 +216,7 @@ def render(
     sides: list[Any] = [side(scene, placement)]
     if compare is not None:
         sides.insert(0, side(scene, compare))
+    scene = resolve(scene, sides[-1])  # a time_optimal law: timed by the main placement
     video = render_video(scene, sides, out_path, **options) if out_path is not None else None
     if poster is not None:
         keep = ("width", "height", "camera", "captions")

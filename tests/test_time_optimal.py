@@ -194,3 +194,13 @@ def test_validate_replays_a_time_optimal_scene_within_acceleration_and_torque_li
     assert rep["duration"] == pytest.approx(rep["cycle_time"]["time_optimal"]["time"], rel=1e-3)
     assert 0.99 <= checks["joint_acceleration"]["figures"]["max_fraction"] <= 1.0 + REPLAY_TOL
     assert rep["duration"] < rep["cycle_time"]["constant"]["time"]
+
+
+def test_api_validate_replays_the_profile_and_true_limits():
+    from placement import api
+
+    scene = load_scene(TO_SCENE)
+    report = api.validate(scene)
+    assert report.passed
+    want = traversal(scene, placements_of(scene, evaluate(scene))[0]).time
+    assert report.duration == pytest.approx(want, rel=1e-9)
