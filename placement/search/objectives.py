@@ -12,11 +12,14 @@ so it is not a population fitness: the search runs in three stages on top of the
 search (:func:`placement.search.optimize.optimize`, which also gives the AMMVR-optimal
 base to compare with):
 
-1. screen: ``samples`` uniform draws of the box scored by the batched fitness; the
-   :data:`SCREEN_FACTOR` x ``starts`` best-AMMVR feasible draws that lie apart
-   (:func:`placement.search.multistart.distinct`), with the AMMVR search's answer and its
-   other basins, are evaluated by the serial reference and timed by toppra (the AMMVR is
-   a good screen: the larger the velocity ratio, the slower the joints for a TCP speed);
+1. screen: ``samples`` uniform draws of the box scored by the batched fitness;
+   :data:`SCREEN_FACTOR` x ``starts`` feasible draws spread over the feasible set (a
+   seeded random order, pairwise apart: :func:`placement.search.multistart.distinct`),
+   with the AMMVR search's answer and its other basins, are evaluated by the serial
+   reference and timed by toppra. The AMMVR does not rank them: on the cut scene the
+   fastest base has AMMVR 0.725 where the best is 0.814, and two mirror bases of equal
+   AMMVR run in 2.80 s and 3.81 s (the path's direction matters to the time, not to
+   the velocity ratio);
 2. refine: the :data:`FINALISTS` fastest are refined by a local CMA-ES on T itself
    (serial reference and toppra per candidate; infeasible candidates are penalized),
    ``local_iterations`` iterations each (when not set: the AMMVR search's, at most
@@ -59,7 +62,7 @@ __all__ = [
 
 OBJECTIVES = ("ammvr", "cycle_time")
 """ammvr: the paper's (Eq. 24); cycle_time: the shortest time-optimal traversal."""
-SCREEN_FACTOR = 2
+SCREEN_FACTOR = 4
 """Screened draws per local search of the AMMVR search's budget (``starts``)."""
 FINALISTS = 3
 """Screened placements refined by a local search on T."""
@@ -197,7 +200,10 @@ def cycle_time_search(
     x = rng.uniform(lower, upper, (samples, lower.size))
     f = np.concatenate([mode.fitness(x[i : i + 4000]) for i in range(0, samples, 4000)])
     pool = [c.x for c in (ammvr_result.best, *ammvr_result.runner_ups) if c.evaluation.feasible]
-    pool += [x[i] for i in distinct(x, f, SCREEN_FACTOR * starts, lower, upper)]
+    # Spread over the feasible set (a seeded random priority, not the AMMVR: a fast base
+    # may have a low AMMVR, and the AMMVR search's basins are in the pool already).
+    priority = np.where(f > 0, rng.uniform(0.5, 1.0, len(f)), 0.0)
+    pool += [x[i] for i in distinct(x, priority, SCREEN_FACTOR * starts, lower, upper)]
     timer = _Timer(problem, mode)
     for p in pool:
         timer(p)
