@@ -204,3 +204,10 @@ def test_api_validate_replays_the_profile_and_true_limits():
     assert report.passed
     want = traversal(scene, placements_of(scene, evaluate(scene))[0]).time
     assert report.duration == pytest.approx(want, rel=1e-9)
+
+
+def test_evaluate_an_infeasible_placement_of_a_time_optimal_scene():
+    out = _cli("evaluate", str(TO_SCENE.relative_to(ROOT)), "--q-start", "0 0 0 0 0 0")
+    assert out.returncode == 1, out.stderr
+    assert "duration: time-optimal (no feasible placement to time)" in out.stdout
+    assert "INFEASIBLE" in out.stdout

@@ -11,7 +11,12 @@ import numpy as np
 from placement.errors import UsageError
 from placement.fitness.cycle_time import CycleTime, cell_cycle_time
 from placement.fitness.evaluation import Evaluation, evaluate
-from placement.fitness.time_optimal import placements_of, resolve, timed_cycle_times
+from placement.fitness.time_optimal import (
+    TimeOptimalSpeed,
+    placements_of,
+    resolve,
+    timed_cycle_times,
+)
 from placement.scene.scene import Scene, load_scene
 
 
@@ -44,13 +49,20 @@ def cycle_line(ct: CycleTime) -> str:
     )
 
 
+def _duration(scene: Scene) -> str:
+    """The speed law's traversal time, or what a time_optimal law without a placement is."""
+    law = scene.speed_law
+    if isinstance(law, TimeOptimalSpeed) and not law.resolved:
+        return "duration: time-optimal (no feasible placement to time)"
+    return f"duration {law.duration(scene.path.length):.3f} s"
+
+
 def format_evaluation(scene: Scene, ev: Evaluation) -> str:
     deg = np.degrees
     lines = [
         f"scene      {scene.name} ({scene.file})",
         f"robot      {scene.robot.model_path.name}  site={scene.robot.site}  ik={scene.ik}",
-        f"path       length {scene.path.length:.4f} m, "
-        f"duration {scene.speed_law.duration(scene.path.length):.3f} s",
+        f"path       length {scene.path.length:.4f} m, " + _duration(scene),
         f"tolerance  {scene.tolerance.position * 1e3:g} mm, "
         f"{deg(scene.tolerance.orientation):g} deg",
         f"q_start    [{', '.join(f'{x:.3f}' for x in deg(ev.q_start))}] deg"
