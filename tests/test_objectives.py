@@ -23,9 +23,10 @@ from placement.search.optimize import optimize, with_options
 
 ROOT = Path(__file__).resolve().parents[1]
 CUT = ROOT / "scenes" / "cut_contour_puma560.yaml"
-LONG_BEST = None
-"""T [s] of the best base a long search found on the cut scene (samples 5000, starts 10,
-local_iterations 40; measured once, see docs/method.md), set below."""
+LONG_BEST = 2.7050
+"""T [s] of the best base a long search found on the cut scene (objective cycle_time,
+samples 5000, starts 10, local_iterations 40, seed 0: 882 placements timed, 511 s; measured
+once, docs/method.md). The test's budget (500 samples, 3 starts) found 2.7123 s."""
 
 
 def test_objective_setting():
