@@ -22,6 +22,7 @@ from placement.fitness.time_optimal import (
     placements_of,
     resolve,
     spline_traversal,
+    time_optimal_times,
     traversal,
 )
 from placement.fitness.trajectory import SplineTrajectory
@@ -209,5 +210,32 @@ def test_api_validate_replays_the_profile_and_true_limits():
 def test_evaluate_an_infeasible_placement_of_a_time_optimal_scene():
     out = _cli("evaluate", str(TO_SCENE.relative_to(ROOT)), "--q-start", "0 0 0 0 0 0")
     assert out.returncode == 1, out.stderr
-    assert "duration: time-optimal (no feasible placement to time)" in out.stdout
+    assert "duration: time-optimal (not timed: no feasible placement" in out.stdout
     assert "INFEASIBLE" in out.stdout
+
+
+def test_torque_limit_beyond_gravity_has_no_traversal_and_is_reported_as_none():
+    s = np.array([0.0, 0.5, 1.0])
+    q = np.array([[0.0, 0.0], [0.2, 0.1], [0.4, 0.0]])
+    dq = np.array([[0.4, 0.2], [0.4, 0.0], [0.4, -0.2]])
+
+    def gravity(qq, qd, qdd):
+        return np.array([50.0, 0.0]) + qdd[:2]  # 50 N m at rest on joint 1
+
+    ok = spline_traversal(
+        s, q, dq, speed_limits=np.ones(2), torque_limits=np.array([60.0, np.inf]),
+        inverse_dynamics=gravity,
+    )  # fmt: skip
+    assert ok.ratios["torque"] <= 1.0 + 1e-6 and ok.binding in ("torque", "speed")
+    with pytest.raises(NoTrajectoryError, match="no traversal"):
+        spline_traversal(
+            s, q, dq, speed_limits=np.ones(2), torque_limits=np.array([4.0, np.inf]),
+            inverse_dynamics=gravity,
+        )  # fmt: skip
+    # The commands report None for such a placement instead of failing.
+    scene, ev, placed = _placed(ROOT / "scenes" / "paper_puma560.yaml")
+    weak = dataclasses.replace(
+        scene, robot=dataclasses.replace(scene.robot, torque_limits=np.full(6, 1e-3))
+    )
+    (t,) = time_optimal_times(weak, placed, cycle_times(weak, ev))
+    assert t.time_optimal_time is None and t.to_dict()["time_optimal"] is None

@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 from typing import Any
 
 import numpy as np
 
-from placement.errors import UsageError
+from placement.errors import NoTrajectoryError, UsageError
 from placement.fitness.cycle_time import CycleTime, cell_cycle_time
 from placement.fitness.evaluation import Evaluation, evaluate
 from placement.fitness.time_optimal import (
@@ -53,7 +54,7 @@ def _duration(scene: Scene) -> str:
     """The speed law's traversal time, or what a time_optimal law without a placement is."""
     law = scene.speed_law
     if isinstance(law, TimeOptimalSpeed) and not law.resolved:
-        return "duration: time-optimal (no feasible placement to time)"
+        return "duration: time-optimal (not timed: no feasible placement or no traversal)"
     return f"duration {law.duration(scene.path.length):.3f} s"
 
 
@@ -102,7 +103,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         )
     ev = evaluate(scene, q)
     if ev.feasible:  # a time_optimal speed law is timed for this placement
-        scene = resolve(scene, placements_of(scene, ev))
+        with contextlib.suppress(NoTrajectoryError):  # none within the limits: it says so
+            scene = resolve(scene, placements_of(scene, ev))
     if args.json:
         extra: dict[str, Any] = {}
         if ev.feasible:

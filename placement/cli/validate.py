@@ -71,10 +71,16 @@ def _time_optimal(scene: Any, placements: list[Any]) -> tuple[Any, Any]:
     time to a report's ``cycle_time`` (:mod:`placement.fitness.time_optimal`)."""
     import dataclasses
 
+    from placement.errors import NoTrajectoryError
     from placement.fitness.time_optimal import resolve, traversal
 
-    resolved = resolve(scene, placements)
-    times = [traversal(p, x).time for p, x in zip(scene.paths, placements, strict=True)]
+    resolved = resolve(scene, placements)  # NoTrajectoryError: no traversal of its law
+    times = []
+    for p, x in zip(scene.paths, placements, strict=True):
+        try:
+            times.append(traversal(p, x).time)
+        except NoTrajectoryError:
+            times.append(None)  # not within the limits at all: the checks will say which
 
     def one(r: Any, t: float) -> Any:
         if r.cycle_time is None:
@@ -105,9 +111,17 @@ def cmd_validate(args: argparse.Namespace) -> int:
         else:
             print(f"FAIL: {note}")
         return 1
+    from placement.errors import NoTrajectoryError
     from placement.scene.joint_margin import true_limits
 
-    scene, report_times = _time_optimal(true_limits(scene), placements)
+    try:
+        scene, report_times = _time_optimal(true_limits(scene), placements)
+    except NoTrajectoryError as exc:  # a time_optimal law with no traversal to replay
+        if args.json:
+            print(json.dumps({"source": args.source, "passed": False, "error": str(exc)}))
+        else:
+            print(f"FAIL: {exc}")
+        return 1
     tracking = None if args.tracking_tolerance is None else args.tracking_tolerance * 1e-3
     placed = placements[0]
     try:
@@ -131,15 +145,15 @@ def cmd_validate(args: argparse.Namespace) -> int:
             }
         print(json.dumps({**out, **report.to_dict()}, indent=2, allow_nan=False))
     else:
-        print(format_cell_report(report) if scene.other_paths else format_report(report))
         cts = [r.cycle_time for r in getattr(report, "reports", (report,))]
         if all(c is not None and c.time_optimal_time is not None for c in cts):
-            law = type(scene.speed_law).__name__
+            law = type(scene.speed_law).__name__  # first: the report ends with its verdict
             print(
                 "time-optimal traversal (toppra: joint speeds, accelerations, torques) "
                 + " + ".join(f"{c.time_optimal_time:.3f}" for c in cts)
                 + f" s; replayed under {law}"
             )
+        print(format_cell_report(report) if scene.other_paths else format_report(report))
         if note:
             print(f"note: {note}")
     return 0 if report.passed else 1

@@ -570,12 +570,21 @@ def time_optimal_times(
     times: Sequence[CycleTime],
 ) -> tuple[CycleTime, ...]:
     """``times`` (:func:`placement.fitness.cycle_time.cycle_times`, one per path) with their
-    ``time_optimal_time`` filled in by :func:`traversal` of each path's placement."""
+    ``time_optimal_time`` filled in by :func:`traversal` of each path's placement (None
+    where toppra finds no traversal within the limits, e.g. gravity alone beyond a torque
+    limit)."""
     items = _placed_list(problem, placements)
     return tuple(
-        dataclasses.replace(t, time_optimal_time=traversal(p, x).time)
+        dataclasses.replace(t, time_optimal_time=_time_or_none(p, x))
         for p, x, t in zip(problem.paths, items, times, strict=True)
     )
+
+
+def _time_or_none(problem: Problem, placed: Placed) -> float | None:
+    try:
+        return traversal(problem, placed).time
+    except NoTrajectoryError:
+        return None
 
 
 def placements_of(problem: Problem, evaluation: Any) -> list[Placed]:
