@@ -3,14 +3,21 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 from typing import Any
 
 import numpy as np
 
-from placement.errors import UsageError
-from placement.fitness.cycle_time import CycleTime, cell_cycle_time, cycle_time, cycle_times
+from placement.errors import NoTrajectoryError, UsageError
+from placement.fitness.cycle_time import CycleTime, cell_cycle_time
 from placement.fitness.evaluation import Evaluation, evaluate
+from placement.fitness.time_optimal import (
+    TimeOptimalSpeed,
+    placements_of,
+    resolve,
+    timed_cycle_times,
+)
 from placement.scene.scene import Scene, load_scene
 
 
@@ -39,7 +46,16 @@ def cycle_line(ct: CycleTime) -> str:
         f"cycle      constant {ct.constant_speed * 1e3:.4g} mm/s -> {ct.constant_time:.3f} s "
         f"(joint {c.joint + 1} {c.check}); trapezoid {ct.trapezoid_speed * 1e3:.4g} mm/s, "
         f"{accel}-> {ct.trapezoid_time:.3f} s (joint {t.joint + 1} {t.check})"
+        + ("" if ct.time_optimal_time is None else f"; time-optimal {ct.time_optimal_time:.3f} s")
     )
+
+
+def _duration(scene: Scene) -> str:
+    """The speed law's traversal time, or what a time_optimal law without a placement is."""
+    law = scene.speed_law
+    if isinstance(law, TimeOptimalSpeed) and not law.resolved:
+        return "duration: time-optimal (not timed: no feasible placement or no traversal)"
+    return f"duration {law.duration(scene.path.length):.3f} s"
 
 
 def format_evaluation(scene: Scene, ev: Evaluation) -> str:
@@ -47,8 +63,7 @@ def format_evaluation(scene: Scene, ev: Evaluation) -> str:
     lines = [
         f"scene      {scene.name} ({scene.file})",
         f"robot      {scene.robot.model_path.name}  site={scene.robot.site}  ik={scene.ik}",
-        f"path       length {scene.path.length:.4f} m, "
-        f"duration {scene.speed_law.duration(scene.path.length):.3f} s",
+        f"path       length {scene.path.length:.4f} m, " + _duration(scene),
         f"tolerance  {scene.tolerance.position * 1e3:g} mm, "
         f"{deg(scene.tolerance.orientation):g} deg",
         f"q_start    [{', '.join(f'{x:.3f}' for x in deg(ev.q_start))}] deg"
@@ -61,7 +76,7 @@ def format_evaluation(scene: Scene, ev: Evaluation) -> str:
         return "\n".join(lines)
     lines += [
         f"feasible   yes, {len(ev.nodes)} nodes",
-        cycle_line(cycle_time(scene, ev)),
+        cycle_line(timed_cycle_times(scene, ev)[0]),
         f"AMMVR      {ev.ammvr:.6f}   (nodes and check points; the paper's node value "
         f"{ev.node_ammvr:.6f}, the dense minimum MVR along the spline {ev.dense_min_mvr:.6f})",
         f"deviation  max {ev.max_position_deviation * 1e3:.4f} mm, "
@@ -88,10 +103,13 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
             "q_start_deg, or pass --q-start"
         )
     ev = evaluate(scene, q)
+    if ev.feasible:  # a time_optimal speed law is timed for this placement
+        with contextlib.suppress(NoTrajectoryError):  # none within the limits: it says so
+            scene = resolve(scene, placements_of(scene, ev))
     if args.json:
         extra: dict[str, Any] = {}
         if ev.feasible:
-            times = cycle_times(scene, ev)
+            times = timed_cycle_times(scene, ev)
             extra["cycle_time"] = {
                 "paths": [t.to_dict() for t in times],
                 "cell": cell_cycle_time(times).to_dict(),
@@ -102,11 +120,12 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
             f"== path {k}: {p.label}\n{format_evaluation(p, e)}"
             for k, (p, e) in enumerate(zip(scene.paths, ev.paths, strict=True), 1)
         ]
-        total = cell_cycle_time(cycle_times(scene, ev)) if ev.feasible else None
+        total = cell_cycle_time(timed_cycle_times(scene, ev)) if ev.feasible else None
         verdict = (
             f"cell       AMMVR {ev.ammvr:.6f} (the smallest of "
             + ", ".join(f"{e.ammvr:.6f}" for e in ev.paths)
             + f"); paths at the fastest trapezoids {total.trapezoid_time:.2f} s"
+            + f", time-optimal {total.time_optimal_time:.2f} s"
             + " (the moves between them not counted)"
             if total is not None
             else f"cell       INFEASIBLE: {ev.reason}"

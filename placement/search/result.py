@@ -10,9 +10,10 @@ from typing import Any
 
 import numpy as np
 
-from placement.fitness.cycle_time import cell_cycle_time, cycle_times
+from placement.fitness.cycle_time import cell_cycle_time
 from placement.fitness.evaluation import Evaluation
 from placement.fitness.problem import Problem
+from placement.fitness.time_optimal import timed_cycle_times
 from placement.search.base_modes import Stored
 from placement.search.config import OptimizerConfig
 from placement.search.engine import GaHistory
@@ -81,6 +82,9 @@ class OptimizationResult:
             ``best`` (:class:`placement.workflow.solve.Verdict`, set by the workflow above
             this layer; None when the result was not validated). Anything with a
             ``to_dict()`` method is written to the result file's ``validation`` field.
+        objective: With ``optimizer.objective: cycle_time``, the outcome of that objective
+            (:meth:`placement.search.objectives.CycleTimeOutcome.to_dict`: the answer's
+            time-optimal time and the AMMVR-optimal base's), else None.
     """
 
     scene: Problem = field(repr=False)
@@ -104,6 +108,7 @@ class OptimizationResult:
     population: int = 0
     samples: int = 0
     validation: Any = field(default=None, repr=False)
+    objective: dict[str, Any] | None = None
 
     @property
     def feasible(self) -> bool:
@@ -173,6 +178,7 @@ class OptimizationResult:
             "runner_ups": [c.to_dict() for c in self.runner_ups],
             "date": self.date,
             **({"validation": self.validation.to_dict()} if self.validation is not None else {}),
+            **({"objective": self.objective} if self.objective is not None else {}),
         }
 
 
@@ -217,7 +223,7 @@ def _cycle_time_dict(scene: Problem, ev: Evaluation) -> dict[str, Any] | None:
     and the cell's sum (the moves between paths not included); None when infeasible."""
     if not ev.feasible:
         return None
-    times = cycle_times(scene, ev)
+    times = timed_cycle_times(scene, ev)
     return {
         "paths": [t.to_dict() for t in times],
         "cell": cell_cycle_time(times).to_dict(),
