@@ -178,6 +178,14 @@ class TimeOptimalSpeed(SpeedLaw):
         i = np.clip(np.searchsorted(grid, s, side="right") - 1, 0, len(grid) - 2)
         return i, s - grid[i]
 
+    def breakpoints(self, length: float) -> np.ndarray:
+        """The profile's interior grid points [m], where toppra's constant s_ddot changes
+        (none for the marker, whose s_dot is 0 everywhere)."""
+        if self._s is None:
+            return np.zeros(0)
+        self._locate(0.0, length)
+        return self._s[1:-1].copy()
+
     def duration(self, length: float) -> float:
         self._locate(0.0, length)
         return float(self._t[-1])
