@@ -13,7 +13,7 @@ import placement.errors
 PACKAGE = Path(__file__).resolve().parents[1] / "placement"
 
 LAYERS = (
-    ("placement.errors", "placement.files"),
+    ("placement.errors", "placement.files", "placement.lock"),
     ("placement.geometry",),
     ("placement.robot",),
     ("placement.path",),

@@ -27,15 +27,21 @@ from placement.cli.main import main
 from placement.cli.progress import Progress
 from placement.errors import OutputError
 from placement.files import atomic_path, check_output_file, check_output_folder
+from placement.fitness.evaluation import evaluate
+from placement.lock import file_lock as scene_lock
+from placement.lock import lock_file
 from placement.scene import writeback
 from placement.scene.scene import load_scene
-from placement.scene.writeback import lock_file, same_value, scene_lock, two_values, write_outputs
+from placement.scene.writeback import same_value, two_values, write_outputs
 
 ROOT = Path(__file__).resolve().parents[1]
 CUT = ROOT / "scenes" / "cut_contour_puma560.yaml"
 FAST = ["--method", "ga", "--population", "10", "--generations", "2", "--init", "random"]
 FAST += ["--quiet"]
-STORED = 0.814046  # the AMMVR of the shipped scene's stored placement (%.6g)
+# The AMMVR of the shipped scene's stored placement, as the messages print it (6
+# significant digits tell it apart from the tiny runs' 0.6-0.75), computed now: the
+# refusal must name the value `placement evaluate` gives the stored base.
+STORED = f"{evaluate(load_scene(CUT), dense=False).ammvr:.6g}"
 ENV = {**os.environ, "PYTHONPATH": str(ROOT), "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
 SYS = Path("/sys")  # unwritable even for root (sysfs takes no regular files)
 

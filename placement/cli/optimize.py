@@ -19,9 +19,9 @@ from typing import Any
 import numpy as np
 
 from placement.api import check_options, validate
+from placement.cli.outputs import check_optimize_outputs, default_result
 from placement.cli.progress import Progress
 from placement.errors import OptionError, UsageError
-from placement.files import check_output_file
 from placement.fitness.evaluators import EVALUATORS
 from placement.scene.digest import scene_digest
 from placement.scene.scene import Scene, load_scene
@@ -70,8 +70,12 @@ path is checked before the search starts, exit 2 when one cannot be written):
              both values, exit 1, nothing written; --replace writes it anyway.
   MJCF       <scene stem>.placed.xml next to the written scene: the robot with its base
              body at the optimal pose.
-  result     results/<scene name>.json, or --result PATH (--json prints it); it names the
-             scene relative to itself (and absolutely) with the digest of its problem.
+  result     results/<output stem>.json (the written scene's stem), or --result PATH
+             (--json prints it); it names the scene relative to itself (and absolutely)
+             with the digest of its problem.
+  Refused before the search (exit 2): an output that names an input (the scene, unless
+  in place; its robot or cell model) or another output; a read-only file, unless
+  --force (the file's mode is kept). A symbolic link is written through to its target.
 
 Concurrent runs on one scene: the write-back holds a lock file (.<scene>.lock, next to
 it) and starts from the file as it is then, so a placement another run wrote meanwhile
@@ -246,11 +250,11 @@ def interrupted_lines(exc: SearchInterrupted) -> list[str]:
     ]
 
 
-def check_outputs(out: Path, result: Path) -> None:
-    """The scene, placed MJCF and result paths can be written (before the search)."""
-    check_output_file(out, "--output")
-    check_output_file(out.parent / f"{out.stem}.placed.xml", "placed MJCF")
-    check_output_file(result, "--result")
+def check_outputs(scene: Scene, out: Path, result: Path, *, force: bool = False) -> None:
+    """The scene, placed MJCF and result paths can be written (before the search): none
+    names an input or another output, none is read-only unless ``force``
+    (:func:`placement.cli.outputs.check_optimize_outputs`)."""
+    check_optimize_outputs(scene, out, result, force=force)
 
 
 def cmd_optimize(args: argparse.Namespace) -> int:
@@ -259,8 +263,8 @@ def cmd_optimize(args: argparse.Namespace) -> int:
     130 when interrupted."""
     scene = load_scene(args.scene)
     out = Path(args.output) if args.output else scene.file
-    result = Path(args.result) if args.result else Path("results") / f"{scene.name}.json"
-    check_outputs(out, result)
+    result = Path(args.result) if args.result else default_result(out)
+    check_outputs(scene, out, result, force=args.force)
     digest = scene_digest(scene)  # the problem as the search sees it
     if scene.collisions_disabled:
         print(
@@ -297,7 +301,9 @@ def cmd_optimize(args: argparse.Namespace) -> int:
     res = validated(scene, res, quiet=args.quiet)
     if res is None:
         return 1
-    done = write_outputs(scene, res, out, result, replace=args.replace, digest=digest)
+    done = write_outputs(
+        scene, res, out, result, replace=args.replace, force=args.force, digest=digest
+    )
     if done.refused:
         print(f"placement: {done.message}", file=sys.stderr)
         return 1
@@ -322,12 +328,19 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--output", metavar="PATH", help="write the updated scene here (default: in place)"
     )
-    p.add_argument("--result", metavar="PATH", help="result JSON (default results/<name>.json)")
+    p.add_argument(
+        "--result", metavar="PATH", help="result JSON (default results/<output stem>.json)"
+    )
     p.add_argument("--json", action="store_true", help="print the result JSON instead of a table")
     p.add_argument(
         "--replace",
         action="store_true",
         help="in place: write the placement found even if the stored one scores better",
+    )
+    p.add_argument(
+        "--force",
+        action="store_true",
+        help="replace read-only output files (their mode is kept)",
     )
     p.add_argument("--quiet", action="store_true", help="no progress or notes on stderr")
     p.add_argument("--method", help=f"search: {' | '.join(METHODS)}")

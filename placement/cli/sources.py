@@ -97,20 +97,8 @@ def load_source(path_text: str, role: str, *, force: bool = False) -> tuple[Sour
         if kind == "changed" and not force:
             raise ResultError(message)
         warn(message if kind == "unknown" else f"--force: {message.split('; fix:')[0]}")
-    try:
-        q = np.asarray(result["q_start"], dtype=float)
-        pos = np.asarray(result["base"]["pos"], dtype=float)
-        quat = np.asarray(result["base"]["quat"], dtype=float)
-    except (KeyError, TypeError, ValueError):
-        raise UsageError(
-            f"{path}: q_start/base: malformed (need q_start [n], base {{pos [3], quat [4]}}); "
-            "fix: re-run `placement optimize`"
-        ) from None
-    if q.shape != (scene.robot.n,) or pos.shape != (3,) or quat.shape != (4,):
-        raise UsageError(
-            f"{path}: q_start/base: wrong sizes for {scene.robot.n} joints; "
-            "fix: re-run `placement optimize`"
-        )
+    q = result.start(scene.robot.n)  # the fields are read by scene.result alone
+    pos, quat = result.base_pos_quat()
     nodes = result.get("nodes")
     if not isinstance(nodes, list):
         raise UsageError(f"{path}: nodes: must be a list; fix: re-run `placement optimize`")
@@ -119,7 +107,7 @@ def load_source(path_text: str, role: str, *, force: bool = False) -> tuple[Sour
         scene_file,
         q,
         pos,
-        quat / np.linalg.norm(quat),
+        quat,
         nodes,
         float(result.get("ammvr") or 0.0),
         result,
@@ -169,42 +157,16 @@ def initial_source(main: Source, scene: Any) -> Source:
 
 def source_placements(source: Source, scene: Any) -> list[Any]:
     """The placement of every path of ``source`` (one for a single path), as ``Placed``:
-    a result file's ``q_start``/``nodes`` (``paths:`` for several paths), or the scene's
-    own placement (:func:`placement.sim.validate.scene_placements`; its note is dropped).
+    a result file's (:meth:`placement.scene.result.ResultFile.placements`: ``q_start``,
+    ``nodes``, ``paths:`` for several paths), or the scene's own placement
+    (:func:`placement.sim.validate.scene_placements`; its note is dropped).
 
     Raises:
-        UsageError: A result that does not hold what its scene needs, named.
+        ResultError: A result that does not hold what its scene needs, named.
         NoTrajectoryError: The scene's own placement has no trajectory.
     """
-    from placement.fitness.trajectory import Placed, nodes_from_dicts
-    from placement.geometry.pose import Pose
     from placement.sim.validate import scene_placements
 
     if source.result is None:
         return scene_placements(scene)[0]
-    base = Pose.from_quat(source.base_pos, source.base_quat)
-    if not scene.other_paths:
-        try:
-            nodes = nodes_from_dicts(source.nodes or [], where=f"{source.file}: nodes")
-        except ValueError as exc:
-            raise UsageError(f"{exc}; fix: re-run `placement optimize`") from None
-        return [Placed(source.q_start, base, nodes)]
-    paths = source.result.get("paths")
-    if not isinstance(paths, list) or len(paths) != len(scene.paths):
-        raise UsageError(
-            f"{source.file}: paths: the result does not hold the {len(scene.paths)} paths of "
-            "its scene; fix: re-run `placement optimize`"
-        )
-    out = []
-    for k, entry in enumerate(paths):
-        try:
-            nodes = nodes_from_dicts(
-                entry.get("nodes") or [], where=f"{source.file}: paths[{k}].nodes"
-            )
-            q = np.asarray(entry["q_start"], dtype=float)
-        except (AttributeError, KeyError, TypeError, ValueError) as exc:
-            raise UsageError(
-                f"{source.file}: paths[{k}]: {exc}; fix: re-run `placement optimize`"
-            ) from None
-        out.append(Placed(q, base, nodes))
-    return out
+    return source.result.placements(scene, check=False)  # load_source checked the digest

@@ -98,10 +98,6 @@ def number_problem(x: Any) -> str | None:
     return None
 
 
-def _is_number(x: Any) -> bool:
-    return number_problem(x) is None
-
-
 def all_numbers(v: Any) -> bool:
     """Whether ``v`` is a number or nested lists of numbers (no text, no booleans)."""
     if isinstance(v, (list, tuple)):
@@ -384,6 +380,28 @@ class Fields:
         if not isinstance(v, bool):
             self.fail(key, *boolean_problem(v))
         return v
+
+    def name(self, key: str, default: str) -> str:
+        """A name under ``key`` (or ``default``) that is safe as a file name.
+
+        Names become file names (``renders/<name>_map.png``): a name with a path
+        separator, a NUL or that is ``.`` or ``..`` would write elsewhere, so it is an
+        error. A number is taken as its text (``name: 7``).
+        """
+        v = self.data.get(key, default)
+        if isinstance(v, bool) or not isinstance(v, (str, int)):
+            self.fail(key, f"must be text, got {show(v)}", "write e.g. name: my_cell")
+        text = str(v)
+        bad = [c for c in ("/", "\\", "\0") if c in text]
+        if not text.strip() or text in (".", "..") or bad:
+            why = f"holds {bad[0]!r}" if bad else f"{text!r} is not a name"
+            safe = "".join(c if c.isalnum() or c in "-_." else "_" for c in text).strip("._")
+            self.fail(
+                key,
+                f"{why}: a name is a name, not a path (it names output files)",
+                f"write e.g. name: {safe or 'my_cell'}",
+            )
+        return text
 
     def choice(self, key: str, choices: Sequence[str], default: str | None = None) -> str:
         """One of ``choices`` under ``key``, or ``default`` (None: the key is required)."""

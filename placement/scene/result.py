@@ -45,6 +45,13 @@ JSON, angles in rad, lengths in m. Fields::
     runner_ups       [{ammvr, q_start, base, branch}]  best placements of other basins
     date             ISO 8601
 
+This module is the one reader and writer of the schema: :func:`result_dict` builds the
+fields from an :class:`~placement.search.optimize.OptimizationResult`, :func:`save_result`
+writes them (atomically), :func:`load_result` reads and checks them into a
+:class:`ResultFile` (a dict of the fields that knows its file), whose
+:meth:`ResultFile.placements` gives the placements for the scene the result belongs to,
+refusing another scene (the digests differ).
+
 Files written before ``scene_absolute`` existed name the scene as given on the command
 line (relative to the folder `placement optimize` ran in); they still load (that folder,
 then the result's folder, are tried), and without ``scene_digest`` with a warning.
@@ -57,12 +64,236 @@ import os
 from pathlib import Path
 from typing import Any
 
-from placement.errors import PlacementError, ResultError
+import numpy as np
+
+from placement.errors import ArgumentError, PlacementError, ResultError
 from placement.files import json_ready, write_text_atomic
+from placement.fitness.cycle_time import cell_cycle_time, cycle_times
+from placement.fitness.evaluation import Evaluation
+from placement.fitness.problem import Problem
+from placement.fitness.trajectory import Placed, nodes_from_dicts
+from placement.geometry.pose import Pose
 from placement.scene.digest import scene_digest
 from placement.scene.scene import load_scene
+from placement.search.optimize import AGREEMENT, OptimizationResult, budget_dict
+
+__all__ = [
+    "REQUIRED",
+    "ResultFile",
+    "load_result",
+    "result_dict",
+    "result_scene_file",
+    "result_text",
+    "save_result",
+    "scene_fields",
+    "staleness",
+]
 
 REQUIRED = ("scene", "method", "seed", "feasible", "ammvr", "q_start", "base", "nodes")
+
+
+class ResultFile(dict):
+    """The fields of a result file (a dict, as in the JSON), and the file they came from.
+
+    Attributes:
+        path: The result file (None for fields not read from a file).
+    """
+
+    def __init__(self, data: dict[str, Any], path: str | Path | None = None) -> None:
+        super().__init__(data)
+        self.path = None if path is None else Path(path)
+
+    def check_scene(self, scene: Problem) -> None:
+        """Refuses a scene this result was not computed for.
+
+        Raises:
+            ResultError: The stored ``scene_digest`` differs from ``scene``'s (another
+                problem), or is missing (an older file: it cannot be told).
+        """
+        stale = staleness(self.path or "result", self, scene_digest(scene))
+        if stale is not None:
+            message = stale[1].split("; fix:")[0]
+            raise ResultError(
+                f"{message}; fix: give the result of this scene, or re-run optimize on it"
+            )
+
+    def placements(self, scene: Problem, *, check: bool = True) -> list[Placed]:
+        """The placement of every path (one for a single path), as :class:`Placed`.
+
+        Args:
+            scene: The scene the result was computed for.
+            check: Refuse another scene (:meth:`check_scene`).
+
+        Raises:
+            ResultError: Another scene, infeasible, or fields that do not fit the scene.
+        """
+        where = self.path or "result"
+        if check:
+            self.check_scene(scene)
+        if not self.get("feasible"):
+            raise ResultError(f"{where}: feasible: false, no placement; fix: re-run optimize")
+        q, base = self.start(scene.robot.n), self.base()
+        if not scene.other_paths:
+            return [Placed(q, base, self._nodes(self.get("nodes"), "nodes"))]
+        paths = self.get("paths")
+        if not isinstance(paths, list) or len(paths) != len(scene.paths):
+            raise ResultError(
+                f"{where}: paths: the result does not hold the {len(scene.paths)} paths of "
+                "its scene; fix: re-run `placement optimize`"
+            )
+        out = []
+        for k, entry in enumerate(paths):
+            try:
+                qk = np.asarray(entry["q_start"], dtype=float)
+                nodes = entry.get("nodes")
+            except (AttributeError, KeyError, TypeError, ValueError) as exc:
+                raise ResultError(
+                    f"{where}: paths[{k}]: {exc}; fix: re-run `placement optimize`"
+                ) from None
+            out.append(Placed(qk, base, self._nodes(nodes, f"paths[{k}].nodes")))
+        return out
+
+    def start(self, n: int) -> np.ndarray:
+        """``q_start`` [rad] of ``n`` joints.
+
+        Raises:
+            ResultError: Missing, malformed or of another size.
+        """
+        try:
+            q = np.asarray(self["q_start"], dtype=float)
+        except (KeyError, TypeError, ValueError):
+            q = None
+        if q is None or q.shape != (n,):
+            raise ResultError(
+                f"{self.path or 'result'}: q_start: not {n} joint angles; fix: re-run "
+                "`placement optimize` for this scene"
+            )
+        return q
+
+    def base(self) -> Pose:
+        """The base pose (``base: {pos, quat}``).
+
+        Raises:
+            ResultError: Missing or malformed.
+        """
+        return Pose.from_quat(*self.base_pos_quat())
+
+    def base_pos_quat(self) -> tuple[np.ndarray, np.ndarray]:
+        """The base position [m] and unit quaternion (w, x, y, z) (normalized here).
+
+        Raises:
+            ResultError: Missing or malformed.
+        """
+        try:
+            pos = np.asarray(self["base"]["pos"], dtype=float)
+            quat = np.asarray(self["base"]["quat"], dtype=float)
+            ok = pos.shape == (3,) and quat.shape == (4,) and np.linalg.norm(quat) > 0
+        except (KeyError, TypeError, ValueError):
+            ok = False
+        if not ok:
+            raise ResultError(
+                f"{self.path or 'result'}: base: malformed (need {{pos [3], quat [4]}}); "
+                "fix: re-run `placement optimize`"
+            )
+        return pos, quat / np.linalg.norm(quat)
+
+    def _nodes(self, nodes: Any, key: str) -> list[Any]:
+        where = f"{self.path or 'result'}: {key}"
+        if not isinstance(nodes, list):
+            raise ResultError(f"{where}: must be a list; fix: re-run `placement optimize`")
+        try:
+            return nodes_from_dicts(nodes, where=where)
+        except ValueError as exc:
+            raise ResultError(f"{exc}; fix: re-run `placement optimize`") from None
+
+
+def result_dict(
+    res: OptimizationResult,
+    path: str | Path | None = None,
+    scene_file: str | Path | None = None,
+    digest: str | None = None,
+) -> dict[str, Any]:
+    """The result file's fields for ``res`` (the schema above).
+
+    Args:
+        res: The result.
+        path: The result file the fields are for (the scene is named relative to it);
+            None: ``scene`` is the scene file as the result's scene names it.
+        scene_file: The scene file the result belongs to (default: ``res.scene.file``; the
+            write-back gives the written scene).
+        digest: That scene's :func:`scene_digest` (default: of ``res.scene``).
+    """
+    ev, st = res.best.evaluation, res.best.stored
+    scene_file = res.scene.file if scene_file is None else scene_file
+    out: dict[str, Any] = {
+        "scene": str(scene_file),
+        "scene_name": res.scene.name,
+        "method": res.config.method,
+        "seed": res.config.seed,
+        "mode": res.config.mode,
+        "evaluator": res.evaluator,
+        "feasible": ev.feasible,
+        "ammvr": ev.ammvr,
+        "q_start": ev.q_start.tolist(),
+        "base": {"pos": st.pos.tolist(), "quat": st.quat.tolist()},
+        "branch": st.branch,
+        "nodes": [n.to_dict() for n in ev.nodes],
+    }
+    if ev.paths:  # a multi-path scene: each path's start, branch, AMMVR and nodes
+        out["paths"] = [
+            {
+                "name": p.label,
+                "feasible": e.feasible,
+                "ammvr": e.ammvr,
+                "branch": e.branch,
+                "q_start": e.q_start.tolist(),
+                "nodes": [n.to_dict() for n in e.nodes],
+            }
+            for p, e in zip(res.scene.paths, ev.per_path, strict=False)
+        ]
+    out |= {
+        "cycle_time": _cycle_time(res.scene, ev),
+        "initial_best": res.initial_best.to_dict(),
+        "history": {
+            "best": res.history.best.tolist(),
+            "mean": res.history.mean.tolist(),
+            "feasible_share": res.history.feasible_share.tolist(),
+        },
+        "best_generation": res.best_generation,
+        "generations": res.generations,
+        "evaluations": res.evaluations,
+        "budget": budget_dict(res),
+        "wall_time_s": res.wall_time_s,
+        "stop_reason": res.stop_reason,
+        "max_position_deviation": _finite(ev.max_position_deviation),
+        "max_orientation_deviation": _finite(ev.max_orientation_deviation),
+        "candidates": [c.to_dict() for c in res.candidates],
+        "search": {
+            "starts": res.starts,
+            "agreeing": res.agreeing,
+            "agreement_tolerance": AGREEMENT,
+        },
+        "runner_ups": [c.to_dict() for c in res.runner_ups],
+        "date": res.date,
+    }
+    if path is not None:
+        if digest is None:
+            digest = scene_digest(res.scene)
+        out |= scene_fields(path, scene_file, digest)
+    return out
+
+
+def _cycle_time(scene: Problem, ev: Evaluation) -> dict[str, Any] | None:
+    """The fastest traversals the placement's splines allow (fitness.cycle_time): per path,
+    and the cell's sum (the moves between paths not included); None when infeasible."""
+    if not ev.feasible:
+        return None
+    times = cycle_times(scene, ev)
+    return {"paths": [t.to_dict() for t in times], "cell": cell_cycle_time(times).to_dict()}
+
+
+def _finite(x: float) -> float | None:
+    return float(x) if np.isfinite(x) else None
 
 
 def scene_fields(result_path: str | Path, scene_file: str | Path, digest: str | None) -> dict:
@@ -85,27 +316,54 @@ def result_text(result: dict[str, Any]) -> str:
     return json.dumps(json_ready(result), indent=2) + "\n"
 
 
-def save_result(path: str | Path, result: dict[str, Any], *, digest: str | None = None) -> None:
-    """Writes a result dict as JSON, atomically.
+def save_result(
+    path: str | Path,
+    result: OptimizationResult | dict[str, Any],
+    *,
+    digest: str | None = None,
+    force: bool = False,
+) -> Path:
+    """Writes a result (an :class:`OptimizationResult`, or the fields of one) as JSON,
+    atomically.
 
-    When ``result['scene']`` names an existing scene file (relative to the working
-    folder, or absolute) and no ``scene_absolute`` is set, the scene is stored relative to
-    the result file with the absolute fallback (:func:`scene_fields`), and with the
-    scene's digest: ``digest``, or that of the scene file as it is now (none if it does
-    not load).
+    An :class:`OptimizationResult` is written with :func:`result_dict`, bound to its
+    scene (``res.scene.file`` and its digest). For a dict: when ``result['scene']`` names
+    an existing scene file (relative to the working folder, or absolute) and no
+    ``scene_absolute`` is set, the scene is stored relative to the result file with the
+    absolute fallback (:func:`scene_fields`), and with the scene's digest: ``digest``, or
+    that of the scene file as it is now (none if it does not load).
+
+    Args:
+        path: The JSON file.
+        result: The result.
+        digest: The scene's digest (default: computed).
+        force: Replace a read-only file.
+
+    Returns:
+        ``path``.
 
     Raises:
+        ArgumentError: A dict lacking required fields, or neither a dict nor a result.
         OutputError: The file cannot be written.
     """
+    if isinstance(result, OptimizationResult):
+        result = result_dict(result, path, digest=digest)
+    if not isinstance(result, dict):
+        raise ArgumentError(
+            "result",
+            f"expected an OptimizationResult or a dict, got {type(result).__name__}",
+            "give the result of placement.optimize",
+        )
     missing = [k for k in REQUIRED if k not in result]
     if missing:
-        raise ValueError(f"result lacks fields {missing}")
+        raise ArgumentError("result", f"lacks fields {missing}", "give a whole result")
     scene = result.get("scene")
     if "scene_absolute" not in result and isinstance(scene, str) and Path(scene).is_file():
         if digest is None:
             digest = _digest_of(Path(scene))
         result = {**result, **scene_fields(path, scene, digest)}
-    write_text_atomic(path, result_text(result))
+    write_text_atomic(path, result_text(result), force=force)
+    return Path(path)
 
 
 def _digest_of(scene_file: Path) -> str | None:
@@ -115,8 +373,9 @@ def _digest_of(scene_file: Path) -> str | None:
         return None
 
 
-def load_result(path: str | Path) -> dict[str, Any]:
-    """Reads and checks a result file.
+def load_result(path: str | Path) -> ResultFile:
+    """Reads and checks a result file (its fields; :meth:`ResultFile.placements` gives
+    its placements for its scene).
 
     Raises:
         ResultError: One line naming the file, the field and the fix.
@@ -136,7 +395,7 @@ def load_result(path: str | Path) -> dict[str, Any]:
     for key in REQUIRED:
         if key not in data:
             raise ResultError(f"{path}: {key}: missing; fix: re-run `placement optimize`")
-    return data
+    return ResultFile(data, path)
 
 
 def result_scene_file(result_path: str | Path, data: dict[str, Any]) -> Path:

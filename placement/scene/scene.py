@@ -42,6 +42,7 @@ given twice. Errors are :class:`SceneError` with one line naming the file, the d
 from __future__ import annotations
 
 import dataclasses
+import os
 from dataclasses import dataclass, field
 from pathlib import Path as FilePath
 from typing import Any
@@ -177,6 +178,8 @@ def load_scene(path: str | FilePath) -> Scene:
         SceneError: One line naming the file, the field and the fix.
     """
     file = FilePath(path)
+    if file.is_symlink():  # the target is the scene: written through, paths from its folder
+        file = FilePath(os.path.realpath(file))
     return scene_from_dict(read_yaml(file), file)
 
 
@@ -405,7 +408,7 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
         for e, b in zip(entries[1:], path_branches, strict=True)
     )
     return Scene(
-        name=str(raw.get("name", file.stem)),
+        name=top.name("name", file.stem),
         other_paths=other_paths,
         path_name=first.name if len(entries) > 1 else None,
         file=file,
