@@ -148,7 +148,8 @@ def test_the_renderer_keeps_the_users_mujoco_gl():
     assert out["env"] == "osmesa"
     assert out["renderer"] == "mujoco.osmesa"
     if out["error"] is not None:  # the GL_FIX hint names osmesa too: check the head
-        assert out["error"].startswith("offscreen OpenGL (MUJOCO_GL=osmesa) failed: ")
+        head = "offscreen OpenGL (MUJOCO_GL=osmesa, set in your environment) failed: "
+        assert out["error"].startswith(head)
 
 
 @linux_only
@@ -156,11 +157,12 @@ def test_the_renderer_honours_a_mujoco_gl_set_after_mujoco_was_imported():
     out = run(
         f"""
         import mujoco  # reads MUJOCO_GL (unset: GLFW)
+        from placement.errors import RenderError
         from placement.sim.render import make_renderer
         os.environ["MUJOCO_GL"] = "osmesa"
         try:
             make_renderer({TINY}, 32, 24).close()
-        except Exception:
+        except RenderError:  # no libOSMesa here: fine, it was tried (anything else fails)
             pass
         report(renderer=renderer_context())
         """
@@ -253,7 +255,8 @@ def test_use_renderer_backend_names_an_unavailable_backend():
         PYOPENGL_PLATFORM="glx",  # mujoco.egl refuses to load under another PyOpenGL platform
     )
     assert out["error"] is not None, "no RenderError"
-    assert out["error"].startswith("MUJOCO_GL=egl: MuJoCo's egl context is unavailable: ")
+    head = "offscreen OpenGL (MUJOCO_GL=egl) failed: MuJoCo's egl context is unavailable: "
+    assert out["error"].startswith(head)
     assert "PYOPENGL_PLATFORM" in out["error"]
     assert "libegl1" in out["error"]  # the GL_FIX hint
     assert out["placement_error"]
@@ -300,3 +303,39 @@ def test_make_renderer_names_the_remedy_when_the_backend_is_unavailable():
     assert "MUJOCO_GL=egl" in out["error"]
     assert "apt-get install libegl1" in out["error"]
     assert "MUJOCO_GL=osmesa" in out["error"]
+
+
+# ------------------------------------------------- (e) a backend that fails: name what works
+
+
+@linux_only
+def test_a_failing_backend_the_user_set_names_it_and_the_ones_that_work(tmp_path):
+    """Issue 18 case 10: MUJOCO_GL=glfw on a machine without a display, where EGL works,
+    used to say "install the EGL and Mesa libraries". The message must name the variable
+    the user set and the backend that works here (probed, not assumed)."""
+    from placement.sim.gl import working_backends
+
+    child = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    child.pop("PYOPENGL_PLATFORM", None)
+    here = {**child, "MUJOCO_GL": "egl"}
+    probe = subprocess.run(
+        [sys.executable, "-c", "from placement.sim.gl import working_backends as w; print(w())"],
+        cwd=ROOT, env=here, capture_output=True, text=True, timeout=300, check=True,
+    )  # fmt: skip
+    works = eval(probe.stdout)  # a tuple of names
+    if "egl" not in works or "glfw" in works:
+        pytest.skip(f"needs EGL working and GLFW failing (no display); here: {works}")
+    assert set(works) <= {"egl", "osmesa", "glfw"} and works == tuple(sorted(works))
+    proc = subprocess.run(
+        [sys.executable, "-m", "placement.cli", "render", "scenes/cut_contour_puma560.yaml",
+         "-o", str(tmp_path / "v.mp4"), "--duration", "0.1"],
+        cwd=ROOT, env={**child, "MUJOCO_GL": "glfw"}, capture_output=True, text=True,
+        timeout=300,
+    )  # fmt: skip
+    assert proc.returncode == 2, proc.stderr
+    line = proc.stderr.strip().splitlines()[-1]
+    assert "MUJOCO_GL=glfw, set in your environment" in line
+    assert "fix: MUJOCO_GL=egl" in line and "works on this machine" in line
+    assert "install the EGL" not in line
+    assert not (tmp_path / "v.mp4").exists()
+    assert working_backends.cache_info().maxsize is None  # probed once per process

@@ -8,8 +8,11 @@ message starts at the dotted field, for a caller that adds the file itself.
 
 A quantity may have unit-suffixed spellings (:data:`LENGTH`: ``start`` [m] or ``start_mm``
 [mm]; :data:`ANGLE`: ``angle`` [rad] or ``angle_deg`` [deg]); exactly one spelling may be
-given, and the readers return SI values. An unknown key is an error with a ``did you mean``
-hint when it is close to an allowed one.
+given, and the readers return SI values. A plain angle key [rad] whose value is beyond
+:data:`RADIAN_LIMIT` (2 pi; a tighter limit where the quantity asks for it) is taken for
+degrees written without ``_deg``, an error naming both fixes; the explicit spelling
+``angle_rad`` says "radians, as written" and takes any value (:data:`EXPLICIT_RAD`). An
+unknown key is an error with a ``did you mean`` hint when it is close to an allowed one.
 """
 
 from __future__ import annotations
@@ -27,9 +30,11 @@ from placement.errors import SceneError
 
 __all__ = [
     "ANGLE",
+    "EXPLICIT_RAD",
     "LARGEST",
     "LENGTH",
     "PLAIN",
+    "RADIAN_LIMIT",
     "Fields",
     "Units",
     "all_numbers",
@@ -52,8 +57,17 @@ PLAIN: Units = (("", 1.0, ""),)
 LENGTH: Units = (("", 1.0, "m"), ("_mm", 1e-3, "mm"))
 """A length: ``key`` [m] or ``key_mm`` [mm]."""
 
-ANGLE: Units = (("", 1.0, "rad"), ("_deg", math.pi / 180.0, "deg"))
-"""An angle: ``key`` [rad] or ``key_deg`` [deg]."""
+EXPLICIT_RAD = "_rad"
+"""The suffix of an angle in radians given on purpose: ``travel_rad: 5.0`` is 5 rad,
+checked against no limit (the plain ``travel: 5.0`` is refused as likely degrees)."""
+
+ANGLE: Units = (("", 1.0, "rad"), ("_deg", math.pi / 180.0, "deg"), (EXPLICIT_RAD, 1.0, "rad"))
+"""An angle: ``key`` [rad], ``key_deg`` [deg] or ``key_rad`` [rad, any size]."""
+
+RADIAN_LIMIT = 2.0 * math.pi
+"""Largest magnitude of a plain angle key [rad] (a full turn): beyond it the value is
+most likely in degrees. The stored q_start of a joint with a +-2 pi range stays within."""
+_LIMIT_SLACK = 1e-9  # relative: a value a rounding above 2 pi is 2 pi
 
 
 LARGEST = 1e9
@@ -232,7 +246,9 @@ class Fields:
 
     def _spelling(self, key: str, units: Units, required: bool) -> tuple[str | None, float]:
         """The present spelling of ``key`` in ``units`` and its factor to SI, or (None, 1)."""
-        names = " or ".join(f"'{key + s}' [{u}]" if u else f"'{key + s}'" for s, _, u in units)
+        names = " or ".join(
+            f"'{key + s}' [{u}]" if u else f"'{key + s}'" for s, _, u in units if s != EXPLICIT_RAD
+        )
         present = [k for k in spellings(key, units) if k in self.data]
         if len(present) > 1:
             self.fail(present[1], f"given together with '{present[0]}'", f"keep one: {names}")
@@ -263,6 +279,7 @@ class Fields:
         units: Units | None = None,
         required: bool = False,
         fix: str | None = None,
+        angle_limit: float = RADIAN_LIMIT,
     ) -> float | None:
         """A number under ``key`` or one of its unit-suffixed spellings, in SI units.
 
@@ -275,6 +292,8 @@ class Fields:
             units: The spellings instead of ``scale``, e.g. :data:`LENGTH`.
             required: Fail when no spelling is present.
             fix: The fix for a wrong value, instead of the generic one.
+            angle_limit: For an angle (``units`` :data:`ANGLE`): the largest magnitude
+                [rad] of the plain key (:meth:`check_radians`).
         """
         if units is None:
             units = PLAIN + tuple((suffix, f, "") for suffix, f in (scale or {}).items())
@@ -293,6 +312,8 @@ class Fields:
             self.fail(k, f"must be > 0, got {v}", fix or "use a positive value")
         if minimum is not None and v < minimum:
             self.fail(k, f"must be >= {minimum:g}, got {v}", fix or f"use a value >= {minimum:g}")
+        if units is ANGLE:
+            self.check_radians(key, k, v, angle_limit)
         return float(v) * factor
 
     def vector(
@@ -358,6 +379,8 @@ class Fields:
                 f"{float(np.max(np.abs(a))):g} is out of range (|value| <= {_LARGEST})",
                 f"give {hint} of realistic size",
             )
+        if units is ANGLE:
+            self.check_radians(key, k, a)
         return a * factor
 
     def integer(
@@ -427,6 +450,33 @@ class Fields:
             self.fail(key, f"lower bound {lo:g} > upper bound {hi:g}", "write [lo, hi]")
         return float(lo), float(hi)
 
+    def check_radians(self, key: str, given: str, value: Any, limit: float = RADIAN_LIMIT) -> None:
+        """Fails when the plain angle key ``key`` [rad] holds a value beyond ``limit``.
+
+        Such a value is most likely in degrees (``euler: [0, 180, 0]``); the fix names
+        ``<key>_deg`` and the explicit ``<key>_rad``, which takes any value.
+
+        Args:
+            key: The quantity's key (``euler``).
+            given: The spelling present (only ``key`` itself is checked).
+            value: The value(s) as written.
+            limit: The largest magnitude [rad].
+        """
+        if given != key:
+            return
+        worst = float(np.max(np.abs(np.asarray(value, dtype=float)), initial=0.0))
+        if worst <= limit * (1.0 + _LIMIT_SLACK):
+            return
+        written = show(self.data.get(given, value))
+        bound = "2 pi" if limit == RADIAN_LIMIT else f"{math.degrees(limit):g} deg"
+        self.fail(
+            key,
+            f"{worst:g} rad ({math.degrees(worst):g} deg) is beyond {bound}: likely degrees "
+            "written in a radian field",
+            f"use {key}_deg: {written} for degrees, or {key}{EXPLICIT_RAD}: {written} if "
+            "you mean radians",
+        )
+
     def _angle_key(self, key: str) -> tuple[str | None, float]:
         """The present spelling of ``key`` [rad] or ``key_deg`` [deg] and its scale to rad."""
         return self._spelling(key, ANGLE, required=False)
@@ -434,12 +484,20 @@ class Fields:
     def angle(self, key: str) -> float | None:
         """An angle [rad] given as ``key`` [rad] or ``key_deg``, or None."""
         k, scale = self._angle_key(key)
-        return None if k is None else self.number(k) * scale
+        if k is None:
+            return None
+        v = self.number(k)
+        self.check_radians(key, k, v)
+        return v * scale
 
     def angles(self, key: str, size: int) -> np.ndarray | None:
         """``size`` angles [rad] given as ``key`` [rad] or ``key_deg``, or None."""
         k, scale = self._angle_key(key)
-        return None if k is None else self.vector(k, size) * scale
+        if k is None:
+            return None
+        v = self.vector(k, size)
+        self.check_radians(key, k, v)
+        return v * scale
 
     def angle_interval(self, key: str) -> tuple[float, float] | None:
         """An interval [lo, hi] of angles [rad] given as ``key`` [rad] or ``key_deg``, or None."""
@@ -447,6 +505,7 @@ class Fields:
         if k is None:
             return None
         lo, hi = self.interval(k)
+        self.check_radians(key, k, [lo, hi])
         return lo * scale, hi * scale
 
     # -------------------------------------------------------------------- sub-mappings

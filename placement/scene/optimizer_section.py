@@ -113,7 +113,71 @@ def _polygon(reg: Fields, v: Any) -> np.ndarray:
             "e.g. [[0, 0], [1, 0], [0, 1]] [m]",
         )
     poly = reg.array("polygon", (-1, 2))  # finite numbers of realistic size, shape (n, 2)
+    if np.linalg.matrix_rank(poly - poly[0], tol=1e-12) < 2:
+        reg.fail("polygon", "has zero area", "give at least 3 points not on one line")
+    crossing = crossing_edges(poly)
+    if crossing is not None:
+        i, j = crossing
+        reg.fail(
+            "polygon",
+            f"edges {i} and {j} cross (edge k joins point k to point k+1, the last closes "
+            "it): the outline is not a simple polygon",
+            "list the corners in order around the region (clockwise or counter-clockwise)",
+        )
     x, y = poly[:, 0], poly[:, 1]
     if abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))) < 1e-12:
         reg.fail("polygon", "has zero area", "give at least 3 points not on one line")
     return poly
+
+
+def _orient(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> float:
+    """Twice the signed area of the triangle a, b, c (> 0: counter-clockwise)."""
+    return float((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]))
+
+
+def _segments_meet(p: np.ndarray, q: np.ndarray, r: np.ndarray, s: np.ndarray) -> bool:
+    """Whether the closed segments pq and rs share a point (touching counts)."""
+    d1, d2 = _orient(r, s, p), _orient(r, s, q)
+    d3, d4 = _orient(p, q, r), _orient(p, q, s)
+    if ((d1 > 0) != (d2 > 0)) and d1 != 0 and d2 != 0 and (d3 > 0) != (d4 > 0) and d3 and d4:
+        return True
+
+    def on(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: float) -> bool:  # c on ab
+        return (
+            d == 0
+            and min(a[0], b[0]) <= c[0] <= max(a[0], b[0])
+            and min(a[1], b[1]) <= c[1] <= max(a[1], b[1])
+        )
+
+    return on(r, s, p, d1) or on(r, s, q, d2) or on(p, q, r, d3) or on(p, q, s, d4)
+
+
+def crossing_edges(poly: np.ndarray) -> tuple[int, int] | None:
+    """The first two edges of a closed polygon that cross or touch, or None (simple).
+
+    Edge k (1-based) joins point k to point k+1; edge n closes the outline. Neighbouring
+    edges share a corner and are not compared, unless they fold back on each other.
+
+    Args:
+        poly: The corners (n, 2) [m].
+
+    Returns:
+        The 1-based numbers (i, j), i < j, of the first crossing pair; None when none do.
+    """
+    n = len(poly)
+    edges = [(poly[k], poly[(k + 1) % n]) for k in range(n)]
+    for i in range(n):
+        for j in range(i + 1, n):
+            p, q = edges[i]
+            r, s = edges[j]
+            if j == i + 1 or (i == 0 and j == n - 1):  # neighbours: only a fold-back counts
+                shared, far_i, far_j = (q, p, s) if j == i + 1 else (p, q, r)
+                if (
+                    _orient(shared, far_i, far_j) == 0
+                    and np.dot(far_i - shared, far_j - shared) > 0
+                ):
+                    return i + 1, j + 1
+                continue
+            if _segments_meet(p, q, r, s):
+                return i + 1, j + 1
+    return None

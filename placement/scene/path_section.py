@@ -74,6 +74,7 @@ ORIENTATION_EXAMPLE = "{type: fixed, quat: [1, 0, 0, 0]}"
 _KEY_EXAMPLE = "{at: 0.0, quat: [1, 0, 0, 0]}"
 
 _ROTATION_KEYS = {"quat", *spellings("euler", ANGLE)}
+TILT_LIMIT = np.pi / 2  # a plain tilt or travel [rad] beyond 90 deg is likely degrees
 
 _CURVE_KEYS: dict[str, set[str]] = {
     "line": {*spellings("start", LENGTH), *spellings("end", LENGTH)},
@@ -324,8 +325,8 @@ def _orientation(f: Fields, length: float) -> OrientationLaw:
                 )
         return f.construct(SlerpOrientation, parsed)
     ref = f.array("reference_normal", required=False)
-    tilt = f.number("tilt", 0.0, units=ANGLE)
-    travel = f.number("travel", 0.0, units=ANGLE)
+    tilt = f.number("tilt", 0.0, units=ANGLE, angle_limit=TILT_LIMIT)
+    travel = f.number("travel", 0.0, units=ANGLE, angle_limit=TILT_LIMIT)
     frenet = f.boolean("use_frenet", False)
     ref = (0.0, 0.0, 1.0) if ref is None else ref
     return f.construct(TangentOrientation, ref, tilt, travel, frenet)

@@ -60,7 +60,7 @@ from placement.robot.ik import FAMILY_NUMERICS, analytic_ik, ik_family
 from placement.robot.model import Robot
 from placement.robot.urdf import ToolFrame
 from placement.scene.cell_section import workcell_from_dict
-from placement.scene.fields import LENGTH, Fields
+from placement.scene.fields import LENGTH, Fields, show, spellings
 from placement.scene.optimizer_section import optimizer_from_dict
 from placement.scene.path_section import path_from_dict
 from placement.scene.speed_section import check_timing, speed_law_from_dict
@@ -166,6 +166,42 @@ def _path_entries(file: FilePath, raw: dict[str, Any], top: Fields) -> list[_Pat
             top.fail(f"{where}.name", f"{name!r} names two paths", "give each path its own name")
         out.append(_PathEntry(name, path, speed_law, tolerance))
     return out
+
+
+BASE_POS = (("", 1.0, "m"), ("_mm", 1e-3, "mm"), ("_m", 1.0, "m"))
+"""Spellings of ``base.pos``: [m], [mm], or ``pos_m`` [m] given on purpose (no distance
+check)."""
+REACH_FACTOR = 100.0
+"""A base farther than this many reaches from the path start is taken for millimetres."""
+
+
+def _reach(robot: Robot) -> float:
+    """An upper bound of the robot's reach [m]: the lengths of the body offsets from the
+    base body to the TCP site, summed."""
+    m = robot.model
+    total = float(np.linalg.norm(m.site_pos[robot.site_id]))
+    body = int(m.site_bodyid[robot.site_id])
+    while body not in (robot.base_id, 0):
+        total += float(np.linalg.norm(m.body_pos[body]))
+        body = int(m.body_parentid[body])
+    return total
+
+
+def _check_base_distance(bf: Fields, pos: np.ndarray | None, robot: Robot, path: Any) -> None:
+    """Refuses a plain ``base.pos`` [m] more than :data:`REACH_FACTOR` reaches from the
+    path start (a position in mm); ``pos_mm`` and ``pos_m`` are taken as written."""
+    if pos is None or "pos" not in bf.data:
+        return
+    reach = _reach(robot)
+    far = float(np.linalg.norm(pos - path.position(0.0)))
+    if reach > 0 and far > REACH_FACTOR * reach:
+        written = show(bf.data["pos"])
+        bf.fail(
+            "pos",
+            f"{far:.3g} m from the path start, over {REACH_FACTOR:g} x the robot's reach "
+            f"({reach:.2g} m): likely millimetres",
+            f"use pos_mm: {written} for millimetres, or pos_m: {written} if you mean metres",
+        )
 
 
 def load_scene(path: str | FilePath) -> Scene:
@@ -313,7 +349,7 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
             {
                 "q_start",
                 "q_start_deg",
-                "pos",
+                *spellings("pos", BASE_POS),
                 "quat",
                 "branch",
                 "path_branches",
@@ -324,7 +360,8 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
             },
         )
         q_start = bf.angles("q_start", robot.n)
-        pos = bf.vector("pos", 3) if "pos" in bf.data else None
+        pos = bf.array("pos", (3,), units=BASE_POS, required=False)
+        _check_base_distance(bf, pos, robot, first.path)
         quat = bf.vector("quat", 4) if "quat" in bf.data else None
         if (pos is None) != (quat is None):
             bf.fail("quat" if quat is None else "pos", "missing", "give both pos and quat")

@@ -23,6 +23,11 @@ display needed). What is chosen, and when:
   ``MUJOCO_GL=egl`` there makes ``import mujoco`` itself fail, which is why the default is
   ``egl`` only on Linux.
 
+When no context can be made, :func:`context_error` names the variable (whether you set
+it, or the command line chose it) and the backends that work on this machine, each
+probed in a subprocess (:func:`working_backends`); only when none works does it name
+the libraries to install (:data:`GL_FIX`).
+
 This module imports nothing heavy (MuJoCo only inside :func:`use_renderer_backend`), so
 that it can run before MuJoCo's first import.
 """
@@ -32,6 +37,9 @@ from __future__ import annotations
 import importlib
 import os
 import platform
+import subprocess
+import sys
+from functools import cache
 
 from placement.errors import RenderError
 
@@ -39,9 +47,11 @@ __all__ = [
     "ENV",
     "GL_FIX",
     "choose_backend",
+    "context_error",
     "default_backend",
     "requested_backend",
     "use_renderer_backend",
+    "working_backends",
 ]
 
 ENV = "MUJOCO_GL"
@@ -66,6 +76,17 @@ _BACKENDS = {
 }
 _PLATFORM_DEFAULT = {"Darwin": "cgl"}
 """What an "enabled" value (``""``, ``on``...) means per platform; elsewhere ``glfw``."""
+PROBE_TIMEOUT = 30.0
+"""Seconds one backend probe (a subprocess making a tiny context) may take."""
+_PROBE = (
+    "import mujoco\n"
+    "ctx = mujoco.GLContext(8, 8)\n"
+    "ctx.make_current()\n"
+    "model = mujoco.MjModel.from_xml_string('<mujoco/>')\n"
+    "mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_100)\n"
+    "ctx.free()\n"
+)
+_chosen_here = False  # True once choose_backend() set MUJOCO_GL (the user did not)
 
 
 def default_backend(system: str | None = None) -> str | None:
@@ -103,9 +124,76 @@ def choose_backend() -> str | None:
         The backend now requested (:func:`requested_backend`); None when the variable is
         unset and MuJoCo's default applies (macOS, Windows).
     """
+    global _chosen_here
     if ENV not in os.environ and (backend := default_backend()) is not None:
         os.environ[ENV] = backend
+        _chosen_here = True
     return requested_backend()
+
+
+def _candidates(system: str | None = None) -> list[str]:
+    system = platform.system() if system is None else system
+    return sorted({"glfw", *_BACKENDS.get(system, {})} - {"glx", "wgl"})
+
+
+@cache
+def working_backends() -> tuple[str, ...]:
+    """The ``MUJOCO_GL`` values that make an offscreen context on this machine.
+
+    Each candidate of the platform (``egl``, ``osmesa``, ``glfw`` on Linux) is tried in a
+    fresh subprocess with this environment (a backend is bound once per process, and a
+    failed one can leave PyOpenGL bound to its platform), making an 8 x 8 context and a MuJoCo rendering
+    context in it. Cached: the answer does not change while the process runs.
+
+    Returns:
+        The backends that worked, in name order (possibly none).
+    """
+    works = []
+    for name in _candidates():
+        env = {**os.environ, ENV: name}  # the user's PYOPENGL_PLATFORM counts too
+        try:
+            done = subprocess.run(
+                [sys.executable, "-c", _PROBE],
+                env=env,
+                capture_output=True,
+                timeout=PROBE_TIMEOUT,
+                check=False,
+            )
+        except (OSError, subprocess.TimeoutExpired):
+            continue
+        if done.returncode == 0:
+            works.append(name)
+    return tuple(works)
+
+
+def context_error(backend: str | None, reason: str) -> RenderError:
+    """The error when no offscreen OpenGL context could be made with ``backend``.
+
+    It names the variable and who set it (you, or the command line's default), and the
+    fix: the backends that work here (:func:`working_backends`) when there are any,
+    else the libraries to install.
+
+    Args:
+        backend: The ``MUJOCO_GL`` value tried (None: MuJoCo's default).
+        reason: Why it failed (one line).
+    """
+    if backend is None:
+        which = "MuJoCo's default backend"
+    elif _chosen_here:
+        which = f"MUJOCO_GL={backend}, the default here"
+    elif ENV in os.environ:
+        which = f"MUJOCO_GL={backend}, set in your environment"
+    else:
+        which = f"MUJOCO_GL={backend}"
+    works = [b for b in working_backends() if b != backend]
+    if works:
+        listed = " or ".join(f"MUJOCO_GL={b}" for b in works)
+        fix = f"fix: {listed} works on this machine: set it"
+        if ENV in os.environ and not _chosen_here:
+            fix += f" (or unset {ENV} for the default)"
+    else:
+        fix = GL_FIX
+    return RenderError(f"offscreen OpenGL ({which}) failed: {reason}; {fix}")
 
 
 def use_renderer_backend(backend: str) -> None:
@@ -162,8 +250,6 @@ def use_renderer_backend(backend: str) -> None:
     except Exception as exc:  # ImportError, OSError, AttributeError from the bindings
         text = str(exc).strip().splitlines()
         reason = text[0] if text else type(exc).__name__
-        raise RenderError(
-            f"MUJOCO_GL={wanted}: MuJoCo's {name} context is unavailable: {reason}; {GL_FIX}"
-        ) from None
+        raise context_error(wanted, f"MuJoCo's {name} context is unavailable: {reason}") from None
     gl_context.GLContext = context_class
     gl_context._MUJOCO_GL = wanted

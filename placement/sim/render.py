@@ -43,7 +43,6 @@ from placement.fitness.trajectory import (
 )
 from placement.geometry.pose import Pose
 from placement.sim import gl
-from placement.sim.gl import GL_FIX
 
 TRACE_RGBA = (1.0, 0.45, 0.05, 1.0)
 """Colour of the TCP trace (orange)."""
@@ -201,10 +200,7 @@ def make_renderer(
     try:
         return mujoco.Renderer(model, height=height, width=width, max_geom=20000)
     except Exception as exc:
-        which = "MuJoCo's default" if backend is None else f"MUJOCO_GL={backend}"
-        raise RenderError(
-            f"offscreen OpenGL ({which}) failed: {_first_line(exc)}; {GL_FIX}"
-        ) from None
+        raise gl.context_error(backend, _first_line(exc)) from None
 
 
 @dataclass
