@@ -23,12 +23,14 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from placement.errors import NoTrajectoryError, OptionError
+from placement.errors import ArgumentError, NoTrajectoryError, OptionError, ResultError
 from placement.fitness.evaluation import Evaluation, evaluate
 from placement.fitness.evaluators import EVALUATORS
 from placement.fitness.problem import Problem
 from placement.fitness.trajectory import Placed
 from placement.geometry.pose import Pose
+from placement.scene.digest import scene_digest
+from placement.scene.result import ResultFile, load_result, save_result
 from placement.scene.scene import Scene, load_scene
 from placement.search import optimize as search
 from placement.search.engine import GenerationStats
@@ -48,20 +50,35 @@ __all__ = [
     "Evaluation",
     "OptimizationResult",
     "Placed",
+    "ResultFile",
     "Scene",
     "ValidationReport",
     "check_options",
     "evaluate",
+    "load_result",
     "load_scene",
     "optimize",
     "placed",
     "placed_paths",
     "render",
+    "save_result",
     "validate",
 ]
 
-PlacementLike = OptimizationResult | Evaluation | Placed | None
-"""What the functions below accept as a placement (None: the scene's own)."""
+PlacementLike = OptimizationResult | ResultFile | Evaluation | Placed | None
+"""What the functions below accept as a placement (None: the scene's own; a
+:class:`ResultFile` is what :func:`load_result` reads)."""
+
+
+def _check_bound(scene: Problem, placement: PlacementLike) -> None:
+    """A result belongs to the scene it was computed for (the problem digests agree)."""
+    other = placement.scene if isinstance(placement, OptimizationResult) else None
+    both = isinstance(scene, Scene) and isinstance(other, Scene) and other is not scene
+    if both and scene_digest(other) != scene_digest(scene):
+        raise ResultError(
+            f"placement: the result of {other.file} is not one of {scene.file} (the "
+            "problems differ); fix: give this scene's result"
+        )
 
 
 def check_options(scene: Problem, *, evaluator: str = "batched", **options: Any) -> OptimizerConfig:
@@ -115,12 +132,20 @@ def placed(scene: Problem, placement: PlacementLike = None) -> Placed:
         return scene_placement(scene)[0]
     if isinstance(placement, Placed):
         return placement
+    if isinstance(placement, ResultFile):
+        return placement.placements(scene)[0]  # refuses another scene's result (digest)
+    _check_bound(scene, placement)
     ev = placement.best.evaluation if isinstance(placement, OptimizationResult) else placement
     if not isinstance(ev, Evaluation):
         raise TypeError(
             f"placement: expected an OptimizationResult, an Evaluation, a Placed or None, got "
             f"{type(placement).__name__}"
         )
+    if len(ev.q_start) != scene.robot.n:
+        raise ArgumentError(
+            "placement", f"holds {len(ev.q_start)} joints, the scene's robot {scene.robot.n}",
+            "give a placement of this scene",
+        )  # fmt: skip
     if not ev.feasible or len(ev.nodes) < 2:
         raise NoTrajectoryError(f"{scene.file}: the placement is infeasible: {ev.reason}")
     return Placed(ev.q_start, Pose.from_quat(ev.base_pos, ev.base_quat), ev.nodes)
@@ -139,6 +164,9 @@ def placed_paths(scene: Problem, placement: PlacementLike = None) -> list[Placed
         return scene_placements(scene)[0]
     if isinstance(placement, Placed):
         raise TypeError("placement: a Placed holds one path; give an OptimizationResult or None")
+    if isinstance(placement, ResultFile):
+        return placement.placements(scene)
+    _check_bound(scene, placement)
     ev = placement.best.evaluation if isinstance(placement, OptimizationResult) else placement
     if not isinstance(ev, Evaluation) or len(ev.per_path) != len(scene.paths):
         raise TypeError("placement: expected the evaluation of every path of this scene")

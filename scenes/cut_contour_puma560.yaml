@@ -35,6 +35,3 @@ base:  # written by `placement optimize` (multistart, floor mode)
   method: multistart
   seed: 0
   date: '2026-12-15T20:42:59+00:00'
-history:  # earlier base: sections, oldest first
-- replaced: '2026-12-15T20:42:59+00:00'
-  base: {pos: [-0.7222273842585758, 0.2752140483375384, 0.0], quat: [0.4090465432643451, 0.0, 0.0, 0.9125135206907842], branch: left-up-flip, ammvr: 0.8140459697971324, method: multistart, seed: 0, date: '2026-12-15T19:29:00+00:00'}

@@ -123,7 +123,7 @@ def test_replace_writes_it_and_keeps_the_old_one_in_history(optimized):
     old, new = yaml.safe_load(before), yaml.safe_load(scene.read_text())
     assert new["base"]["pos"] == json.loads(result.read_text())["base"]["pos"]
     assert new["history"][-1]["base"] == old["base"]
-    assert len(new["history"]) == len(old["history"]) + 1
+    assert len(new["history"]) == len(old.get("history") or []) + 1
     assert "replaced (--replace)" in one_line(err) and f"AMMVR {STORED}" in err
 
 
@@ -184,7 +184,7 @@ def test_two_runs_writing_one_scene_at_once_lose_no_placement(tmp_path):
     # original base: moved to history once, not twice.
     assert found[0] in seen and found[1] in seen and raw["base"]["pos"] in found
     assert seen.count(old["base"]["pos"]) == bases(old).count(old["base"]["pos"])
-    assert len(raw["history"]) == len(old["history"]) + 2
+    assert len(raw["history"]) == len(old.get("history") or []) + 2
     assert not lock_file(scene).exists()
 
 
@@ -199,7 +199,7 @@ def test_a_write_back_starts_from_the_file_as_it_is_then(tmp_path, two_results):
     assert raw["base"]["pos"] == b.best.stored.pos.tolist()
     assert raw["history"][-1]["base"]["pos"] == a.best.stored.pos.tolist()
     assert raw["history"][-2]["base"] == old["base"]
-    assert len(raw["history"]) == len(old["history"]) + 2
+    assert len(raw["history"]) == len(old.get("history") or []) + 2
 
 
 def test_an_edit_of_the_problem_during_the_run_writes_nothing(tmp_path, two_results):
