@@ -12,6 +12,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import shutil
 import stat
 from pathlib import Path
 
@@ -79,9 +80,13 @@ def test_an_output_naming_an_input_or_another_output_is_refused_before_the_work(
 ):
     """Case 1: `optimize r1.yaml --result r1.yaml` exited 0 with the scene overwritten by
     JSON. Every such collision (also through a symbolic link) is exit 2 and one line
-    naming both files, before the search; nothing in the folder changes."""
+    naming both files, before the search; nothing in the folder changes. (The models are
+    copies: before the fix, `--output MODEL` overwrote the robot's MJCF.)"""
+    shutil.copytree(ROOT / "models" / "puma560", tmp_path / "models" / "puma560")
     scene = cut_copy(tmp_path)
+    scene.write_text(scene.read_text().replace(f"{ROOT}/models/puma560/", "models/puma560/"))
     robot = load_scene(scene).robot.model_path
+    assert robot.is_relative_to(tmp_path)
     (tmp_path / "link.xml").symlink_to(robot)
     monkeypatch.chdir(tmp_path)
     names = {"scene": scene, "robot": robot, "link": tmp_path / "link.xml"}

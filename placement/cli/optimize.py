@@ -20,7 +20,7 @@ import numpy as np
 
 from placement.api import check_options, validate
 from placement.cli.outputs import check_optimize_outputs, default_result
-from placement.cli.progress import Progress
+from placement.cli.progress import Progress, estimate_search
 from placement.errors import OptionError, UsageError
 from placement.fitness.evaluators import EVALUATORS
 from placement.scene.digest import scene_digest
@@ -280,7 +280,9 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         if cfg.method == "multistart":
             genes = 3 if cfg.mode == "floor" else scene.robot.n
             total = multistart_budget(cfg, genes)[2] + 1
-        with Progress(total, "gen", quiet=args.quiet) as bar:
+        est = estimate_search(scene, cfg, args.evaluator, quiet=args.quiet, yes=args.yes)
+        seconds = est.seconds if est is not None else None
+        with Progress(total, "gen", quiet=args.quiet, estimate=seconds) as bar:
 
             def progress(st: GenerationStats) -> None:
                 bar.update(st.generation + 1, progress_status(st))
@@ -341,6 +343,11 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--force",
         action="store_true",
         help="replace read-only output files (their mode is kept)",
+    )
+    p.add_argument(
+        "--yes",
+        action="store_true",
+        help="run a search estimated beyond an hour (the estimate is printed first)",
     )
     p.add_argument("--quiet", action="store_true", help="no progress or notes on stderr")
     p.add_argument("--method", help=f"search: {' | '.join(METHODS)}")
