@@ -511,6 +511,7 @@ def test_ctrl_c_prints_the_best_so_far_and_writes_nothing(tmp_path):
     master, slave = pty.openpty()  # stderr on a terminal: the progress bar shows it runs
     fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 120, 0, 0))
     long = ["--method", "ga", "--population", "20", "--generations", "100000", "--stall", "100000"]
+    long += ["--yes"]  # estimated beyond an hour: confirmed
     p = cli("optimize", scene, *long, "--result", tmp_path / "r.json", cwd=tmp_path,
             stdout=subprocess.PIPE, stderr=slave)  # fmt: skip
     os.close(slave)
