@@ -178,7 +178,7 @@ def test_in_place_write_appends_history(tmp_path, capsys):
     before = len(yaml.safe_load(text).get("history") or [])
     first = yaml.safe_load(scene.read_text())
     assert len(first["history"]) == before + 1
-    assert run([*argv, "--seed", "1"], capsys)[0] == 0
+    assert run([*argv, "--seed", "2"], capsys)[0] == 0
     second = yaml.safe_load(scene.read_text())
     assert len(second["history"]) == before + 2
     assert second["history"][-1]["base"] == first["base"]

@@ -90,7 +90,7 @@ def test_the_estimate_and_the_eta_are_within_2x_of_the_real_time():
     opts = {"samples": 1500, "starts": 4, "local_iterations": 15, "seed": 3}
     cfg = check_options(scene, **opts)
     out = io.StringIO()
-    est = estimate_search(scene, cfg, "batched", stream=out)
+    est = estimate_search(scene, cfg, "batched", stream=out, print_from=0.0)
     assert out.getvalue().startswith("placement: estimate: about 0:00:")
     bar = Progress(16, "gen", stream=io.StringIO(), interval=1e9, estimate=est.seconds)
     seen = []

@@ -11,7 +11,8 @@ for a multi-start search the whole sampling stage) times the steps left; before 
 step it is what remains of an up-front estimate, when one is given.
 :func:`estimate_search` makes that estimate for ``placement optimize`` from a short
 calibration (the set-up and the cost of scoring candidates, measured on this machine),
-prints it, and refuses a search estimated beyond :data:`ASK_BEYOND` unless confirmed.
+prints it (when it is at least :data:`LOG_INTERVAL`), and refuses a search estimated
+beyond :data:`ASK_BEYOND` unless confirmed.
 """
 
 from __future__ import annotations
@@ -226,6 +227,7 @@ def estimate_search(
     quiet: bool = False,
     yes: bool = False,
     stream: TextIO | None = None,
+    print_from: float = LOG_INTERVAL,
 ) -> SearchEstimate | None:
     """Estimates a search before it starts; prints the estimate; refuses a long one.
 
@@ -243,6 +245,8 @@ def estimate_search(
         quiet: Print nothing.
         yes: Run a search estimated beyond :data:`ASK_BEYOND` (else refused).
         stream: Where the line goes (default stderr).
+        print_from: Least estimate [s] that is printed (short runs print nothing, like
+            the progress lines).
 
     Returns:
         The estimate, or None when not calibrated.
@@ -255,7 +259,7 @@ def estimate_search(
     if quiet and (bulk + local) * PLAUSIBLE_COST < ASK_BEYOND:
         return None
     est = _calibrate(scene, cfg, evaluator, bulk, local)
-    if not quiet:
+    if not quiet and est.seconds >= print_from:
         print(f"placement: {est.line()}", file=stream or sys.stderr, flush=True)
     if est.seconds > ASK_BEYOND and not yes:
         what = "--samples / --starts" if cfg.method == "multistart" else "--population"

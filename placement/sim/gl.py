@@ -142,8 +142,9 @@ def working_backends() -> tuple[str, ...]:
 
     Each candidate of the platform (``egl``, ``osmesa``, ``glfw`` on Linux) is tried in a
     fresh subprocess with this environment (a backend is bound once per process, and a
-    failed one can leave PyOpenGL bound to its platform), making an 8 x 8 context and a MuJoCo rendering
-    context in it. Cached: the answer does not change while the process runs.
+    failed one can leave PyOpenGL bound to its platform), making an 8 x 8 context and a
+    MuJoCo rendering context in it. Cached: the answer does not change while the process
+    runs.
 
     Returns:
         The backends that worked, in name order (possibly none).
