@@ -71,17 +71,18 @@ def read_only(path: str | Path) -> bool:
         return False
 
 
-def _read_only_error(path: Path, what: str | None, force_name: str) -> OutputError:
+def _read_only_error(path: Path, what: str | None, force_name: str | None) -> OutputError:
     mode = os.stat(path).st_mode & 0o7777
     where = f"{what}: {path}" if what else str(path)
+    forced = f", or pass {force_name} to replace it (its mode is kept)" if force_name else ""
     return OutputError(
-        f"{where}: is read-only (mode {mode:04o}); fix: make it writable (chmod u+w), "
-        f"choose another path, or pass {force_name} to replace it (its mode is kept)"
+        f"{where}: is read-only (mode {mode:04o}); fix: make it writable (chmod u+w) or "
+        f"choose another path{forced}"
     )
 
 
 def check_output_file(
-    path: str | Path, what: str, *, force: bool = False, force_name: str = "force=True"
+    path: str | Path, what: str, *, force: bool = False, force_name: str | None = None
 ) -> Path:
     """Checks, before any work, that ``path`` can be written as a file.
 
@@ -94,7 +95,8 @@ def check_output_file(
         path: The file to be written.
         what: The argument, flag or role for the message, e.g. ``output`` or ``-o``.
         force: Accept a read-only file (it will be replaced, its mode kept).
-        force_name: How the caller's user forces it, for the fix (``--force``).
+        force_name: How the caller's user forces it, for the fix (``--force``); None:
+            the caller cannot (the fix names only the other remedies).
 
     Returns:
         ``path`` as a :class:`Path`.
@@ -207,7 +209,7 @@ def atomic_path(
     """
     path = written_path(path)
     if not force and path.exists() and read_only(path):
-        raise _read_only_error(path, None, "force")
+        raise _read_only_error(path, None, "force=True")
     tmp: str | None = None
     try:
         path.parent.mkdir(parents=True, exist_ok=True)

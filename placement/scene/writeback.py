@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from placement.errors import OutputError, PlacementError, SceneError
-from placement.files import atomic_path, check_output_file, refuse_clashes
+from placement.files import atomic_path, check_output_file, refuse_clashes, written_path
 from placement.fitness.evaluation import evaluate
 from placement.lock import LOCK_WAIT, file_lock
 from placement.scene.digest import scene_digest
@@ -172,7 +172,7 @@ def check_write_back(
         OutputError: One line naming the output, the file it collides with and the fix.
     """
     out, result = Path(out), Path(result)
-    mjcf = placed_mjcf_path(out)
+    mjcf = placed_mjcf_path(written_path(out))  # beside the file written (a link's target)
     models = {"robot.model": scene.robot.model_path}
     if scene.workcell.model is not None:
         models["workcell.model"] = Path(scene.workcell.model)
@@ -181,7 +181,7 @@ def check_write_back(
     allowed = {("output", "the scene")}  # in place
     refuse_clashes(outputs, inputs, allowed=allowed)
     for path, what in ((out, "output"), (mjcf, "placed MJCF"), (result, "result")):
-        check_output_file(path, what, force=force)
+        check_output_file(path, what, force=force, force_name="force=True")
     return out, mjcf, result
 
 
@@ -230,8 +230,8 @@ def write_outputs(
             :func:`check_write_back`); nothing was renamed into place.
         SceneError: The scene's text cannot be edited in place.
     """
+    out = written_path(out)  # a link: its target is the scene written (MJCF beside it)
     out, mjcf, result = check_write_back(scene, out, result, force=force)
-    out = Path(os.path.realpath(out)) if out.is_symlink() else out
     digest = digest if digest is not None else scene_digest(scene)
     try:
         return _write_locked(scene, res, out, result, mjcf, replace, force, digest, lock_wait)
