@@ -308,24 +308,45 @@ def test_make_renderer_names_the_remedy_when_the_backend_is_unavailable():
 # ------------------------------------------------- (e) a backend that fails: name what works
 
 
+def test_the_context_error_names_the_variable_and_what_works(monkeypatch):
+    """Issue 18 case 10, the message alone (the CLI run below is slow): who set
+    MUJOCO_GL, and the probed backends that work; the install hint only when none does."""
+    from placement.sim import gl
+
+    monkeypatch.setenv("MUJOCO_GL", "glfw")
+    monkeypatch.setattr(gl, "_chosen_here", False)
+    monkeypatch.setattr(gl, "working_backends", lambda: ("egl", "glfw"))
+    text = str(gl.context_error("glfw", "no display"))
+    assert text.startswith("offscreen OpenGL (MUJOCO_GL=glfw, set in your environment) failed")
+    assert "fix: MUJOCO_GL=egl works on this machine: set it (or unset MUJOCO_GL" in text
+    monkeypatch.setattr(gl, "_chosen_here", True)  # the command line's default, not the user's
+    monkeypatch.setattr(gl, "working_backends", lambda: ())
+    text = str(gl.context_error("egl", "no EGL"))
+    assert "(MUJOCO_GL=egl, the default here)" in text and text.endswith(gl.GL_FIX)
+
+
 @linux_only
+@pytest.mark.slow
 def test_a_failing_backend_the_user_set_names_it_and_the_ones_that_work(tmp_path):
     """Issue 18 case 10: MUJOCO_GL=glfw on a machine without a display, where EGL works,
     used to say "install the EGL and Mesa libraries". The message must name the variable
     the user set and the backend that works here (probed, not assumed)."""
-    from placement.sim.gl import working_backends
-
     child = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
     child.pop("PYOPENGL_PLATFORM", None)
-    here = {**child, "MUJOCO_GL": "egl"}
-    probe = subprocess.run(
-        [sys.executable, "-c", "from placement.sim.gl import working_backends as w; print(w())"],
-        cwd=ROOT, env=here, capture_output=True, text=True, timeout=300, check=True,
+    probe = (  # a context, and MuJoCo's rendering context in it (GLFW makes the first)
+        "import mujoco\nc = mujoco.GLContext(8, 8)\nc.make_current()\n"
+        "mujoco.MjrContext(mujoco.MjModel.from_xml_string('<mujoco/>'), 100)\nc.free()\n"
+    )
+    works = tuple(
+        name
+        for name in ("egl", "glfw", "osmesa")
+        if subprocess.run(
+            [sys.executable, "-c", probe], env={**child, "MUJOCO_GL": name},
+            capture_output=True, timeout=120, check=False,
+        ).returncode == 0
     )  # fmt: skip
-    works = eval(probe.stdout)  # a tuple of names
     if "egl" not in works or "glfw" in works:
         pytest.skip(f"needs EGL working and GLFW failing (no display); here: {works}")
-    assert set(works) <= {"egl", "osmesa", "glfw"} and works == tuple(sorted(works))
     proc = subprocess.run(
         [sys.executable, "-m", "placement.cli", "render", "scenes/cut_contour_puma560.yaml",
          "-o", str(tmp_path / "v.mp4"), "--duration", "0.1"],
@@ -338,4 +359,12 @@ def test_a_failing_backend_the_user_set_names_it_and_the_ones_that_work(tmp_path
     assert "fix: MUJOCO_GL=egl" in line and "works on this machine" in line
     assert "install the EGL" not in line
     assert not (tmp_path / "v.mp4").exists()
+    from placement.sim.gl import working_backends  # the package's probe agrees with ours
+
+    got = subprocess.run(
+        [sys.executable, "-c", "from placement.sim.gl import working_backends as w; print(w())"],
+        cwd=ROOT, env={**child, "MUJOCO_GL": "egl"}, capture_output=True, text=True,
+        timeout=300, check=True,
+    )  # fmt: skip
+    assert eval(got.stdout) == tuple(sorted(works))
     assert working_backends.cache_info().maxsize is None  # probed once per process
