@@ -489,7 +489,7 @@ def test_a_broken_cell_mjcf_keeps_mujocos_line_number(tmp_path, kind):
     xml, kept = BROKEN_CELLS[kind]
     cell = tmp_path / "cell.xml"
     cell.write_text(xml)
-    text = _edit(CUT, "history:", f"workcell: {{model: {cell}}}\nhistory:")
+    text = _edit(CUT, "optimizer:", f"workcell: {{model: {cell}}}\noptimizer:")
     message = _load_error(_scene_file(tmp_path, text))
     assert f"workcell.model: {cell}: MuJoCo cannot load the workcell: " in message
     assert kept in message, message
@@ -502,7 +502,7 @@ def test_a_cell_that_does_not_compile_keeps_mujocos_line_number(tmp_path):
         '<mujoco>\n<worldbody>\n<body name="a">\n<geom type="mesh" mesh="nope"/>\n'
         "</body></worldbody></mujoco>\n"
     )
-    text = _edit(CUT, "history:", f"workcell: {{model: {cell}}}\nhistory:")
+    text = _edit(CUT, "optimizer:", f"workcell: {{model: {cell}}}\noptimizer:")
     scene = _load(_scene_file(tmp_path, text))
     with pytest.raises(SceneError) as info:
         assemble(scene, Pose(np.array([-0.7, 0.3, 0.0]), np.eye(3)))
