@@ -87,6 +87,11 @@ PROBES = [
     ("render", lambda s, tmp: ((s, None, None), {"poster": tmp / "p.png", "fps": 30}), "fps"),
     ("render", lambda s, tmp: ((s, None, None), {"poster": tmp / "p.png", "width": 0}), "width"),
     ("render", lambda s, tmp: (("scene",), {}), "scene"),
+    ("load_result", lambda s, tmp: ((3,), {}), "path"),
+    ("load_result", lambda s, tmp: ((tmp / "missing.json",), {}), "<tmp>"),  # the file's name
+    ("save_result", lambda s, tmp: ((tmp / "r.json", 3), {}), "result"),
+    ("save_result", lambda s, tmp: ((tmp / "r.json", {"scene": "x"}), {}), "result"),
+    ("save_result", lambda s, tmp: ((None, {}), {}), "path"),
 ]
 """Every probe: the function, its arguments, and the argument its message must name first."""
 
@@ -111,7 +116,7 @@ def test_every_public_function_is_probed():
     functions = {n for n in placement.__all__ if inspect.isfunction(getattr(placement, n))}
     probed = {p.values[0] if hasattr(p, "values") else p[0] for p in PROBES}
     assert functions == probed, functions ^ probed
-    assert len(functions) == 8
+    assert len(functions) == 10
 
 
 def test_a_placed_is_refused_for_a_scene_of_several_paths(cell, scene):

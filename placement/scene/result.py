@@ -44,6 +44,8 @@ JSON, angles in rad, lengths in m. Fields::
                      (multistart) and how many ended within the tolerance of the best
     runner_ups       [{ammvr, q_start, base, branch}]  best placements of other basins
     date             ISO 8601
+    validation       (when validated) the verdict: {passed, chosen, failed, note, tried,
+                     diagnosis, report}
 
 This module is the one reader and writer of the schema: :func:`result_dict` builds the
 fields from an :class:`~placement.search.optimize.OptimizationResult`, :func:`save_result`
@@ -276,6 +278,8 @@ def result_dict(
         "runner_ups": [c.to_dict() for c in res.runner_ups],
         "date": res.date,
     }
+    if res.validation is not None:  # the verdict of the replay (placement.workflow)
+        out["validation"] = res.validation.to_dict()
     if path is not None:
         if digest is None:
             digest = scene_digest(res.scene)
@@ -346,6 +350,7 @@ def save_result(
         ArgumentError: A dict lacking required fields, or neither a dict nor a result.
         OutputError: The file cannot be written.
     """
+    _check_path(path)
     if isinstance(result, OptimizationResult):
         result = result_dict(result, path, digest=digest)
     if not isinstance(result, dict):
@@ -373,13 +378,22 @@ def _digest_of(scene_file: Path) -> str | None:
         return None
 
 
+def _check_path(path: Any) -> None:
+    if not isinstance(path, (str, os.PathLike)) or not str(path):
+        raise ArgumentError(
+            "path", f"expected a file path, got {type(path).__name__}", "give e.g. 'r.json'"
+        )
+
+
 def load_result(path: str | Path) -> ResultFile:
     """Reads and checks a result file (its fields; :meth:`ResultFile.placements` gives
     its placements for its scene).
 
     Raises:
+        ArgumentError: ``path`` is not a path.
         ResultError: One line naming the file, the field and the fix.
     """
+    _check_path(path)
     path = Path(path)
     if not path.is_file():
         raise ResultError(f"{path}: result file not found; fix: run `placement optimize` first")
