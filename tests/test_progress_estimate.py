@@ -43,7 +43,7 @@ def test_a_search_of_days_is_refused_before_it_starts(tmp_path):
     )  # fmt: skip
     assert proc.returncode == 2, proc.stderr
     lines = [ln for ln in proc.stderr.strip().splitlines() if ln.startswith("placement:")]
-    assert lines[0].startswith("placement: estimate: about ")
+    assert lines[0].startswith("placement: estimate: the search about ")
     assert "1,000,000,000 candidates" in lines[0]
     assert "the search is estimated at" in lines[1] and "fix: pass --yes" in lines[1]
     assert time.monotonic() - t0 < 100
@@ -85,13 +85,14 @@ def test_the_eta_ignores_the_long_first_step(monkeypatch):
 def test_the_estimate_and_the_eta_are_within_2x_of_the_real_time():
     """A real search (the cutting scene, a reduced multistart): the printed estimate,
     and every ETA once 10 % of the time has passed, predict a total within 2x of the
-    time the search took."""
+    time the search took (to its last step; the validation that placement.optimize runs
+    after it is not part of the estimate)."""
     scene = placement.load_scene(CUT)
     opts = {"samples": 1500, "starts": 4, "local_iterations": 15, "seed": 3}
     cfg = check_options(scene, **opts)
     out = io.StringIO()
     est = estimate_search(scene, cfg, "batched", stream=out, print_from=0.0)
-    assert out.getvalue().startswith("placement: estimate: about 0:00:")
+    assert out.getvalue().startswith("placement: estimate: the search about 0:00:")
     bar = Progress(16, "gen", stream=io.StringIO(), interval=1e9, estimate=est.seconds)
     seen = []
     t0 = time.perf_counter()
@@ -101,7 +102,7 @@ def test_the_estimate_and_the_eta_are_within_2x_of_the_real_time():
         seen.append((time.perf_counter() - t0, bar.eta()))
 
     placement.optimize(scene, progress=progress, **opts)
-    real = time.perf_counter() - t0
+    real = seen[-1][0]  # the search's last step
     assert 0.5 <= est.seconds / real <= 2.0, (est, real)
     late = [(t, eta) for t, eta in seen if t >= 0.1 * real]
     assert len(late) >= 5

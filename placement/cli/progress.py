@@ -202,8 +202,8 @@ class SearchEstimate:
         if self.refined:
             parts.append(f"{self.refined:,} local ones at {self.refined_cost * 1e3:.2g} ms")
         return (
-            f"estimate: about {_duration(self.seconds)} ({', '.join(parts)}; at most, from "
-            f"a {self.calibration:.1f} s calibration)"
+            f"estimate: the search about {_duration(self.seconds)} ({', '.join(parts)}; at "
+            f"most, from a {self.calibration:.1f} s calibration; validation follows)"
         )
 
 
