@@ -43,6 +43,8 @@ def check(report: dict, kills: int, files: int) -> None:
         assert report["lock"] == report["attempts"]  # taken at once after every kill
 
 
+pytestmark = pytest.mark.skipif(not hasattr(os, "fork"), reason="the harness forks (POSIX)")
+
 FILES = {"scene": 3, "result": 1, "batch": 2, "poster": 1, "plot": 1, "map": 3, "render": 1}
 
 
