@@ -90,7 +90,7 @@ def setup(writer: str, folder: Path) -> tuple[list[Path], Callable[[int], None],
         out = folder / "r.json"
         return [out], lambda v: save_result(out, results[v]), no_check
     if writer == "batch":
-        from placement.runs.batch import write_summary
+        from placement.runs.summary import write_summary
 
         rows = [[{"scene": "cut", "seed": s, "ammvr": a} for s in range(40)] for a in (0.6, 0.7)]
         summary = folder / "summary"
@@ -120,7 +120,8 @@ def setup(writer: str, folder: Path) -> tuple[list[Path], Callable[[int], None],
         colors = ("tab:blue", "tab:red")
         return [out], lambda v: plot_mvr(scene, "x", evals[v], folder, colors[v]), no_check
     if writer == "map":
-        from placement.runs.placement_map import placement_map, write_map_png
+        from placement.runs.map_picture import write_map_png
+        from placement.runs.placement_map import placement_map
 
         maps = [placement_map(scene, cells=(3 + v, 3), yaw_samples=2) for v in (0, 1)]
         png, grid, npz = folder / "m.png", folder / "m.json", folder / "m.npz"
