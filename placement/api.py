@@ -34,7 +34,7 @@ from typing import Any
 import numpy as np
 
 from placement.checks import keywords
-from placement.errors import ArgumentError, OptionError, PlacementError, SceneError
+from placement.errors import ArgumentError, OptionError, PlacementError, ResultError, SceneError
 from placement.fitness import evaluation as _evaluation
 from placement.fitness.evaluation import Evaluation
 from placement.fitness.evaluators import EVALUATORS
@@ -42,7 +42,9 @@ from placement.fitness.problem import Problem
 from placement.fitness.time_optimal import resolve
 from placement.fitness.trajectory import Placed
 from placement.scene import scene as _scene
+from placement.scene.digest import scene_digest
 from placement.scene.joint_margin import true_limits
+from placement.scene.result import ResultFile, load_result, save_result
 from placement.scene.scene import Scene
 from placement.search.config import OptimizerConfig, with_options
 from placement.search.engine import GenerationStats
@@ -66,23 +68,42 @@ __all__ = [
     "OptimizationResult",
     "Placed",
     "PlacementError",
+    "ResultFile",
     "Scene",
     "SceneError",
     "ValidationReport",
     "Verdict",
     "check_options",
     "evaluate",
+    "load_result",
     "load_scene",
     "optimize",
     "placed",
     "placed_paths",
     "render",
+    "save_result",
     "validate",
 ]
 """The public API, the one list: ``placement`` exports exactly these names (lazily)."""
 
-PlacementLike = OptimizationResult | Evaluation | Placed | None
-"""What the functions below accept as a placement (None: the scene's own)."""
+PlacementLike = OptimizationResult | ResultFile | Evaluation | Placed | None
+"""What the functions below accept as a placement (None: the scene's own; a
+:class:`ResultFile` is what :func:`load_result` reads)."""
+
+
+def _check_bound(scene: Problem, placement: Any) -> None:
+    """A result belongs to the scene it was computed for (the problem digests agree);
+    a loaded result file checks its stored digest (:meth:`ResultFile.check_scene`)."""
+    if isinstance(placement, ResultFile):
+        placement.check_scene(scene)
+        return
+    other = placement.scene if isinstance(placement, OptimizationResult) else None
+    both = isinstance(scene, Scene) and isinstance(other, Scene) and other is not scene
+    if both and scene_digest(other) != scene_digest(scene):
+        raise ResultError(
+            f"placement: the result of {other.file} is not one of {scene.file} (the "
+            "problems differ); fix: give this scene's result"
+        )
 
 
 # --- argument checks: each function below calls one of these first ------------------------
@@ -102,15 +123,19 @@ def _check_placement(scene: Problem, placement: Any, name: str = "placement") ->
     """``placement`` is one of :data:`PlacementLike` and, for a scene of several paths,
     holds every path (a :class:`Placed` holds one)."""
     if placement is not None and not isinstance(
-        placement, (OptimizationResult, Evaluation, Placed)
+        placement, (OptimizationResult, ResultFile, Evaluation, Placed)
     ):
         raise ArgumentError(
             name,
-            "expected an OptimizationResult, an Evaluation, a Placed or None, got "
-            f"{type(placement).__name__}",
-            "give the result of placement.optimize, an Evaluation, placement.placed(...) or "
-            "None (the scene's own)",
+            "expected an OptimizationResult, a ResultFile, an Evaluation, a Placed or None, "
+            f"got {type(placement).__name__}",
+            "give the result of placement.optimize or placement.load_result, an Evaluation, "
+            "placement.placed(...) or None (the scene's own)",
         )
+    if placement is not None and not isinstance(placement, Placed):
+        _check_bound(scene, placement)
+    if isinstance(placement, ResultFile):
+        return  # its placements() checks the paths it holds
     if scene.other_paths and placement is not None:
         if isinstance(placement, Placed):
             raise ArgumentError(
@@ -301,7 +326,14 @@ def placed(scene: Problem, placement: PlacementLike = None) -> Placed:
         return scene_placement(scene)[0]
     if isinstance(placement, Placed):
         return placement
+    if isinstance(placement, ResultFile):
+        return placement.placements(scene, check=False)[0]  # checked by _check_placement
     ev = placement.best.evaluation if isinstance(placement, OptimizationResult) else placement
+    if len(ev.q_start) != scene.robot.n:
+        raise ArgumentError(
+            "placement", f"holds {len(ev.q_start)} joints, the scene's robot {scene.robot.n}",
+            "give a placement of this scene",
+        )  # fmt: skip
     if not isinstance(ev, Evaluation):
         raise ArgumentError(  # unreachable after _check_placement; kept as the invariant
             "placement", f"got {type(placement).__name__}", "give an OptimizationResult"
@@ -327,6 +359,8 @@ def placed_paths(scene: Problem, placement: PlacementLike = None) -> list[Placed
         raise ArgumentError(  # unreachable after _check_placement; kept as the invariant
             "placement", "a Placed holds one path", "give an OptimizationResult or None"
         )
+    if isinstance(placement, ResultFile):
+        return placement.placements(scene, check=False)  # checked by _check_placement
     ev = placement.best.evaluation if isinstance(placement, OptimizationResult) else placement
     if not isinstance(ev, Evaluation) or len(ev.per_path) != len(scene.paths):
         raise ArgumentError(  # unreachable after _check_placement; kept as the invariant

@@ -27,15 +27,21 @@ from placement.cli.main import main
 from placement.cli.progress import Progress
 from placement.errors import OutputError
 from placement.files import atomic_path, check_output_file, check_output_folder
+from placement.fitness.evaluation import evaluate
+from placement.lock import file_lock as scene_lock
+from placement.lock import lock_file
 from placement.scene import writeback
 from placement.scene.scene import load_scene
-from placement.scene.writeback import lock_file, same_value, scene_lock, two_values, write_outputs
+from placement.scene.writeback import same_value, two_values, write_outputs
 
 ROOT = Path(__file__).resolve().parents[1]
 CUT = ROOT / "scenes" / "cut_contour_puma560.yaml"
 FAST = ["--method", "ga", "--population", "10", "--generations", "2", "--init", "random"]
 FAST += ["--quiet"]
-STORED = 0.814046  # the AMMVR of the shipped scene's stored placement (%.6g)
+# The AMMVR of the shipped scene's stored placement, as the messages print it (6
+# significant digits tell it apart from the tiny runs' 0.6-0.75), computed now: the
+# refusal must name the value `placement evaluate` gives the stored base.
+STORED = f"{evaluate(load_scene(CUT), dense=False).ammvr:.6g}"
 ENV = {**os.environ, "PYTHONPATH": str(ROOT), "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
 SYS = Path("/sys")  # unwritable even for root (sysfs takes no regular files)
 
@@ -117,7 +123,7 @@ def test_replace_writes_it_and_keeps_the_old_one_in_history(optimized):
     old, new = yaml.safe_load(before), yaml.safe_load(scene.read_text())
     assert new["base"]["pos"] == json.loads(result.read_text())["base"]["pos"]
     assert new["history"][-1]["base"] == old["base"]
-    assert len(new["history"]) == len(old["history"]) + 1
+    assert len(new["history"]) == len(old.get("history") or []) + 1
     assert "replaced (--replace)" in one_line(err) and f"AMMVR {STORED}" in err
 
 
@@ -178,7 +184,7 @@ def test_two_runs_writing_one_scene_at_once_lose_no_placement(tmp_path):
     # original base: moved to history once, not twice.
     assert found[0] in seen and found[1] in seen and raw["base"]["pos"] in found
     assert seen.count(old["base"]["pos"]) == bases(old).count(old["base"]["pos"])
-    assert len(raw["history"]) == len(old["history"]) + 2
+    assert len(raw["history"]) == len(old.get("history") or []) + 2
     assert not lock_file(scene).exists()
 
 
@@ -193,7 +199,7 @@ def test_a_write_back_starts_from_the_file_as_it_is_then(tmp_path, two_results):
     assert raw["base"]["pos"] == b.best.stored.pos.tolist()
     assert raw["history"][-1]["base"]["pos"] == a.best.stored.pos.tolist()
     assert raw["history"][-2]["base"] == old["base"]
-    assert len(raw["history"]) == len(old["history"]) + 2
+    assert len(raw["history"]) == len(old.get("history") or []) + 2
 
 
 def test_an_edit_of_the_problem_during_the_run_writes_nothing(tmp_path, two_results):
@@ -505,6 +511,7 @@ def test_ctrl_c_prints_the_best_so_far_and_writes_nothing(tmp_path):
     master, slave = pty.openpty()  # stderr on a terminal: the progress bar shows it runs
     fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 120, 0, 0))
     long = ["--method", "ga", "--population", "20", "--generations", "100000", "--stall", "100000"]
+    long += ["--yes"]  # estimated beyond an hour: confirmed
     p = cli("optimize", scene, *long, "--result", tmp_path / "r.json", cwd=tmp_path,
             stdout=subprocess.PIPE, stderr=slave)  # fmt: skip
     os.close(slave)
