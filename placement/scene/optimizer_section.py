@@ -19,8 +19,9 @@ from placement.geometry.rotations import euler_to_mat
 from placement.scene.fields import Fields, all_numbers, as_integer, boolean_problem, show
 from placement.search.base_modes import MOUNTS, FloorSpec, FreeConstraints
 from placement.search.optimize import OPTIONS, OptimizerConfig, option_problem
+from placement.search.tolerance import RobustTolerance
 
-SECTION_KEYS = {*OPTIONS, "constraints", "floor"}
+SECTION_KEYS = {*OPTIONS, "constraints", "floor", "robust"}
 
 
 def section(file: FilePath, prefix: str, data: Any, allowed: set[str]) -> Fields:
@@ -37,7 +38,7 @@ def optimizer_from_dict(data: Any, file: FilePath) -> OptimizerConfig:
     sec = section(file, "optimizer", data if data is not None else {}, SECTION_KEYS)
     values: dict[str, Any] = {}
     for key, v in sec.data.items():
-        if key in ("constraints", "floor"):
+        if key in ("constraints", "floor", "robust"):
             continue
         bad = option_problem(key, v)
         if bad and option_problem(key, as_integer(v)) is None:
@@ -48,6 +49,8 @@ def optimizer_from_dict(data: Any, file: FilePath) -> OptimizerConfig:
             sec.fail(key, *bad)
         values[key] = float(v) if key in ("min_distance", "local_sigma") else v
     values["constraints"] = parse_constraints(file, sec.data.get("constraints"))
+    if "robust" in sec.data:
+        values["robust"] = parse_robust(file, sec.data["robust"])
     if values.get("mode") == "floor" or "floor" in sec.data:
         values["floor"] = parse_floor(file, sec.data.get("floor"))
     return OptimizerConfig(**values)
@@ -63,6 +66,24 @@ def parse_constraints(file: FilePath, data: Any) -> FreeConstraints:
     if tilt is not None and not 0.0 <= tilt <= np.pi:
         sec.fail(sec.one_of("max_tilt", "max_tilt_deg"), "must be in [0, 180] deg", "e.g. 20")
     return FreeConstraints(base_z, tilt)
+
+
+def parse_robust(file: FilePath, data: Any) -> RobustTolerance | None:
+    """Reads ``optimizer.robust``: ``none`` (or null, false: the nominal search) or
+    ``{position_mm: 5, yaw_deg: 0.5}`` (keys left out: 0, not searched over)."""
+    if data is None or data is False or (isinstance(data, str) and data.lower() == "none"):
+        return None
+    if not isinstance(data, dict):
+        raise SceneError(
+            f"{file}: optimizer.robust: must be none or a mapping, got {show(data)}; fix: "
+            "write robust: {position_mm: 5, yaw_deg: 0.5} or robust: none"
+        )
+    sec = section(file, "optimizer.robust", data, {"position_mm", "yaw_deg"})
+    pos = sec.number("position_mm", 0.0, minimum=0.0, fix="give a base error >= 0 [mm], e.g. 5")
+    yaw = sec.number("yaw_deg", 0.0, minimum=0.0, fix="give an angle error >= 0 [deg], e.g. 0.5")
+    if pos == 0.0 and yaw == 0.0:
+        sec.fail("position_mm", "and yaw_deg are both 0", "give one > 0, or write robust: none")
+    return RobustTolerance(pos, yaw)
 
 
 def parse_floor(file: FilePath, data: Any) -> FloorSpec:

@@ -25,6 +25,8 @@ The scene section (all keys optional; read by :mod:`placement.scene.optimizer_se
       constraints: {base_z: [lo, hi], max_tilt_deg: 20}           # free mode
       floor: {height: 0.0, mount: floor, region: {box: {x: [lo, hi], y: [lo, hi]}},
               yaw_deg: [-180, 180]}                               # floor mode
+      robust: {position_mm: 5, yaw_deg: 0.5}  # the default; none: the nominal search
+                            # (search.robust: the worst AMMVR over the installation error)
 
 Errors in the section are :class:`~placement.errors.SceneError` naming ``optimizer.<field>``
 (raised when the scene is read); bad keyword options are :class:`OptionError` naming the
@@ -43,6 +45,8 @@ import numpy as np
 from placement.errors import OptionError
 from placement.search.base_modes import MODES, FloorSpec, FreeConstraints
 from placement.search.ga import CODINGS, GaSettings
+from placement.search.tolerance import DEFAULT as DEFAULT_ROBUST
+from placement.search.tolerance import RobustTolerance
 
 METHODS = ("multistart", "ga", "de")
 """multistart: the default, reliable search (:mod:`placement.search.multistart`); ga: the
@@ -84,6 +88,8 @@ class OptimizerConfig:
             dimension).
         constraints: Base constraints of the free mode.
         floor: Plane and region of the floor mode (required by mode 'floor').
+        robust: The installation tolerance the search maximizes the worst AMMVR over
+            (:mod:`placement.search.robust`), or None: the nominal search (Eq. 24).
     """
 
     method: str = "multistart"
@@ -106,11 +112,14 @@ class OptimizerConfig:
     local_iterations: int | None = None
     constraints: FreeConstraints = field(default_factory=FreeConstraints)
     floor: FloorSpec | None = None
+    robust: RobustTolerance | None = DEFAULT_ROBUST
 
 
 INITS = ("feasible", "random")
 OPTIONS = tuple(
-    f.name for f in dataclasses.fields(OptimizerConfig) if f.name not in ("constraints", "floor")
+    f.name
+    for f in dataclasses.fields(OptimizerConfig)
+    if f.name not in ("constraints", "floor", "robust")
 )
 """The settings a keyword option (or a command-line flag) may override."""
 

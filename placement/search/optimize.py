@@ -29,6 +29,7 @@ import numpy as np
 from placement.errors import OptionError
 from placement.fitness.evaluators import EVALUATORS, PopulationFitness
 from placement.fitness.problem import Problem
+from placement.geometry.pose import Pose
 from placement.search.base_modes import BaseMode, make_mode
 from placement.search.config import (
     GA_ONLY,
@@ -54,6 +55,9 @@ from placement.search.result import (
     budget_dict,
     budget_note,
 )
+from placement.search.robust import RobustFitness, nominal_polish, verified_candidate
+from placement.search.tolerance import DEFAULT as DEFAULT_ROBUST
+from placement.search.tolerance import Robustness, ShiftScorer, assess, kind_of
 
 __all__ = [
     "AGREEMENT",
@@ -262,6 +266,23 @@ def _distinct(
     return tuple(picked)
 
 
+def _robustness(
+    problem: Problem,
+    cfg: OptimizerConfig,
+    best: Candidate,
+    robust: RobustFitness | None,
+    score: PopulationFitness,
+) -> Robustness:
+    """The tolerance the best placement survives (issue 22): over the robust search's
+    tolerance, or the default one for a nominal search."""
+    ev = best.evaluation
+    scorer = robust.scorer if robust is not None else ShiftScorer(problem, score)
+    return assess(
+        scorer.problem, Pose.from_quat(ev.base_pos, ev.base_quat), ev.q_start,
+        kind_of(cfg.mode), cfg.robust or DEFAULT_ROBUST, scorer=scorer, seed=cfg.seed,
+    )  # fmt: skip
+
+
 def optimize(
     problem: Problem,
     config: OptimizerConfig | None = None,
@@ -304,7 +325,8 @@ def optimize(
             blind, cfg.mode, constraints=cfg.constraints, floor=cfg.floor,
             score=PopulationFitness(blind, evaluator),
         )  # fmt: skip
-    tracked = _BestSoFar(base_mode.fitness)
+    robust = None if cfg.robust is None else RobustFitness(base_mode, cfg.robust, cfg.seed)
+    tracked = _BestSoFar(base_mode.fitness if robust is None else robust)
     try:
         found = _search(base_mode, cfg, progress, screen, tracked)
         runs: tuple[LocalRun, ...] = ()
@@ -314,7 +336,21 @@ def optimize(
         else:
             res = found
             pool = res.archive_x
-        best = _best(base_mode, res)
+        if robust is None:
+            best = _best(base_mode, res)
+        else:
+            best, _, tried = verified_candidate(robust, [res.best_x, *pool], cfg.seed)
+            nominal_optimum = nominal_polish(robust, cfg.seed)
+        robustness = _robustness(problem, cfg, best, robust, score)
+        if robust is not None:
+            robustness = dataclasses.replace(
+                robustness, robust_search=True, nominal_optimum=nominal_optimum
+            )
+            if not robustness.survives:
+                notes.append(
+                    f"none of the {tried} best robust answers survives the whole tolerance "
+                    f"ball: {robustness.summary()}"
+                )
         initial = _reference(base_mode, res.initial_best_x, dense=True)
         basins = _distinct(base_mode, pool, best, max(cfg.top, 1 + RUNNER_UPS), cfg.min_distance)
     except KeyboardInterrupt:
@@ -361,6 +397,7 @@ def optimize(
         notes=tuple(notes),
         population=population,
         samples=found.samples if isinstance(found, MultistartResult) else 0,
+        robustness=robustness,
     )
     note = budget_note(out, int(np.count_nonzero(base_mode.lower < base_mode.upper)))
     return dataclasses.replace(out, notes=(*out.notes, note)) if note else out

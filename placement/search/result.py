@@ -81,6 +81,9 @@ class OptimizationResult:
             ``best`` (:class:`placement.workflow.solve.Verdict`, set by the workflow above
             this layer; None when the result was not validated). Anything with a
             ``to_dict()`` method is written to the result file's ``validation`` field.
+        robustness: The installation tolerance ``best`` survives and its worst AMMVR
+            within the tolerance (:class:`placement.search.tolerance.Robustness`; None
+            when not assessed). Written to the result file's ``robustness`` field.
     """
 
     scene: Problem = field(repr=False)
@@ -104,6 +107,7 @@ class OptimizationResult:
     population: int = 0
     samples: int = 0
     validation: Any = field(default=None, repr=False)
+    robustness: Any = field(default=None, repr=False)
 
     @property
     def feasible(self) -> bool:
@@ -173,6 +177,7 @@ class OptimizationResult:
             "runner_ups": [c.to_dict() for c in self.runner_ups],
             "date": self.date,
             **({"validation": self.validation.to_dict()} if self.validation is not None else {}),
+            **({"robustness": self.robustness.to_dict()} if self.robustness is not None else {}),
         }
 
 

@@ -1,0 +1,204 @@
+"""The robust search's fitness (issue 22, item 2): the worst AMMVR over an installation
+tolerance, and the verified choice of the robust answer.
+
+With ``optimizer.robust: {position_mm: 5, yaw_deg: 0.5}`` the search maximizes, instead of
+the fitness of Eq. (25) at x, its minimum over a fixed, seeded set of base errors in the
+tolerance ball (:func:`robust_points`: the axis extremes, directions on the surface and
+points inside), each scored on the candidate's IK branch
+(:class:`~placement.search.tolerance.ShiftScorer`): every check must hold for every
+sampled installation. :class:`RobustFitness` spends the ball only where it can matter:
+
+1. the nominal fitness of every candidate (one batched call, memoized) bounds its robust
+   value from above (the nominal base is a sample of the ball);
+2. candidates are taken in decreasing nominal order, in chunks; a chunk whose nominal
+   values cannot beat the best robust value found so far ends the batch (those
+   candidates keep their nominal value, an upper bound below the best);
+3. a candidate is scored at the axis extremes first, and only the ones whose worst value
+   there still beats the best go on to the rest of the ball.
+
+The answer is then checked by the adversarial search of
+:func:`placement.search.tolerance.worst_within` (:func:`verified_candidate`), and the next
+local run's answer is taken when it fails.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from placement.fitness.evaluation import evaluate_with_base
+from placement.geometry.pose import Pose
+from placement.search.base_modes import BaseMode, FloorBase, Stored
+from placement.search.multistart import run_multistart
+from placement.search.result import Candidate
+from placement.search.tolerance import (
+    RobustTolerance,
+    ShiftScorer,
+    ball_points,
+    kind_of,
+    shift_poses,
+    worst_within,
+)
+
+CHUNK = 32
+"""Candidates whose ball is scored in one call."""
+SURFACE = {3: 8, 6: 12}
+"""Seeded surface directions of the search's ball beside the axis extremes, by dimension
+(3: a floor base; 6: a free one)."""
+INTERIOR = 4
+"""Seeded inner points of the search's ball."""
+INFLATE = 1.1
+"""The search's samples lie on a ball this much larger than the tolerance, so that the
+directions between them are covered at the tolerance itself (the adversarial check of the
+answer is at the tolerance)."""
+POLISH_BOX = 0.05
+"""Half-width of the box of the nominal polish around the best nominal x seen, a fraction
+of each gene's range."""
+POLISH_SAMPLES = 40
+"""Uniform samples of the nominal polish (one local search of 20 iterations follows)."""
+VERIFY_TRIES = 6
+"""Answers tried, best robust value first, until one passes the adversarial check."""
+
+
+def robust_points(k: int, seed: int) -> np.ndarray:
+    """The search's fixed normalized ball samples (S, k): the axis extremes first."""
+    return INFLATE * ball_points(k, SURFACE.get(k, 2 * k), INTERIOR, seed)
+
+
+class RobustFitness:
+    """x (P, d) -> the worst fitness over the tolerance ball of each row's best branch.
+
+    Args:
+        mode: The search's base mode (its candidates and population fitness).
+        tolerance: The installation tolerance.
+        seed: Seed of the ball samples (the search's seed).
+
+    Attributes:
+        best: The best robust value scored so far.
+        nominal_best: The best nominal fitness scored so far, and its x.
+        ball_candidates: Candidates whose ball was scored (at least its axis extremes).
+    """
+
+    def __init__(self, mode: BaseMode, tolerance: RobustTolerance, seed: int) -> None:
+        self.mode = mode
+        self.kind = kind_of(mode.name)
+        self.scales = tolerance.scales(self.kind)
+        self.points = robust_points(len(self.scales), seed)
+        self.axes = 2 * len(self.scales)
+        self.scorer = ShiftScorer(mode.scene, mode.score)
+        self.best = 0.0
+        self.nominal_best: tuple[float, np.ndarray | None] = (0.0, None)
+        self.ball_candidates = 0
+
+    def candidate_values(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Per candidate of x: (robust value or its upper bound, owner row, q_start)."""
+        c = self.mode.candidates(x)
+        nominal = self.scorer(c.base, c.q_start)
+        self.mode.candidate_evaluations += len(c.owner)
+        if len(nominal):
+            i = int(np.argmax(nominal))
+            if nominal[i] > self.nominal_best[0]:
+                self.nominal_best = (float(nominal[i]), np.array(x[c.owner[i]]))
+        value = nominal.copy()
+        order = np.argsort(-nominal, kind="stable")
+        for at in range(0, len(order), CHUNK):
+            rows = order[at : at + CHUNK]
+            rows = rows[nominal[rows] > self.best]
+            if not rows.size:
+                break  # sorted: no later candidate can beat the best either
+            self.ball_candidates += rows.size
+            for part in (self.points[: self.axes], self.points[self.axes :]):
+                worst = self._ball(c.base[rows], c.q_start[rows], part)
+                value[rows] = np.minimum(value[rows], worst)
+                rows = rows[value[rows] > self.best]
+                if not rows.size:
+                    break
+            if rows.size:
+                self.best = max(self.best, float(value[rows].max()))
+        return value, c.owner, c.q_start
+
+    def _ball(self, base: Pose, q: np.ndarray, d: np.ndarray) -> np.ndarray:
+        """Worst fitness (M,) over shifts d (S, k) of M candidates."""
+        f = self.scorer(shift_poses(base, d, self.scales), np.repeat(q, len(d), axis=0))
+        return f.reshape(len(q), len(d)).min(axis=1)
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        """Eq. (25) taken at the worst sampled installation, per row of x (P, d)."""
+        x = np.atleast_2d(np.asarray(x, dtype=float))
+        out = np.zeros(len(x))
+        value, owner, _ = self.candidate_values(x)
+        if len(owner):
+            np.maximum.at(out, owner, value)
+        return out
+
+
+def robust_candidate(fitness: RobustFitness, x: np.ndarray, *, dense: bool) -> Candidate:
+    """The reference evaluation of x on its most robust branch (the floor mode's
+    reference would take the branch of the best nominal AMMVR)."""
+    mode = fitness.mode
+    if not isinstance(mode, FloorBase):
+        ev, stored = mode.reference(x, dense=dense)
+        return Candidate(np.array(x), ev, stored)
+    saved = fitness.best
+    fitness.best = 0.0  # score every branch's ball, not only those beating the best
+    value, _, q = fitness.candidate_values(np.atleast_2d(x))
+    fitness.best = saved
+    ev, stored = mode.reference(x, dense=dense)
+    ik = mode.scene.closed_form
+    if not len(value) or ik is None:
+        return Candidate(np.array(x), ev, stored)
+    branch = ik.branch_name(q[int(np.argmax(value))])
+    if branch == stored.branch:
+        return Candidate(np.array(x), ev, stored)
+    base = Pose.from_quat(stored.pos, stored.quat)
+    ev = evaluate_with_base(
+        mode.scene, base, branch=branch, dense=dense, checker=mode.score.checker
+    )
+    paths = tuple(e.branch for e in ev.paths[1:])
+    return Candidate(np.array(x), ev, Stored(stored.pos, stored.quat, None, branch, paths))
+
+
+def verified_candidate(
+    fitness: RobustFitness, xs: list[np.ndarray], seed: int
+) -> tuple[Candidate, float, int]:
+    """The first of ``xs`` (best robust value first) whose reference evaluation is
+    feasible and whose adversarial worst within the tolerance is > 0.
+
+    Returns:
+        (the candidate, evaluated dense; its worst fitness within the tolerance; how many
+        were tried). When none passes: the first feasible one tried (worst 0).
+    """
+    first: tuple[Candidate, float] | None = None
+    tried = 0
+    for x in xs[:VERIFY_TRIES]:
+        tried += 1
+        c = robust_candidate(fitness, x, dense=False)
+        if not c.evaluation.feasible:
+            continue
+        base = Pose.from_quat(c.evaluation.base_pos, c.evaluation.base_quat)
+        worst, _ = worst_within(
+            fitness.scorer, base, c.evaluation.q_start, fitness.scales, seed=seed
+        )
+        if first is None:
+            first = (c, worst)
+        if worst > 0.0:
+            return robust_candidate(fitness, x, dense=True), worst, tried
+    if first is None:
+        return robust_candidate(fitness, xs[0], dense=True), 0.0, tried
+    return robust_candidate(fitness, first[0].x, dense=True), first[1], tried
+
+
+def nominal_polish(fitness: RobustFitness, seed: int) -> float:
+    """The nominal optimum, for the price of robustness: the best nominal fitness the
+    robust search scored, refined by a small multistart (:data:`POLISH_SAMPLES` samples, one
+    local search) in a box of :data:`POLISH_BOX` around it."""
+    f0, x0 = fitness.nominal_best
+    if x0 is None:
+        return 0.0
+    mode = fitness.mode
+    half = POLISH_BOX * (mode.upper - mode.lower)
+    lo, hi = np.maximum(mode.lower, x0 - half), np.minimum(mode.upper, x0 + half)
+    res = run_multistart(
+        mode.fitness, lo, hi, samples=POLISH_SAMPLES, starts=1, sigma=0.2, iterations=20,
+        seed=seed,
+    )  # fmt: skip
+    return max(f0, res.search.best_fitness)
