@@ -11,7 +11,10 @@ import numpy as np
 from placement.errors import UsageError
 from placement.fitness.cycle_time import CycleTime, cell_cycle_time, cycle_time, cycle_times
 from placement.fitness.evaluation import Evaluation, evaluate
+from placement.geometry.pose import Pose
 from placement.scene.scene import Scene, load_scene
+from placement.search.tolerance import DEFAULT as DEFAULT_ROBUST
+from placement.search.tolerance import Robustness, assess, kind_of
 
 
 def _q_start(text: str | None, scene: Scene, degrees: bool) -> np.ndarray | None:
@@ -87,8 +90,9 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
             "q_start_deg, or pass --q-start"
         )
     ev = evaluate(scene, q)
+    robust = robustness_of(scene, ev) if ev.feasible else None
     if args.json:
-        extra: dict[str, Any] = {}
+        extra: dict[str, Any] = {"robustness": robust.to_dict() if robust else None}
         if ev.feasible:
             times = cycle_times(scene, ev)
             extra["cycle_time"] = {
@@ -113,7 +117,18 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         print("\n\n".join([*blocks, verdict]))
     else:
         print(format_evaluation(scene, ev))
+    if robust is not None and not args.json:
+        print(f"robustness {robust.summary()}")
     return 0 if ev.feasible else 1
+
+
+def robustness_of(scene: Scene, ev: Evaluation) -> Robustness:
+    """The installation error the placement survives (:func:`placement.search.tolerance.assess`),
+    over the scene's ``optimizer.robust`` tolerance (the default one when none)."""
+    cfg = scene.optimizer
+    base = Pose.from_quat(ev.base_pos, ev.base_quat)
+    tol = cfg.robust or DEFAULT_ROBUST
+    return assess(scene, base, ev.q_start, kind_of(cfg.mode), tol, seed=cfg.seed)
 
 
 def register(sub: argparse._SubParsersAction) -> None:

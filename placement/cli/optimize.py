@@ -119,6 +119,7 @@ def format_summary(res: OptimizationResult, written: list[Path]) -> str:
         f"final       AMMVR {ev.ammvr:.6f}  ratio "
         + (f"{res.ratio:.4f}" if np.isfinite(res.ratio) else "-")
         + f"  (best at generation {res.best_generation})",
+        *(res.robustness.summary_lines() if res.robustness is not None else []),
         f"nodes       {len(ev.nodes)}" + (f"  branch {st.branch}" if st.branch else ""),
         f"deviation   max {ev.max_position_deviation * 1e3:.4f} mm, "
         f"{np.degrees(ev.max_orientation_deviation):.5f} deg (dense)",

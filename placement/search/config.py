@@ -163,12 +163,46 @@ def option_problem(name: str, v: Any) -> tuple[str, str] | None:
     return None
 
 
+def robust_option(v: Any) -> RobustTolerance | None:
+    """The ``robust`` keyword option: False or 'none' (the nominal search), a
+    :class:`~placement.search.tolerance.RobustTolerance`, or {position_mm, yaw_deg} (a key
+    left out: 0).
+
+    Raises:
+        OptionError: Any other value, or a negative or all-zero tolerance.
+    """
+    if v is False or (isinstance(v, str) and v.lower() == "none"):
+        return None
+    if isinstance(v, dict) and set(v) <= {"position_mm", "yaw_deg"}:
+        try:
+            # a key left out is 0 (not searched over), as in the scene section
+            v = RobustTolerance(**{"position_mm": 0.0, "yaw_deg": 0.0, **v})
+            v = RobustTolerance(float(v.position_mm), float(v.yaw_deg))
+        except (TypeError, ValueError):
+            v = None
+    if isinstance(v, RobustTolerance):
+        p, a = v.position_mm, v.yaw_deg
+        if np.isfinite(p) and np.isfinite(a) and min(p, a) >= 0 and max(p, a) > 0:
+            return v
+    raise OptionError(
+        "robust",
+        f"must be 'none' or {{position_mm, yaw_deg}} >= 0 (not both 0), got {v!r}",
+        "use robust={'position_mm': 5, 'yaw_deg': 0.5} or robust='none'",
+    )
+
+
 def with_options(config: OptimizerConfig, **options: Any) -> OptimizerConfig:
     """``config`` with keyword options applied (an option left at None keeps its value).
+
+    ``robust`` (:func:`robust_option`) sets the installation tolerance of the robust search;
+    ``robust='none'`` (or False) runs the nominal one.
 
     Raises:
         OptionError: An unknown option, a bad value, or a GA-only option with method 'de'.
     """
+    robust = options.pop("robust", None)
+    if robust is not None:  # False or 'none': the nominal search
+        config = dataclasses.replace(config, robust=robust_option(robust))
     unknown = sorted(set(options) - set(OPTIONS))
     if unknown:
         raise OptionError(unknown[0], "not an option of optimize", "drop it")

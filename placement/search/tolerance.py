@@ -362,6 +362,18 @@ class Robustness:
             + ("" if self.survives else " (some installation inside fails a check)")
         )
 
+    def summary_lines(self) -> list[str]:
+        """The summary's lines: the survivable error, and for a robust search the
+        answer's nominal AMMVR beside the nominal optimum (the price of robustness)."""
+        lines = [f"robustness  {self.summary()}"]
+        if self.robust_search and self.nominal_optimum is not None:
+            lines.append(
+                f"price       nominal AMMVR {self.nominal_ammvr:.6f} of the robust answer, "
+                f"nominal optimum {self.nominal_optimum:.6f}: {self.price_pct:.2f} % for "
+                "robustness (optimizer.robust: none for the nominal search)"
+            )
+        return lines
+
 
 def kind_of(mode: str) -> str:
     """The error kind of a base mode: 'planar' for 'floor', 'full' for 'free'."""
