@@ -77,7 +77,7 @@ def main() -> None:
     for f in files:
         scene = load_scene(f)
         cfg = scene.optimizer
-        tol = cfg.robust or DEFAULT
+        tol = cfg.robust_tolerance or DEFAULT
         # Warm-up (model loads, compiled kernels) so that neither timing pays for it.
         optimize(
             scene,

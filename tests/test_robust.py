@@ -127,8 +127,10 @@ def test_ball_points_hold_the_axis_extremes_and_are_seeded():
 
 def test_the_robust_section(tmp_path):
     f = tmp_path / "s.yaml"
-    assert OptimizerConfig().robust == DEFAULT == RobustTolerance(5.0, 0.5)
-    assert optimizer_from_dict({}, f).robust == DEFAULT
+    assert OptimizerConfig().robust == "auto" and OptimizerConfig().robust_tolerance is None
+    assert OptimizerConfig(mode="floor").robust_tolerance == DEFAULT == RobustTolerance(5, 0.5)
+    assert optimizer_from_dict({}, f).robust == "auto"
+    assert optimizer_from_dict({"robust": "auto"}, f).robust == "auto"
     assert optimizer_from_dict({"robust": "none"}, f).robust is None
     assert optimizer_from_dict({"robust": None}, f).robust is None
     got = optimizer_from_dict({"robust": {"position_mm": 2, "yaw_deg": 0.2}}, f).robust
@@ -138,7 +140,7 @@ def test_the_robust_section(tmp_path):
         ({"position_mm": -1}, r"optimizer\.robust\.position_mm"),
         ({"position_mm": 0}, r"optimizer\.robust\.position_mm"),
         ({"path_mm": 1}, r"optimizer\.robust.*path_mm"),
-        ("5 mm", r"optimizer\.robust: must be none or a mapping"),
+        ("5 mm", r"optimizer\.robust: must be auto, none or a mapping"),
     ]:
         with pytest.raises(SceneError, match=field):
             optimizer_from_dict({"robust": bad}, f)
@@ -149,7 +151,8 @@ def test_the_robust_option():
     assert with_options(cfg, robust="none").robust is None
     assert with_options(cfg, robust=False).robust is None
     assert with_options(cfg, robust={"position_mm": 1}).robust == RobustTolerance(1.0, 0.0)
-    assert with_options(cfg, robust=None).robust == DEFAULT  # None keeps the value
+    assert with_options(cfg, robust=None).robust == "auto"  # None keeps the value
+    assert with_options(cfg, robust="auto").robust == "auto"
     for bad in ({"position_mm": -1}, {"mm": 1}, 5, {"position_mm": 0, "yaw_deg": 0}):
         with pytest.raises(OptionError, match="robust"):
             with_options(cfg, robust=bad)
@@ -254,7 +257,7 @@ def test_every_floor_scene_default_optimize_survives_64_shifts(path):
     a placement feasible under 64 independent 5 mm / 0.5 deg errors (32 on the ball's
     surface, 32 inside), reporting its survivable error and its price."""
     scene = load_scene(path)
-    assert scene.optimizer.mode == "floor" and scene.optimizer.robust == DEFAULT
+    assert scene.optimizer.mode == "floor" and scene.optimizer.robust_tolerance == DEFAULT
     res = optimize(scene, scene.optimizer)
     r = res.robustness
     assert r.robust_search and r.survives and r.position_mm >= 5.0

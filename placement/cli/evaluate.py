@@ -127,7 +127,7 @@ def robustness_of(scene: Scene, ev: Evaluation) -> Robustness:
     over the scene's ``optimizer.robust`` tolerance (the default one when none)."""
     cfg = scene.optimizer
     base = Pose.from_quat(ev.base_pos, ev.base_quat)
-    tol = cfg.robust or DEFAULT_ROBUST
+    tol = cfg.robust_tolerance or DEFAULT_ROBUST
     return assess(scene, base, ev.q_start, kind_of(cfg.mode), tol, seed=cfg.seed)
 
 

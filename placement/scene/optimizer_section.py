@@ -68,15 +68,18 @@ def parse_constraints(file: FilePath, data: Any) -> FreeConstraints:
     return FreeConstraints(base_z, tilt)
 
 
-def parse_robust(file: FilePath, data: Any) -> RobustTolerance | None:
-    """Reads ``optimizer.robust``: ``none`` (or null, false: the nominal search) or
+def parse_robust(file: FilePath, data: Any) -> RobustTolerance | str | None:
+    """Reads ``optimizer.robust``: ``auto`` (the default: 5 mm / 0.5 deg in floor mode,
+    none in free mode), ``none`` (or null, false: the nominal search) or
     ``{position_mm: 5, yaw_deg: 0.5}`` (keys left out: 0, not searched over)."""
     if data is None or data is False or (isinstance(data, str) and data.lower() == "none"):
         return None
+    if data == "auto":
+        return data
     if not isinstance(data, dict):
         raise SceneError(
-            f"{file}: optimizer.robust: must be none or a mapping, got {show(data)}; fix: "
-            "write robust: {position_mm: 5, yaw_deg: 0.5} or robust: none"
+            f"{file}: optimizer.robust: must be auto, none or a mapping, got {show(data)}; "
+            "fix: write robust: {position_mm: 5, yaw_deg: 0.5}, robust: auto or robust: none"
         )
     sec = section(file, "optimizer.robust", data, {"position_mm", "yaw_deg"})
     pos = sec.number("position_mm", 0.0, minimum=0.0, fix="give a base error >= 0 [mm], e.g. 5")

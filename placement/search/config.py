@@ -25,8 +25,10 @@ The scene section (all keys optional; read by :mod:`placement.scene.optimizer_se
       constraints: {base_z: [lo, hi], max_tilt_deg: 20}           # free mode
       floor: {height: 0.0, mount: floor, region: {box: {x: [lo, hi], y: [lo, hi]}},
               yaw_deg: [-180, 180]}                               # floor mode
-      robust: {position_mm: 5, yaw_deg: 0.5}  # the default; none: the nominal search
-                            # (search.robust: the worst AMMVR over the installation error)
+      robust: auto          # {position_mm: 5, yaw_deg: 0.5}: maximize the worst AMMVR over
+                            # that installation error (search.robust); none: the nominal
+                            # search; auto (the default): 5 mm / 0.5 deg in floor mode,
+                            # none in free mode (the paper's)
 
 Errors in the section are :class:`~placement.errors.SceneError` naming ``optimizer.<field>``
 (raised when the scene is read); bad keyword options are :class:`OptionError` naming the
@@ -89,7 +91,9 @@ class OptimizerConfig:
         constraints: Base constraints of the free mode.
         floor: Plane and region of the floor mode (required by mode 'floor').
         robust: The installation tolerance the search maximizes the worst AMMVR over
-            (:mod:`placement.search.robust`), or None: the nominal search (Eq. 24).
+            (:mod:`placement.search.robust`), None (the nominal search, Eq. 24) or
+            'auto': :data:`~placement.search.tolerance.DEFAULT` in floor mode, None in
+            free mode; :attr:`robust_tolerance` resolves it.
     """
 
     method: str = "multistart"
@@ -112,7 +116,14 @@ class OptimizerConfig:
     local_iterations: int | None = None
     constraints: FreeConstraints = field(default_factory=FreeConstraints)
     floor: FloorSpec | None = None
-    robust: RobustTolerance | None = DEFAULT_ROBUST
+    robust: RobustTolerance | str | None = "auto"
+
+    @property
+    def robust_tolerance(self) -> RobustTolerance | None:
+        """The robust search's tolerance, 'auto' resolved; None: the nominal search."""
+        if self.robust == "auto":
+            return DEFAULT_ROBUST if self.mode == "floor" else None
+        return self.robust
 
 
 INITS = ("feasible", "random")
@@ -163,8 +174,8 @@ def option_problem(name: str, v: Any) -> tuple[str, str] | None:
     return None
 
 
-def robust_option(v: Any) -> RobustTolerance | None:
-    """The ``robust`` keyword option: False or 'none' (the nominal search), a
+def robust_option(v: Any) -> RobustTolerance | str | None:
+    """The ``robust`` keyword option: 'auto', False or 'none' (the nominal search), a
     :class:`~placement.search.tolerance.RobustTolerance`, or {position_mm, yaw_deg} (a key
     left out: 0).
 
@@ -173,6 +184,8 @@ def robust_option(v: Any) -> RobustTolerance | None:
     """
     if v is False or (isinstance(v, str) and v.lower() == "none"):
         return None
+    if v == "auto":
+        return v
     if isinstance(v, dict) and set(v) <= {"position_mm", "yaw_deg"}:
         try:
             # a key left out is 0 (not searched over), as in the scene section
@@ -186,7 +199,7 @@ def robust_option(v: Any) -> RobustTolerance | None:
             return v
     raise OptionError(
         "robust",
-        f"must be 'none' or {{position_mm, yaw_deg}} >= 0 (not both 0), got {v!r}",
+        f"must be 'auto', 'none' or {{position_mm, yaw_deg}} >= 0 (not both 0), got {v!r}",
         "use robust={'position_mm': 5, 'yaw_deg': 0.5} or robust='none'",
     )
 

@@ -279,7 +279,7 @@ def _robustness(
     scorer = robust.scorer if robust is not None else ShiftScorer(problem, score)
     return assess(
         scorer.problem, Pose.from_quat(ev.base_pos, ev.base_quat), ev.q_start,
-        kind_of(cfg.mode), cfg.robust or DEFAULT_ROBUST, scorer=scorer, seed=cfg.seed,
+        kind_of(cfg.mode), cfg.robust_tolerance or DEFAULT_ROBUST, scorer=scorer, seed=cfg.seed,
     )  # fmt: skip
 
 
@@ -325,7 +325,8 @@ def optimize(
             blind, cfg.mode, constraints=cfg.constraints, floor=cfg.floor,
             score=PopulationFitness(blind, evaluator),
         )  # fmt: skip
-    robust = None if cfg.robust is None else RobustFitness(base_mode, cfg.robust, cfg.seed)
+    tolerance = cfg.robust_tolerance
+    robust = None if tolerance is None else RobustFitness(base_mode, tolerance, cfg.seed)
     tracked = _BestSoFar(base_mode.fitness if robust is None else robust)
     try:
         found = _search(base_mode, cfg, progress, screen, tracked)
