@@ -276,7 +276,10 @@ def _robustness(
     """The tolerance the best placement survives (issue 22): over the robust search's
     tolerance, or the default one for a nominal search."""
     ev = best.evaluation
-    scorer = robust.scorer if robust is not None else ShiftScorer(problem, score)
+    if robust is not None:
+        scorer = robust.scorer
+    else:  # the batched fitness where the run's is serial: about 10^3 shifted candidates
+        scorer = ShiftScorer(problem, score if score.kind == "batched" else None)
     return assess(
         scorer.problem, Pose.from_quat(ev.base_pos, ev.base_quat), ev.q_start,
         kind_of(cfg.mode), cfg.robust_tolerance or DEFAULT_ROBUST, scorer=scorer, seed=cfg.seed,
@@ -342,8 +345,10 @@ def optimize(
         else:
             best, _, tried = verified_candidate(robust, [res.best_x, *pool], cfg.seed)
             nominal_optimum = nominal_polish(robust, cfg.seed)
-        robustness = _robustness(problem, cfg, best, robust, score)
-        if robust is not None:
+        robustness = None
+        if best.evaluation.feasible:
+            robustness = _robustness(problem, cfg, best, robust, score)
+        if robust is not None and robustness is not None:
             robustness = dataclasses.replace(
                 robustness, robust_search=True, nominal_optimum=nominal_optimum
             )

@@ -13,8 +13,11 @@ sampled installation. :class:`RobustFitness` spends the ball only where it can m
 2. candidates are taken in decreasing nominal order, in chunks; a chunk whose nominal
    values cannot beat the best robust value found so far ends the batch (those
    candidates keep their nominal value, an upper bound below the best);
-3. a candidate is scored at the axis extremes first, and only the ones whose worst value
-   there still beats the best go on to the rest of the ball.
+3. with a collision check, the whole ball is first scored collision-blind (never below the
+   real fitness, and much cheaper where the motion is collision-free: the check is most of
+   the cost of a feasible candidate); only candidates whose blind worst still beats the
+   best are checked for collisions, at the axis extremes first and then, if their worst
+   there still beats the best, on the rest of the ball.
 
 The answer is then checked by the adversarial search of
 :func:`placement.search.tolerance.worst_within` (:func:`verified_candidate`), and the next
@@ -23,9 +26,12 @@ local run's answer is taken when it fails.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from placement.fitness.evaluation import evaluate_with_base
+from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
 from placement.search.base_modes import BaseMode, FloorBase, Stored
 from placement.search.multistart import run_multistart
@@ -85,6 +91,8 @@ class RobustFitness:
         self.points = robust_points(len(self.scales), seed)
         self.axes = 2 * len(self.scales)
         self.scorer = ShiftScorer(mode.scene, mode.score)
+        # The collision-blind fitness is never below the real one: a cheap bound first.
+        self.blind = ShiftScorer(_blind(mode.scene)) if mode.scene.collision_checked else None
         self.best = 0.0
         self.nominal_best: tuple[float, np.ndarray | None] = (0.0, None)
         self.ball_candidates = 0
@@ -106,8 +114,14 @@ class RobustFitness:
             if not rows.size:
                 break  # sorted: no later candidate can beat the best either
             self.ball_candidates += rows.size
-            for part in (self.points[: self.axes], self.points[self.axes :]):
-                worst = self._ball(c.base[rows], c.q_start[rows], part)
+            stages = [
+                (self.scorer, self.points[: self.axes]),
+                (self.scorer, self.points[self.axes :]),
+            ]
+            if self.blind is not None:
+                stages.insert(0, (self.blind, self.points))
+            for scorer, part in stages:
+                worst = self._ball(scorer, c.base[rows], c.q_start[rows], part)
                 value[rows] = np.minimum(value[rows], worst)
                 rows = rows[value[rows] > self.best]
                 if not rows.size:
@@ -116,9 +130,9 @@ class RobustFitness:
                 self.best = max(self.best, float(value[rows].max()))
         return value, c.owner, c.q_start
 
-    def _ball(self, base: Pose, q: np.ndarray, d: np.ndarray) -> np.ndarray:
+    def _ball(self, scorer: ShiftScorer, base: Pose, q: np.ndarray, d: np.ndarray) -> np.ndarray:
         """Worst fitness (M,) over shifts d (S, k) of M candidates."""
-        f = self.scorer(shift_poses(base, d, self.scales), np.repeat(q, len(d), axis=0))
+        f = scorer(shift_poses(base, d, self.scales), np.repeat(q, len(d), axis=0))
         return f.reshape(len(q), len(d)).min(axis=1)
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
@@ -129,6 +143,12 @@ class RobustFitness:
         if len(owner):
             np.maximum.at(out, owner, value)
         return out
+
+
+def _blind(problem: Problem) -> Problem:
+    """The problem with its collision check off, on every path."""
+    others = tuple(dataclasses.replace(p, collisions=None) for p in problem.other_paths)
+    return dataclasses.replace(problem, collisions=None, other_paths=others)
 
 
 def robust_candidate(fitness: RobustFitness, x: np.ndarray, *, dense: bool) -> Candidate:
@@ -169,7 +189,8 @@ def verified_candidate(
     """
     first: tuple[Candidate, float] | None = None
     tried = 0
-    for x in xs[:VERIFY_TRIES]:
+    unique = [x for i, x in enumerate(xs) if not any(np.array_equal(x, y) for y in xs[:i])]
+    for x in unique[:VERIFY_TRIES]:
         tried += 1
         c = robust_candidate(fitness, x, dense=False)
         if not c.evaluation.feasible:

@@ -54,6 +54,9 @@ MAX_SCALE = 4.0
 """Largest multiple of the tolerance :func:`survivable_scale` looks for."""
 BISECTIONS = 6
 """Bisection steps of :func:`survivable_scale` (the scale to 1/64 of its bracket)."""
+BISECTION_BUDGET = {"surface": 24, "interior": 8, "rounds": 4}
+"""The adversary of each bisection step (:func:`worst_within`'s defaults at the tolerance
+itself: 48 surface directions, 16 inner points, 6 rounds)."""
 
 
 @dataclass(frozen=True)
@@ -158,7 +161,8 @@ class ShiftScorer:
             return out
         target = base.inverse() @ self.start
         if ik is not None:
-            q, ok = ik.solve(target, ik.branch_of(q_ref))
+            # the wrap nearest q_ref: a free base's q_s may be a turn off the wrap nearest 0
+            q, ok = ik.solve(target, ik.branch_of(q_ref), q_ref)
         else:
             q, ok = solve_newton_batch(self.chain, target, q_ref)
             q = wrap_into(q, q_ref, robot.lower, robot.upper)
@@ -260,8 +264,9 @@ def survivable_scale(
     if scorer.shifted(base, q_ref, np.zeros((1, len(scales))), scales)[0] <= 0.0:
         return 0.0
 
-    def holds(s: float) -> bool:
-        return worst_within(scorer, base, q_ref, s * scales, seed=seed)[0] > 0.0
+    def holds(s: float) -> bool:  # a lighter adversary than at the tolerance itself
+        worst = worst_within(scorer, base, q_ref, s * scales, seed=seed, **BISECTION_BUDGET)
+        return worst[0] > 0.0
 
     one = at_one if at_one is not None else worst_within(scorer, base, q_ref, scales, seed=seed)[0]
     lo, hi = (1.0, None) if one > 0.0 else (0.0, 1.0)
