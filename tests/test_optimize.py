@@ -96,7 +96,7 @@ def test_result_dict_matches_the_schema(paper):
         "q_start", "base", "branch", "nodes", "initial_best", "history", "best_generation",
         "generations", "evaluations", "wall_time_s", "stop_reason", "max_position_deviation",
         "max_orientation_deviation", "candidates", "date", "search", "runner_ups",
-        "cycle_time",
+        "cycle_time", "robustness",
     }  # fmt: skip
     assert set(d) == expected
     assert set(d["cycle_time"]) == {"paths", "cell"} and len(d["cycle_time"]["paths"]) == 1

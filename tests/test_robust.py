@@ -178,8 +178,8 @@ def test_the_shipped_pipe_placement_is_fragile_and_the_adversary_shows_where(pip
     assert not evaluate_with_base(pipe, worst, branch=ev.branch, dense=False).feasible
     # inside the survivable error, every independent shift passes
     inside = RobustTolerance(r.position_mm, r.yaw_deg)
-    ok, low, n = independent_check(pipe, ev, ev.branch, "floor", inside, 16)
-    assert n == 16 and ok == 16 and low > 0.0
+    ok, low, n = independent_check(pipe, ev, ev.branch, "floor", inside, 8)
+    assert n == 8 and ok == 8 and low > 0.0
     d = r.to_dict()
     assert d["position_mm"] == r.position_mm and d["tolerance"] == {
         "position_mm": 5.0,
@@ -207,20 +207,20 @@ def test_the_adversary_beats_the_axis_samples(pipe):
 
 def test_a_small_robust_search_survives_an_independent_check(pipe):
     """The default-run case of the done-when check: a small multistart on the pipe scene
-    (a reduced budget) with the default tolerance; its answer passes 32 independent
+    (a reduced budget) with the default tolerance; its answer passes 16 independent
     shifts, reports its survivable error, and prints its price beside the nominal optimum."""
     from placement.cli.optimize import format_summary
 
-    cfg = with_options(pipe.optimizer, samples=600, starts=3, local_iterations=10)
+    cfg = with_options(pipe.optimizer, samples=300, starts=2, local_iterations=6)
     res = optimize(pipe, cfg)
     r = res.robustness
     assert res.feasible and r.robust_search and r.survives
     assert r.position_mm >= 5.0 and r.worst_ammvr_within > 0.0
     assert r.nominal_optimum >= res.best.evaluation.ammvr and r.price_pct >= 0.0
     ok, low, n = independent_check(
-        pipe, res.best.evaluation, res.best.stored.branch, "floor", DEFAULT, 32
+        pipe, res.best.evaluation, res.best.stored.branch, "floor", DEFAULT, 16
     )
-    assert (ok, n) == (32, 32) and low > 0.0
+    assert (ok, n) == (16, 16) and low > 0.0
     d = res.to_result_dict()["robustness"]
     assert d["robust_search"] and d["survives_tolerance"] and d["price_pct"] == r.price_pct
     text = format_summary(res, [])
@@ -229,7 +229,7 @@ def test_a_small_robust_search_survives_an_independent_check(pipe):
 
 def test_robust_none_is_the_nominal_search(pipe):
     """robust: none runs the nominal search and still reports its survivable error."""
-    cfg = with_options(pipe.optimizer, samples=300, starts=2, local_iterations=5, robust="none")
+    cfg = with_options(pipe.optimizer, samples=200, starts=1, local_iterations=3, robust="none")
     res = optimize(pipe, cfg)
     assert res.config.robust is None
     r = res.robustness

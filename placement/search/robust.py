@@ -59,8 +59,8 @@ answer is at the tolerance)."""
 POLISH_BOX = 0.05
 """Half-width of the box of the nominal polish around the best nominal x seen, a fraction
 of each gene's range."""
-POLISH_SAMPLES = 40
-"""Uniform samples of the nominal polish (one local search of 20 iterations follows)."""
+POLISH_SAMPLES = 12
+"""Uniform samples of the nominal polish (one local search of 10 iterations follows)."""
 VERIFY_TRIES = 6
 """Answers tried, best robust value first, until one passes the adversarial check."""
 
@@ -192,7 +192,7 @@ def verified_candidate(
     unique = [x for i, x in enumerate(xs) if not any(np.array_equal(x, y) for y in xs[:i])]
     for x in unique[:VERIFY_TRIES]:
         tried += 1
-        c = robust_candidate(fitness, x, dense=False)
+        c = robust_candidate(fitness, x, dense=True)
         if not c.evaluation.feasible:
             continue
         base = Pose.from_quat(c.evaluation.base_pos, c.evaluation.base_quat)
@@ -202,10 +202,10 @@ def verified_candidate(
         if first is None:
             first = (c, worst)
         if worst > 0.0:
-            return robust_candidate(fitness, x, dense=True), worst, tried
+            return c, worst, tried
     if first is None:
         return robust_candidate(fitness, xs[0], dense=True), 0.0, tried
-    return robust_candidate(fitness, first[0].x, dense=True), first[1], tried
+    return first[0], first[1], tried
 
 
 def nominal_polish(fitness: RobustFitness, seed: int) -> float:
@@ -219,7 +219,7 @@ def nominal_polish(fitness: RobustFitness, seed: int) -> float:
     half = POLISH_BOX * (mode.upper - mode.lower)
     lo, hi = np.maximum(mode.lower, x0 - half), np.minimum(mode.upper, x0 + half)
     res = run_multistart(
-        mode.fitness, lo, hi, samples=POLISH_SAMPLES, starts=1, sigma=0.2, iterations=20,
+        mode.fitness, lo, hi, samples=POLISH_SAMPLES, starts=1, sigma=0.2, iterations=10,
         seed=seed,
     )  # fmt: skip
     return max(f0, res.search.best_fitness)

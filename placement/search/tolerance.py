@@ -50,13 +50,18 @@ from placement.search.base_modes import start_candidates
 
 KINDS = ("planar", "full")
 """planar: (dx, dy, yaw) of a base on a mounting plane; full: the whole pose (free base)."""
-MAX_SCALE = 4.0
+MAX_SCALE = 2.0
 """Largest multiple of the tolerance :func:`survivable_scale` looks for."""
-BISECTIONS = 6
-"""Bisection steps of :func:`survivable_scale` (the scale to 1/64 of its bracket)."""
-BISECTION_BUDGET = {"surface": 24, "interior": 8, "rounds": 4}
-"""The adversary of each bisection step (:func:`worst_within`'s defaults at the tolerance
-itself: 48 surface directions, 16 inner points, 6 rounds)."""
+MIN_SCALE = 1.0 / 64.0
+"""Smallest multiple of the tolerance :func:`survivable_scale` resolves (a survivable scale
+below it is reported as 0)."""
+BISECTIONS = 4
+"""Bisection steps of :func:`survivable_scale` (the scale to 1/16 of its bracket: 0.3 mm
+of a 5 mm tolerance)."""
+BISECTION_BUDGET = {"surface": 16, "interior": 4, "rounds": 3, "keep": 3, "proposals": 6}
+"""The adversary of each bisection step (80 shifts; :func:`worst_within`'s defaults at the
+tolerance itself: 48 surface directions, 16 inner points, 6 rounds from the 4 worst, 268
+shifts)."""
 
 
 @dataclass(frozen=True)
@@ -248,7 +253,8 @@ def survivable_scale(
     at_one: float | None = None,
 ) -> float:
     """The largest multiple s of the ball (up to :data:`MAX_SCALE`) within which every
-    check passes: bisection on s, :func:`worst_within` at each radius.
+    check passes: doubling from 1 (or halving, down to :data:`MIN_SCALE`, when the unit
+    ball fails), then bisection on s, :func:`worst_within` at each radius.
 
     Args:
         scorer: The run's scorer.
@@ -270,6 +276,13 @@ def survivable_scale(
 
     one = at_one if at_one is not None else worst_within(scorer, base, q_ref, scales, seed=seed)[0]
     lo, hi = (1.0, None) if one > 0.0 else (0.0, 1.0)
+    while lo == 0.0 and hi > MIN_SCALE:  # a fragile placement: halve down to the floor
+        if holds(0.5 * hi):
+            lo = 0.5 * hi
+        else:
+            hi *= 0.5
+    if lo == 0.0:
+        return 0.0
     while hi is None:  # grow by doubling to the cap
         if lo >= MAX_SCALE:
             return MAX_SCALE
@@ -359,9 +372,12 @@ class Robustness:
         """One line: the survivable error and the worst AMMVR within the tolerance."""
         t = self.tolerance
         cap = ">= " if self.scale >= MAX_SCALE else ""
+        pos, yaw = self.position_mm, self.yaw_deg
+        if self.scale == 0.0:  # below the resolution
+            cap, pos, yaw = "< ", MIN_SCALE * t.position_mm, MIN_SCALE * t.yaw_deg
         angle = "yaw" if self.kind == "planar" else "angle"
         return (
-            f"survives {cap}{self.position_mm:.2f} mm / {cap}{self.yaw_deg:.3f} deg {angle} "
+            f"survives {cap}{pos:.2f} mm / {cap}{yaw:.3f} deg {angle} "
             f"of base error; worst AMMVR within {t.position_mm:g} mm / {t.yaw_deg:g} deg: "
             f"{self.worst_ammvr_within:.4f}"
             + ("" if self.survives else " (some installation inside fails a check)")
