@@ -110,8 +110,8 @@ def test_collisions_section_is_validated(tmp_path):
 
 @pytest.mark.slow
 def test_collision_free_optimum_differs_from_the_blind_one(pipe):
-    blind = optimize(dataclasses.replace(pipe, collisions=None)).best.evaluation
-    aware = optimize(pipe).best.evaluation
+    blind = optimize(dataclasses.replace(pipe, collisions=None), robust="none").best.evaluation
+    aware = optimize(pipe, robust="none").best.evaluation
     assert aware.feasible
     assert np.linalg.norm(aware.base_pos - blind.base_pos) > 1e-3
     blind_base = Pose.from_quat(blind.base_pos, blind.base_quat)

@@ -138,7 +138,7 @@ def test_the_best_cell_agrees_with_optimize(scene):
     cell (diagonal included) of the centre, no more than 0.1 % better."""
     from placement.api import optimize
 
-    res = optimize(scene, samples=2000, starts=4, seed=0)
+    res = optimize(scene, samples=2000, starts=4, seed=0, robust="none")  # the map is nominal
     ev = res.best.evaluation
     x, y = float(ev.base_pos[0]), float(ev.base_pos[1])
     w, _, _, z = ev.base_quat

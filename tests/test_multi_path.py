@@ -90,7 +90,7 @@ def test_the_search_beats_a_brute_force_grid(cell):
     mode = make_mode(cell, "floor", floor=cell.optimizer.floor)
     grid_best = float(mode.fitness(_grid(mode, 9)).max())
     assert grid_best > 0
-    res = api.optimize(cell, samples=1500, starts=4, seed=0)
+    res = api.optimize(cell, samples=1500, starts=4, seed=0, robust="none")  # nominal vs grid
     best = res.best.evaluation
     assert best.feasible and len(best.paths) == 2
     assert best.ammvr >= grid_best - 1e-9
