@@ -270,3 +270,15 @@ def test_every_floor_scene_default_optimize_survives_64_shifts(path):
 
 def test_the_floor_scenes_are_found():
     assert {p.stem for p in floor_scenes()} >= {"pipe_weld_puma560", "cut_contour_puma560"}
+
+
+def test_the_robust_flag(capsys):
+    from placement.cli.main import main
+    from placement.cli.optimize import robust_flag
+
+    assert robust_flag(None) is None and robust_flag("none") == "none"
+    assert robust_flag("2,0.2") == {"position_mm": 2.0, "yaw_deg": 0.2}
+    for bad, says in [("5mm", "is not none, auto or MM,DEG"), ("-1,0", "must be 'auto', 'none'")]:
+        code = main(["optimize", str(PIPE), f"--robust={bad}", "--output", "/dev/null"])
+        err = capsys.readouterr().err
+        assert code == 2 and "--robust" in err and says in err, err

@@ -166,6 +166,7 @@ def overrides(args: argparse.Namespace) -> dict[str, Any]:
         "mode": args.mode,
         "elitism": args.elitism,
         "init": args.init,
+        "robust": robust_flag(args.robust),
     }
     for key in INT_FLAGS + FLOAT_FLAGS:
         v = getattr(args, key)
@@ -178,6 +179,19 @@ def overrides(args: argparse.Namespace) -> dict[str, Any]:
             kind = "an integer" if key in INT_FLAGS else "a number"
             raise UsageError(f"{flag}: {v!r} is not {kind}; fix: e.g. {flag} 10") from None
     return out
+
+
+def robust_flag(text: str | None) -> Any:
+    """``--robust``: 'none', 'auto' or 'MM,DEG' (position [mm], yaw [deg]); None: unset."""
+    if text is None or text in ("none", "auto"):
+        return text
+    try:
+        mm, deg = (float(v) for v in text.split(","))
+    except ValueError:
+        raise UsageError(
+            f"--robust: {text!r} is not none, auto or MM,DEG; fix: e.g. --robust 5,0.5"
+        ) from None
+    return {"position_mm": mm, "yaw_deg": deg}
 
 
 def usage_error(exc: OptionError) -> UsageError:
@@ -333,6 +347,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress or notes on stderr")
     p.add_argument("--method", help=f"search: {' | '.join(METHODS)}")
     p.add_argument("--mode", help=f"base mode: {' | '.join(MODES)}")
+    p.add_argument(
+        "--robust",
+        help="installation tolerance the search survives: MM,DEG (e.g. 5,0.5), none (the "
+        "nominal search) or auto (the default: 5,0.5 in floor mode, none in free mode)",
+    )
     p.add_argument(
         "--init",
         help="generation 0: feasible (redraw infeasible members; default) | random (the paper's)",
