@@ -282,3 +282,27 @@ def test_the_robust_flag(capsys):
         code = main(["optimize", str(PIPE), f"--robust={bad}", "--output", "/dev/null"])
         err = capsys.readouterr().err
         assert code == 2 and "--robust" in err and says in err, err
+
+
+@pytest.mark.slow
+def test_optimize_in_place_writes_the_robust_answer_over_a_fragile_stored_one(tmp_path, capsys):
+    """The stored pipe placement has the better nominal AMMVR but fails inside 5 mm: the
+    write-back compares worst values within the tolerance, so the robust answer is written
+    (not 'kept the stored placement'), with its robustness in the result file."""
+    import json
+
+    from placement.cli.main import main
+
+    text = PIPE.read_text().replace("../models/", f"{ROOT}/models/")
+    scene = tmp_path / "pipe.yaml"
+    scene.write_text(text)
+    result = tmp_path / "r.json"
+    argv = ["optimize", str(scene), "--samples", "300", "--starts", "2", "--result", str(result)]
+    code = main([*argv, "--quiet"])
+    out, err = capsys.readouterr()
+    assert "kept the stored placement" not in err, err
+    assert "for robustness" in out and "robustness  survives" in out
+    d = json.loads(result.read_text())
+    assert d["robustness"]["robust_search"] and d["robustness"]["survives_tolerance"]
+    assert load_scene(scene).placement.pos.tolist() == d["base"]["pos"]
+    assert code in (0, 1) and ("FAIL" in out + err) == (code == 1)

@@ -54,6 +54,7 @@ from placement.scene.scene import Scene, scene_from_dict
 from placement.scene.yaml_file import parse_yaml
 from placement.search.base_modes import Stored, stored_pose
 from placement.search.optimize import OptimizationResult, budget_dict
+from placement.search.tolerance import kind_of, worst_ammvr_within
 
 # A written scene's AMMVR under `placement evaluate` must match the optimizer's to this.
 ROUND_TRIP_TOL = 1e-12
@@ -646,6 +647,11 @@ def _write_locked(
         text = updated_scene_text(current, res, out, text=source[0].decode("utf-8"))
         found = res.best.evaluation.ammvr
         stored = _stored_ammvr(current)
+        rob = res.robustness
+        if stored is not None and rob is not None and rob.robust_search:  # robust values
+            ev, kind = evaluate(current, dense=False), kind_of(res.config.mode)
+            stored = worst_ammvr_within(current, ev, kind, rob.tolerance, res.config.seed)
+            found = rob.worst_ammvr_within
         note = None
         if stored is not None and stored > found and not same_value(stored, found):
             a, b = two_values(stored, found)

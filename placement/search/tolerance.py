@@ -440,3 +440,16 @@ def assess(
     return Robustness(
         kind, tolerance, scale, worst, shown, nominal, evaluations=scorer.evaluations - start
     )
+
+
+def worst_ammvr_within(
+    problem: Problem, evaluation: Any, kind: str, tolerance: RobustTolerance, seed: int = 0
+) -> float:
+    """The adversarial worst fitness within ``tolerance`` of an evaluated placement (an
+    :class:`~placement.fitness.evaluation.Evaluation`; 0 when infeasible): what the
+    write-back compares a robust search's answer with the stored placement by."""
+    if not evaluation.feasible:
+        return 0.0
+    base = Pose.from_quat(evaluation.base_pos, evaluation.base_quat)
+    scorer = ShiftScorer(problem)
+    return worst_within(scorer, base, evaluation.q_start, tolerance.scales(kind), seed=seed)[0]
