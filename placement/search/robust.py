@@ -164,7 +164,7 @@ def robust_candidate(fitness: RobustFitness, x: np.ndarray, *, dense: bool) -> C
     fitness.best = saved
     ev, stored = mode.reference(x, dense=dense)
     ik = mode.scene.closed_form
-    if not len(value) or ik is None:
+    if not len(value) or ik is None or value.max() <= 0.0:  # no branch survives: nominal
         return Candidate(np.array(x), ev, stored)
     branch = ik.branch_name(q[int(np.argmax(value))])
     if branch == stored.branch:
@@ -185,7 +185,8 @@ def verified_candidate(
 
     Returns:
         (the candidate, evaluated dense; its worst fitness within the tolerance; how many
-        were tried). When none passes: the first feasible one tried (worst 0).
+        were tried). When none passes: the first feasible one tried (worst 0), or when
+        none is feasible, the best nominal placement the search scored.
     """
     first: tuple[Candidate, float] | None = None
     tried = 0
@@ -203,6 +204,9 @@ def verified_candidate(
             first = (c, worst)
         if worst > 0.0:
             return c, worst, tried
+    if first is None and fitness.nominal_best[1] is not None:
+        # nothing tried is feasible even nominally: the best nominal placement scored
+        return robust_candidate(fitness, fitness.nominal_best[1], dense=True), 0.0, tried
     if first is None:
         return robust_candidate(fitness, xs[0], dense=True), 0.0, tried
     return first[0], first[1], tried
