@@ -34,6 +34,7 @@ from placement.scene.writeback import lock_file, same_value, scene_lock, two_val
 ROOT = Path(__file__).resolve().parents[1]
 CUT = ROOT / "scenes" / "cut_contour_puma560.yaml"
 FAST = ["--method", "ga", "--population", "10", "--generations", "2", "--init", "random"]
+FAST += ["--robust", "none"]  # the nominal search: these tests are about the files
 FAST += ["--quiet"]
 STORED = 0.814046  # the AMMVR of the shipped scene's stored placement (%.6g)
 ENV = {**os.environ, "PYTHONPATH": str(ROOT), "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
@@ -135,7 +136,7 @@ def two_results(tmp_path_factory):
     """A scene loaded once and two tiny results from it (seeds 1 and 2), as two runs
     that started together see it."""
     scene = load_scene(cut_copy(tmp_path_factory.mktemp("two")))
-    kw = {"method": "ga", "population": 10, "generations": 2, "init": "random"}
+    kw = {"method": "ga", "population": 10, "generations": 2, "init": "random", "robust": "none"}
     return scene, optimize(scene, seed=1, **kw), optimize(scene, seed=2, **kw)
 
 

@@ -650,8 +650,9 @@ def _write_locked(
         rob = res.robustness
         if stored is not None and rob is not None and rob.robust_search:  # robust values
             ev, kind = evaluate(current, dense=False), kind_of(res.config.mode)
-            stored = worst_ammvr_within(current, ev, kind, rob.tolerance, res.config.seed)
-            found = rob.worst_ammvr_within
+            worst = worst_ammvr_within(current, ev, kind, rob.tolerance, res.config.seed)
+            if max(worst, rob.worst_ammvr_within) > 0.0:  # both fragile: the nominal AMMVR
+                stored, found = worst, rob.worst_ammvr_within
         note = None
         if stored is not None and stored > found and not same_value(stored, found):
             a, b = two_values(stored, found)
