@@ -68,6 +68,9 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("scenes", nargs="*", help="scene files (default: scenes/*.yaml)")
     ap.add_argument("--shifts", type=int, default=64, help="independent check's errors")
+    ap.add_argument("--samples", type=int, help="multistart samples (default: the scene's)")
+    ap.add_argument("--starts", type=int, help="multistart local searches")
+    ap.add_argument("--iterations", type=int, help="iterations of each local search")
     args = ap.parse_args()
     files = [Path(f) for f in args.scenes] or sorted((ROOT / "scenes").glob("*.yaml"))
     print(
@@ -77,6 +80,9 @@ def main() -> None:
     for f in files:
         scene = load_scene(f)
         cfg = scene.optimizer
+        budget = {"samples": args.samples, "starts": args.starts}
+        budget["local_iterations"] = args.iterations
+        cfg = dataclasses.replace(cfg, **{k: v for k, v in budget.items() if v is not None})
         tol = cfg.robust_tolerance or DEFAULT
         # Warm-up (model loads, compiled kernels) so that neither timing pays for it.
         optimize(
