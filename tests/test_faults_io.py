@@ -37,6 +37,7 @@ from placement.scene.writeback import same_value, two_values, write_outputs
 ROOT = Path(__file__).resolve().parents[1]
 CUT = ROOT / "scenes" / "cut_contour_puma560.yaml"
 FAST = ["--method", "ga", "--population", "10", "--generations", "2", "--init", "random"]
+FAST += ["--robust", "none"]  # the nominal search: these tests are about the files
 FAST += ["--quiet"]
 # The AMMVR of the shipped scene's stored placement, as the messages print it (6
 # significant digits tell it apart from the tiny runs' 0.6-0.75), computed now: the
@@ -141,7 +142,7 @@ def two_results(tmp_path_factory):
     """A scene loaded once and two tiny results from it (seeds 1 and 2), as two runs
     that started together see it."""
     scene = load_scene(cut_copy(tmp_path_factory.mktemp("two")))
-    kw = {"method": "ga", "population": 10, "generations": 2, "init": "random"}
+    kw = {"method": "ga", "population": 10, "generations": 2, "init": "random", "robust": "none"}
     return scene, optimize(scene, seed=1, **kw), optimize(scene, seed=2, **kw)
 
 

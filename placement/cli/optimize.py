@@ -161,6 +161,7 @@ def format_summary(res: OptimizationResult, written: list[Path]) -> str:
         + f"  (best at generation {res.best_generation})",
         f"            over the nodes and check points; the paper's node value {ev.node_ammvr:.6f}, "
         f"the dense minimum {ev.dense_min_mvr:.6f}",
+        *(res.robustness.summary_lines() if res.robustness is not None else []),
         f"nodes       {len(ev.nodes)}" + (f"  branch {st.branch}" if st.branch else ""),
         deviation_line(ev.max_position_deviation, ev.max_orientation_deviation),
         f"base pos    [{', '.join(f'{v:.4f}' for v in st.pos)}] m",
@@ -214,6 +215,7 @@ def overrides(args: argparse.Namespace) -> dict[str, Any]:
         "elitism": args.elitism,
         "init": args.init,
         "objective": args.objective,
+        "robust": robust_flag(args.robust),
     }
     for key in INT_FLAGS + FLOAT_FLAGS:
         v = getattr(args, key)
@@ -226,6 +228,19 @@ def overrides(args: argparse.Namespace) -> dict[str, Any]:
             kind = "an integer" if key in INT_FLAGS else "a number"
             raise UsageError(f"{flag}: {v!r} is not {kind}; fix: e.g. {flag} 10") from None
     return out
+
+
+def robust_flag(text: str | None) -> Any:
+    """``--robust``: 'none', 'auto' or 'MM,DEG' (position [mm], yaw [deg]); None: unset."""
+    if text is None or text in ("none", "auto"):
+        return text
+    try:
+        mm, deg = (float(v) for v in text.split(","))
+    except ValueError:
+        raise UsageError(
+            f"--robust: {text!r} is not none, auto or MM,DEG; fix: e.g. --robust 5,0.5"
+        ) from None
+    return {"position_mm": mm, "yaw_deg": deg}
 
 
 def usage_error(exc: OptionError) -> UsageError:
@@ -415,6 +430,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--objective",
         help="ammvr (the paper's, default) | cycle_time (the shortest time-optimal traversal)",
+    )
+    p.add_argument(
+        "--robust",
+        help="installation tolerance the search survives: MM,DEG (e.g. 5,0.5), none (the "
+        "nominal search) or auto (the default: 5,0.5 in floor mode, none in free mode)",
     )
     p.add_argument(
         "--init",

@@ -34,6 +34,7 @@ from placement.scene.scene import Scene, scene_from_dict
 from placement.scene.scene_text import round_trip_check, updated_scene_text
 from placement.scene.yaml_file import parse_yaml
 from placement.search.optimize import OptimizationResult
+from placement.search.tolerance import kind_of, worst_ammvr_within
 
 __all__ = [
     "LOCK_WAIT",
@@ -260,6 +261,12 @@ def _write_locked(
         text = updated_scene_text(current, res, out, text=source[0].decode("utf-8"))
         found = res.best.evaluation.ammvr
         stored = _stored_ammvr(current)
+        rob = res.robustness
+        if stored is not None and rob is not None and rob.robust_search:  # robust values
+            ev, kind = evaluate(current, dense=False), kind_of(res.config.mode)
+            worst = worst_ammvr_within(current, ev, kind, rob.tolerance, res.config.seed)
+            if max(worst, rob.worst_ammvr_within) > 0.0:  # both fragile: the nominal AMMVR
+                stored, found = worst, rob.worst_ammvr_within
         note = None
         if stored is not None and stored > found and not same_value(stored, found):
             a, b = two_values(stored, found)

@@ -26,6 +26,10 @@ The scene section (all keys optional; read by :mod:`placement.scene.optimizer_se
       constraints: {base_z: [lo, hi], max_tilt_deg: 20}           # free mode
       floor: {height: 0.0, mount: floor, region: {box: {x: [lo, hi], y: [lo, hi]}},
               yaw_deg: [-180, 180]}                               # floor mode
+      robust: auto          # {position_mm: 5, yaw_deg: 0.5}: maximize the worst AMMVR over
+                            # that installation error (search.robust); none: the nominal
+                            # search; auto (the default): 5 mm / 0.5 deg in floor mode,
+                            # none in free mode (the paper's)
 
 Errors in the section are :class:`~placement.errors.SceneError` naming ``optimizer.<field>``
 (raised when the scene is read); bad keyword options are :class:`OptionError` naming the
@@ -44,6 +48,8 @@ import numpy as np
 from placement.errors import OptionError
 from placement.search.base_modes import MODES, FloorSpec, FreeConstraints
 from placement.search.ga import CODINGS, GaSettings
+from placement.search.tolerance import DEFAULT as DEFAULT_ROBUST
+from placement.search.tolerance import RobustTolerance
 
 METHODS = ("multistart", "ga", "de")
 """multistart: the default, reliable search (:mod:`placement.search.multistart`); ga: the
@@ -87,6 +93,10 @@ class OptimizerConfig:
         floor: Plane and region of the floor mode (required by mode 'floor').
         objective: 'ammvr' (the paper's, Eq. 24) or 'cycle_time' (the shortest
             time-optimal traversal, :mod:`placement.search.objectives`).
+        robust: The installation tolerance the search maximizes the worst AMMVR over
+            (:mod:`placement.search.robust`), None (the nominal search, Eq. 24) or
+            'auto': :data:`~placement.search.tolerance.DEFAULT` in floor mode, None in
+            free mode; :attr:`robust_tolerance` resolves it.
     """
 
     method: str = "multistart"
@@ -110,11 +120,21 @@ class OptimizerConfig:
     constraints: FreeConstraints = field(default_factory=FreeConstraints)
     floor: FloorSpec | None = None
     objective: str = "ammvr"
+    robust: RobustTolerance | str | None = "auto"
+
+    @property
+    def robust_tolerance(self) -> RobustTolerance | None:
+        """The robust search's tolerance, 'auto' resolved; None: the nominal search."""
+        if self.robust == "auto":
+            return DEFAULT_ROBUST if self.mode == "floor" else None
+        return self.robust
 
 
 INITS = ("feasible", "random")
 OPTIONS = tuple(
-    f.name for f in dataclasses.fields(OptimizerConfig) if f.name not in ("constraints", "floor")
+    f.name
+    for f in dataclasses.fields(OptimizerConfig)
+    if f.name not in ("constraints", "floor", "robust")
 )
 """The settings a keyword option (or a command-line flag) may override."""
 
@@ -164,12 +184,48 @@ def option_problem(name: str, v: Any) -> tuple[str, str] | None:
     return None
 
 
+def robust_option(v: Any) -> RobustTolerance | str | None:
+    """The ``robust`` keyword option: 'auto', False or 'none' (the nominal search), a
+    :class:`~placement.search.tolerance.RobustTolerance`, or {position_mm, yaw_deg} (a key
+    left out: 0).
+
+    Raises:
+        OptionError: Any other value, or a negative or all-zero tolerance.
+    """
+    if v is False or (isinstance(v, str) and v.lower() == "none"):
+        return None
+    if v == "auto":
+        return v
+    if isinstance(v, dict) and set(v) <= {"position_mm", "yaw_deg"}:
+        try:
+            # a key left out is 0 (not searched over), as in the scene section
+            v = RobustTolerance(**{"position_mm": 0.0, "yaw_deg": 0.0, **v})
+            v = RobustTolerance(float(v.position_mm), float(v.yaw_deg))
+        except (TypeError, ValueError):
+            v = None
+    if isinstance(v, RobustTolerance):
+        p, a = v.position_mm, v.yaw_deg
+        if np.isfinite(p) and np.isfinite(a) and min(p, a) >= 0 and max(p, a) > 0:
+            return v
+    raise OptionError(
+        "robust",
+        f"must be 'auto', 'none' or {{position_mm, yaw_deg}} >= 0 (not both 0), got {v!r}",
+        "use robust={'position_mm': 5, 'yaw_deg': 0.5} or robust='none'",
+    )
+
+
 def with_options(config: OptimizerConfig, **options: Any) -> OptimizerConfig:
     """``config`` with keyword options applied (an option left at None keeps its value).
+
+    ``robust`` (:func:`robust_option`) sets the installation tolerance of the robust search;
+    ``robust='none'`` (or False) runs the nominal one.
 
     Raises:
         OptionError: An unknown option, a bad value, or a GA-only option with method 'de'.
     """
+    robust = options.pop("robust", None)
+    if robust is not None:  # False or 'none': the nominal search
+        config = dataclasses.replace(config, robust=robust_option(robust))
     unknown = sorted(set(options) - set(OPTIONS))
     if unknown:
         raise OptionError(unknown[0], "not an option of optimize", "drop it")

@@ -85,6 +85,9 @@ class OptimizationResult:
         objective: With ``optimizer.objective: cycle_time``, the outcome of that objective
             (:meth:`placement.search.objectives.CycleTimeOutcome.to_dict`: the answer's
             time-optimal time and the AMMVR-optimal base's), else None.
+        robustness: The installation tolerance ``best`` survives and its worst AMMVR
+            within the tolerance (:class:`placement.search.tolerance.Robustness`; None
+            when not assessed). Written to the result file's ``robustness`` field.
     """
 
     scene: Problem = field(repr=False)
@@ -109,6 +112,7 @@ class OptimizationResult:
     samples: int = 0
     validation: Any = field(default=None, repr=False)
     objective: dict[str, Any] | None = None
+    robustness: Any = field(default=None, repr=False)
 
     @property
     def feasible(self) -> bool:
@@ -179,6 +183,7 @@ class OptimizationResult:
             "date": self.date,
             **({"validation": self.validation.to_dict()} if self.validation is not None else {}),
             **({"objective": self.objective} if self.objective is not None else {}),
+            **({"robustness": self.robustness.to_dict()} if self.robustness is not None else {}),
         }
 
 
