@@ -19,6 +19,7 @@ from typing import Any
 __all__ = [
     "ArgumentError",
     "BatchError",
+    "CellError",
     "InfeasibleError",
     "NoTrajectoryError",
     "OptionError",
@@ -62,6 +63,26 @@ class SceneError(PlacementError, ValueError):
 
 class RobotModelError(PlacementError, ValueError):
     """A robot model lacks what the tool needs (a site, a body, joint ranges...)."""
+
+
+class CellError(PlacementError, ValueError):
+    """A workcell (its MJCF, its mount frame, or the robot assembled into it) is wrong.
+
+    Raised by the cell layer, which knows no scene file: the message names the cell file
+    and the problem; the scene layer names the scene field (``workcell.<field>``).
+
+    Attributes:
+        field: What is wrong: ``model`` (the cell MJCF) or ``frame`` (the mount).
+        problem: What is wrong (names the cell file).
+        fix: What to do.
+    """
+
+    def __init__(self, field: str, problem: str, fix: str) -> None:
+        super().__init__(f"{problem}; fix: {fix}")
+        self.field, self.problem, self.fix = field, problem, fix
+
+    def __reduce__(self):  # picklable across worker processes
+        return (type(self), (self.field, self.problem, self.fix))
 
 
 class OptionError(PlacementError, ValueError):

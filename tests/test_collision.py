@@ -15,6 +15,7 @@ from placement.fitness.approximation import free_base
 from placement.fitness.batched import BatchedEvaluator
 from placement.fitness.collision import REPLAY_DT, REPLAY_STEP, CollisionChecker
 from placement.fitness.evaluation import evaluate, evaluate_at, evaluate_with_base
+from placement.fitness.problem import CollisionOptions, Problem
 from placement.fitness.trajectory import SplineTrajectory
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import rot_z
@@ -158,11 +159,13 @@ def test_collisions_enabled_false_turns_them_off_and_sets_the_warning(tmp_path):
     scene = scene_from_dict(raw, PAPER)
     assert not scene.collision_checked and scene.collisions_disabled
     assert evaluate(scene, PAPER_BLIND_Q, dense=False).feasible
-    # No cell, or a cell without collision geometry: blind, and nothing to warn about.
+    # No cell, or a cell without collision geometry: checked (the robot against itself
+    # and the floor), and nothing to warn about.
     raw.pop("collisions")
     raw.pop("workcell")
     bare = scene_from_dict(raw, PAPER)
-    assert bare.collisions is None and not bare.collisions_disabled
+    assert bare.collisions == CollisionOptions() and bare.collision_checked
+    assert not bare.collisions_disabled
     cell = tmp_path / "visual_cell.xml"
     cell.write_text(
         '<mujoco><worldbody><geom type="box" size="1 1 1" contype="0" conaffinity="0"/>'
@@ -170,9 +173,127 @@ def test_collisions_enabled_false_turns_them_off_and_sets_the_warning(tmp_path):
     )
     raw["workcell"] = {"model": str(cell)}
     visual = scene_from_dict(raw, PAPER)
-    assert visual.collisions is None and not visual.collisions_disabled
+    assert visual.collision_checked and not visual.collisions_disabled
     raw["collisions"] = {"enabled": False}
     assert not scene_from_dict(raw, PAPER).collisions_disabled
+
+
+def test_the_collision_defaults_have_one_source(tmp_path):
+    """CollisionOptions holds the defaults; the scene reader and Problem take them."""
+    raw = yaml.safe_load(PAPER.read_text())
+    raw.pop("workcell")
+    default = CollisionOptions()
+    assert default.enabled  # checked unless switched off
+    assert scene_from_dict(raw, PAPER).collisions == default
+    raw["collisions"] = {"margin_mm": 2.0}
+    partial = scene_from_dict(raw, PAPER).collisions
+    assert partial == dataclasses.replace(default, margin=0.002)
+    fields = {f.name: f.default for f in dataclasses.fields(Problem)}
+    assert fields["collisions"] is dataclasses.MISSING  # a factory: CollisionOptions()
+
+
+# ------------------------------------------------------------------ no workcell: self, floor
+
+IRB_WELD = ROOT / "scenes" / "irb2400_frame_weld.yaml"
+
+
+def _bare_irb(duration: float = 20.0) -> dict:
+    """The shipped IRB 2400 weld scene's robot (torch included) without its workcell, on a
+    line-arc-line fillet with a tangent torch, slow (``duration`` [s]): its wrist can fold
+    the torch onto the forearm, and nothing else is there to hit but the floor."""
+    shipped = yaml.safe_load(IRB_WELD.read_text())
+    robot = dict(shipped["robot"], model=str(IRB_WELD.parent / shipped["robot"]["model"]))
+    return {
+        "name": "irb2400_bare_fillet",
+        "robot": robot,
+        "path": {
+            "curve": {
+                "type": "composite",
+                "segments": [
+                    {"type": "line", "start": [0.85, -0.355, 0.88], "end": [1.1, -0.355, 0.88]},
+                    {
+                        "type": "arc",
+                        "center": [1.1, -0.155, 0.88],
+                        "normal": [0, 0, 1],
+                        "start": [1.1, -0.355, 0.88],
+                        "angle_deg": 90,
+                    },
+                    {"type": "line", "start": [1.3, -0.155, 0.88], "end": [1.3, 0.145, 0.88]},
+                ],
+            },
+            "orientation": shipped["path"]["orientation"],
+        },
+        "speed": {"type": "constant", "duration": duration},
+        "tolerance": shipped["tolerance"],
+        "checks": {k: v for k, v in shipped["checks"].items() if k != "mvr_tolerance"},
+        "optimizer": {
+            "method": "multistart",
+            "mode": "floor",
+            "seed": 0,
+            "floor": {
+                "height": 0.0,
+                "mount": "floor",
+                "yaw_deg": [-180, 180],
+                "region": {"box": {"x": [0.0, 2.2], "y": [-1.9, 1.5]}},
+            },
+        },
+    }
+
+
+def test_without_a_workcell_the_floor_is_the_plane_under_the_base(tmp_path):
+    """The floor moves with the base (free mode, any mount); the base on it never counts."""
+    scene = scene_from_dict(_bare_irb(), tmp_path / "bare.yaml")
+    assert scene.workcell.model is None and scene.collision_checked
+    checker = CollisionChecker(scene)
+    assert checker.floor == pytest.approx(0.0, abs=1e-12)  # the base plate's underside
+    assert checker.names[checker.floor_id] == "floor" and not checker.robot_geom[checker.floor_id]
+    robot = scene.robot
+    rng = np.random.default_rng(3)
+    q = rng.uniform(robot.lower, robot.upper, (600, 6))
+    upright = Pose(np.array([0.4, -0.2, 0.0]), rot_z(0.3))
+    # A wall mount: the base 1.3 m up, its z axis along -y; the floor is the wall.
+    wall = Pose(np.array([0.0, 0.5, 1.3]), np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]]))
+    kinds = {"floor": 0, "self": 0, "none": 0}
+    for qi in q:
+        c = checker.first_contact(upright, qi[None], np.zeros(1))
+        moved = checker.first_contact(wall, qi[None], np.zeros(1))
+        assert (c is None) == (moved is None)
+        if c is None:
+            kinds["none"] += 1
+            continue
+        assert (c.geom1, c.geom2) == (moved.geom1, moved.geom2)
+        assert c.depth == pytest.approx(moved.depth, abs=1e-6)
+        assert c.geom1 not in ("robot/base_collision", "robot/base_column_collision")
+        kinds["floor" if c.geom2 == "floor" else "self"] += 1
+    assert kinds["floor"] >= 10 and kinds["self"] >= 10 and kinds["none"] >= 100, kinds
+    # At home the base stands on the floor, touching it: no contact.
+    assert checker.first_contact(upright, np.zeros((1, 6)), np.zeros(1)) is None
+
+
+def test_a_search_without_a_workcell_passes_validates_collision_check(tmp_path):
+    """Issue 16: the collision-blind answer folds the torch onto the forearm at t = 0, which
+    validate rejects; the default (collision-aware) search's answer passes."""
+    scene = scene_from_dict(_bare_irb(), tmp_path / "bare.yaml")
+    budget = {"samples": 500, "starts": 2, "local_iterations": 20}
+    blind = optimize(dataclasses.replace(scene, collisions=None), **budget).best.evaluation
+    aware = optimize(scene, **budget).best.evaluation
+    assert blind.feasible and aware.feasible
+    checks = {}
+    for name, ev in (("blind", blind), ("aware", aware)):
+        base = Pose.from_quat(ev.base_pos, ev.base_quat)
+        checks[name] = _replay_collisions(scene, base, ev.nodes)
+    assert not checks["blind"].passed
+    contact = checks["blind"].figures["contact"]
+    assert {contact["geom1"], contact["geom2"]} == {
+        "robot/forearm_collision", "robot/torch_collision",
+    }  # fmt: skip
+    assert checks["aware"].passed, checks["aware"].message
+    assert checks["aware"].figures["samples"] == 4001  # every 5 ms over 20 s
+    # The fitness rejects the blind answer (the same verdict as validate).
+    again = evaluate_with_base(
+        scene, Pose.from_quat(blind.base_pos, blind.base_quat), branch=blind.branch
+    )
+    assert not again.feasible and again.failure.check == "collision"
 
 
 # ------------------------------------------------------------------ screen vs full check
@@ -226,13 +347,17 @@ def test_the_full_check_samples_the_replay_instants_of_validate():
     assert (REPLAY_DT, REPLAY_STEP) == (DEFAULT_DT, COLLISION_STEP)
 
 
-def _replay_passes(scene, base, nodes) -> bool:
+def _replay_collisions(scene, base, nodes):
     """The collisions check of ``placement validate`` at its default time step."""
     traj = SplineTrajectory(nodes, scene.path.length, scene.speed_law)
     count = max(2, math.ceil(traj.duration / DEFAULT_DT - 1e-9) + 1)
     times = np.linspace(0.0, traj.duration, count)
     q, _, _ = traj.at_time(times)
-    return _collisions(scene, base, times, q).passed
+    return _collisions(scene, base, times, q)
+
+
+def _replay_passes(scene, base, nodes) -> bool:
+    return _replay_collisions(scene, base, nodes).passed
 
 
 @pytest.fixture(scope="module", params=["paper", "pipe"])

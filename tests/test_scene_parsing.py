@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from placement.cell.workcell import assemble
-from placement.errors import SceneError, one_line
+from placement.errors import CellError, SceneError, one_line
 from placement.geometry.pose import Pose
 from placement.path.curves import Arc, Helix, Line, SplineCurve
 from placement.path.path import Path as ToolPath
@@ -504,7 +504,7 @@ def test_a_cell_that_does_not_compile_keeps_mujocos_line_number(tmp_path):
     )
     text = _edit(CUT, "history:", f"workcell: {{model: {cell}}}\nhistory:")
     scene = _load(_scene_file(tmp_path, text))
-    with pytest.raises(SceneError) as info:
+    with pytest.raises(CellError) as info:  # the cell layer's error (it knows no scene)
         assemble(scene, Pose(np.array([-0.7, 0.3, 0.0]), np.eye(3)))
     message = str(info.value)
     assert "\n" not in message and "fix: check the cell MJCF" in message

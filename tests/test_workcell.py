@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 import yaml
 
-from placement.cell.workcell import PATH_GROUP, assemble
-from placement.errors import SceneError
+from placement.cell.workcell import PATH_GROUP, WorkcellConfig, assemble, load_cell
+from placement.errors import CellError, SceneError
 from placement.fitness.evaluation import evaluate
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import quat_to_mat
@@ -155,19 +155,42 @@ def test_mount_on_a_moved_body_composes_to_the_world_base_pose(tmp_path):
         ({"model": "../models/cells/pipe_cell.xml", "frame": "nope"}, "workcell.frame: no site"),
         ({"model": "../models/cells/pipe_cell.xml", "frame": 3}, "workcell.frame: must be"),
         ("pipe_cell.xml", "workcell: must be a mapping"),
-        ({"model": "paper_puma560.yaml"}, "workcell.model: MuJoCo cannot load"),
+        ({"model": "paper_puma560.yaml"}, "workcell.model: /"),
+        ({"model": "paper_puma560.yaml"}, "MuJoCo cannot load the workcell"),
     ],
 )
 def test_bad_workcell_sections_name_the_field(tmp_path, section, fragment):
-    # Loading checks the section already; what only the compiled cell can tell (a frame
-    # that is not in it, a file MuJoCo rejects) fails at assembly.
+    # Loading checks the section and parses the cell (a frame that is not in it, a file
+    # MuJoCo rejects): the scene layer names the field of the cell layer's error.
     with pytest.raises(SceneError, match="fix:") as info:
-        scene = _scene_with("pipe_weld_puma560.yaml", tmp_path, workcell=section)
-        _, base = _placement(scene)
-        assemble(scene, base)
+        _scene_with("pipe_weld_puma560.yaml", tmp_path, workcell=section)
     assert fragment in str(info.value)
     assert "pipe_weld_puma560.yaml" in str(info.value)
     assert "\n" not in str(info.value)
+
+
+def test_the_cell_layer_raises_cell_errors_that_name_the_cell_file(tmp_path):
+    """Below the scene layer: a CellError naming the cell file and the field, no scene."""
+    import pickle
+
+    cell = ROOT / "models" / "cells" / "pipe_cell.xml"
+    with pytest.raises(CellError) as info:
+        load_cell(WorkcellConfig(cell, "nope"))
+    assert not isinstance(info.value, SceneError)
+    assert info.value.field == "frame" and str(cell) in str(info.value)
+    assert "robot_mount" in info.value.fix
+    again = pickle.loads(pickle.dumps(info.value))
+    assert (again.field, str(again)) == ("frame", str(info.value))
+    broken = tmp_path / "broken.xml"
+    broken.write_text("<mujoco><worldbody><bodyy/></worldbody></mujoco>")
+    with pytest.raises(CellError, match="MuJoCo cannot load the workcell") as info:
+        load_cell(WorkcellConfig(broken))
+    assert info.value.field == "model" and "\n" not in str(info.value)
+    named = tmp_path / "named.xml"
+    named.write_text('<mujoco><worldbody><body name="path"/></worldbody></mujoco>')
+    with pytest.raises(CellError, match="already has a body named 'path'"):
+        load_cell(WorkcellConfig(named))
+    assert load_cell(WorkcellConfig(cell, "robot_mount")).site("robot_mount") is not None
 
 
 def test_bad_options_are_named():

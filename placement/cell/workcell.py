@@ -32,7 +32,7 @@ from typing import Any, Protocol
 import mujoco
 import numpy as np
 
-from placement.errors import SceneError, one_line
+from placement.errors import CellError, RobotModelError, one_line
 from placement.geometry.pose import Pose, check_single_pose
 from placement.geometry.rotations import mat_to_quat, quat_to_mat
 from placement.path.path import Path
@@ -87,6 +87,42 @@ class WorkcellConfig:
     frame: str | None = None
 
 
+def load_cell(config: WorkcellConfig) -> mujoco.MjSpec:
+    """The cell MJCF as a spec (parsed, not compiled), checked for what assembly needs.
+
+    Checks that MuJoCo can load the file, that ``frame`` (when given) is a site or frame of
+    the cell, and that no body is named :data:`PATH_BODY` (the path drawing's).
+
+    Raises:
+        CellError: Naming the cell file, the field (``model`` or ``frame``) and the fix.
+    """
+    try:
+        spec = mujoco.MjSpec.from_file(str(config.model))
+    except Exception as exc:  # MuJoCo raises ValueError with a multi-line text
+        raise CellError(
+            "model",
+            f"{config.model}: MuJoCo cannot load the workcell: {one_line(exc)}",
+            "repair the MJCF there",
+        ) from None
+    frame = config.frame
+    if frame is not None and spec.site(frame) is None and spec.frame(frame) is None:
+        names = sorted(
+            [s.name for s in spec.sites if s.name] + [f.name for f in spec.frames if f.name]
+        )
+        raise CellError(
+            "frame",
+            f"no site or frame named {frame!r} in {config.model}",
+            f"use one of {names} or drop the key",
+        )
+    if spec.body(PATH_BODY) is not None:
+        raise CellError(
+            "model",
+            f"{config.model}: the cell already has a body named {PATH_BODY!r}",
+            "rename it (the path drawing uses that name)",
+        )
+    return spec
+
+
 def has_collision_geometry(config: WorkcellConfig) -> bool:
     """Whether the cell MJCF has a geom that can collide (contype or conaffinity != 0).
 
@@ -94,17 +130,11 @@ def has_collision_geometry(config: WorkcellConfig) -> bool:
     none that the robot can hit but its ground plane, and counts as none.
 
     Raises:
-        SceneError: MuJoCo cannot load the file (one line, with the fix).
+        CellError: The cell cannot be loaded (:func:`load_cell`).
     """
     if config.model is None:
         return False
-    try:
-        spec = mujoco.MjSpec.from_file(str(config.model))
-    except Exception as exc:  # MuJoCo raises ValueError with a multi-line text
-        raise SceneError(
-            f"{config.model}: MuJoCo cannot load the workcell: {one_line(exc)}; "
-            "fix: repair the MJCF there"
-        ) from None
+    spec = load_cell(config)
     return any(g.contype != 0 or g.conaffinity != 0 for g in spec.geoms)
 
 
@@ -250,25 +280,17 @@ def default_path_radius(scene: CellProblem, bases: Sequence[Pose]) -> float:
     return max(0.0025 * extent, 5e-4)
 
 
-def _load_spec(file: FilePath, scene: CellProblem, field_name: str) -> mujoco.MjSpec:
-    try:
-        return mujoco.MjSpec.from_file(str(file))
-    except Exception as exc:  # MuJoCo raises ValueError with a multi-line text
-        raise SceneError(
-            f"{scene.file}: {field_name}: MuJoCo cannot load {file}: {one_line(exc)}; "
-            "fix: repair the MJCF there"
-        ) from None
-
-
-def _compile(spec: mujoco.MjSpec, scene: CellProblem, what: str) -> mujoco.MjModel:
+def _compile(spec: mujoco.MjSpec, scene: CellProblem) -> mujoco.MjModel:
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # attach conflicts are reported by MuJoCo itself
             return spec.compile()
     except Exception as exc:
-        raise SceneError(
-            f"{scene.file}: {what}: the assembled model does not compile: {one_line(exc)}; "
-            "fix: check the cell MJCF and its element names"
+        cell = scene.workcell.model or "the default world"
+        raise CellError(
+            "model",
+            f"{cell} with the robot attached does not compile: {one_line(exc)}",
+            "check the cell MJCF and its element names (the robot's are prefixed)",
         ) from None
 
 
@@ -303,15 +325,15 @@ def _mount(
     """The spec element to attach under, its world pose and the mount's world pose."""
     if config.frame is None:
         return cell.worldbody, Pose.identity(), Pose.identity()
-    where = f"{scene.file}: workcell.frame"
     site, frame = cell.site(config.frame), cell.frame(config.frame)
     if site is None and frame is None:
         names = sorted(
             [s.name for s in cell.sites if s.name] + [f.name for f in cell.frames if f.name]
         )
-        raise SceneError(
-            f"{where}: no site or frame named {config.frame!r} in {config.model}; "
-            f"fix: use one of {names} or drop the key"
+        raise CellError(
+            "frame",
+            f"no site or frame named {config.frame!r} in {config.model}",
+            f"use one of {names} or drop the key",
         )
     probe_spec = cell.copy()
     probe_name = "__placement_mount_probe__"
@@ -319,7 +341,7 @@ def _mount(
         probe_name = config.frame
     else:
         probe_spec.frame(config.frame).add_site(name=probe_name)
-    model = _compile(probe_spec, scene, "workcell.model")
+    model = _compile(probe_spec, scene)
     sid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, probe_name)
     data = mujoco.MjData(model)
     mujoco.mj_kinematics(model, data)
@@ -339,9 +361,10 @@ def _add_path(
     radius: float,
 ) -> tuple[list[str], list[str], list[str]]:
     if cell.body(PATH_BODY) is not None:
-        raise SceneError(
-            f"{scene.file}: workcell.model: the cell already has a body named {PATH_BODY!r}; "
-            "fix: rename it (the path drawing uses that name)"
+        raise CellError(
+            "model",
+            f"{scene.workcell.model}: the cell already has a body named {PATH_BODY!r}",
+            "rename it (the path drawing uses that name)",
         )
     body = cell.worldbody.add_body(name=PATH_BODY)
     common = {"contype": 0, "conaffinity": 0, "group": PATH_GROUP}
@@ -438,7 +461,9 @@ def assemble(
         The compiled workcell.
 
     Raises:
-        SceneError: A bad ``workcell:`` section or cell MJCF (one line, with the fix).
+        CellError: A bad cell MJCF or mount frame (:func:`load_cell`), or a cell that
+            does not compile with the robot attached.
+        RobotModelError: The robot's joints or TCP site are missing after attaching it.
         ValueError, TypeError: Bad options, named.
     """
     _check_options(base, path_samples, path_radius, prefix)
@@ -446,10 +471,7 @@ def assemble(
     node_s = _node_arc_lengths(nodes, scene.path.length)
     radius = float(path_radius) if path_radius is not None else default_path_radius(scene, [base])
     config = scene.workcell
-    if config.model is not None:
-        cell = _load_spec(config.model, scene, "workcell.model")
-    else:
-        cell = _default_world(scene, base)
+    cell = load_cell(config) if config.model is not None else _default_world(scene, base)
 
     robot_spec = scene.robot.spec()  # the spec Robot.load compiled (URDF completed, TCP site)
     if collision_only:
@@ -480,15 +502,15 @@ def assemble(
         cell.stat.center = 0.5 * (pts.max(axis=0) + pts.min(axis=0))
         cell.stat.extent = max(float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0))), 0.5)
 
-    model = _compile(cell, scene, "workcell")
+    model = _compile(cell, scene)
     joint_names = [prefix + n for n in scene.robot.joint_names]
     jids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, n) for n in joint_names]
     site_name = prefix + scene.robot.site
     site_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, site_name)
     if min(jids) < 0 or site_id < 0:
-        raise SceneError(
-            f"{scene.file}: robot.model: joints or site {scene.robot.site!r} missing after "
-            "attaching the robot; fix: check robot.site and robot.base_body"
+        raise RobotModelError(
+            f"joints or site {scene.robot.site!r} missing after attaching the robot to the "
+            "cell; fix: check the robot's site and base body names"
         )
     jids_arr = np.array(jids, dtype=int)
     cameras = [

@@ -52,9 +52,10 @@ import mujoco
 import numpy as np
 
 from placement.cell.workcell import assemble
-from placement.errors import SceneError
+from placement.errors import CellError
 from placement.fitness.approximation import hermite
 from placement.fitness.problem import CollisionOptions, Problem
+from placement.fitness.spheres import geom_support
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import mat_to_quat
 
@@ -161,6 +162,9 @@ def _hull(
     return lo, hi
 
 
+FLOOR_GEOM = "floor"
+"""Name of the floor plane under the base of a scene without a workcell."""
+
 TABLE_SIZE = 256
 """Samples of a single-joint pair's distance over its joint's range."""
 TABLE_PAD = 0.2
@@ -219,10 +223,12 @@ class CollisionChecker:
         self.options: CollisionOptions = scene.collisions or CollisionOptions()
         try:
             cell = assemble(scene, Pose.identity(), collision_only=True)
-        except SceneError:  # e.g. a moving cell body whose mass came from visual geoms
+        except CellError:  # e.g. a moving cell body whose mass came from visual geoms
             cell = assemble(scene, Pose.identity(), path_samples=2)
         self.cell = cell
-        m, tabulated = self._collision_model(cell)
+        # Without a workcell the floor is the plane the base stands on (it moves with it).
+        self.floor = None if scene.workcell.model is not None else self._support(cell)
+        m, tabulated = self._collision_model(cell, floor=self.floor)
         self.model = m
         self.data = mujoco.MjData(m)
         self._fromto = np.zeros(6)
@@ -233,7 +239,7 @@ class CollisionChecker:
         touch = {(body[t.g1], body[t.g2]) for t in tables if t.least + self.options.margin <= 0}
         never = {(body[t.g1], body[t.g2]) for t in tables} - touch
         if never:
-            m, _ = self._collision_model(cell, never)
+            m, _ = self._collision_model(cell, never, self.floor)
             self.model = m
         self._tables = [t for t in tables if (body[t.g1], body[t.g2]) in touch]
         self.data = mujoco.MjData(m)
@@ -251,6 +257,10 @@ class CollisionChecker:
         )
         robot_bodies = self._subtree(m, self.base_id)
         self.robot_geom = np.isin(m.geom_bodyid, robot_bodies)
+        self.floor_id = -1
+        if self.floor is not None:
+            self.floor_id = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, FLOOR_GEOM)
+            self.robot_geom[self.floor_id] = False  # on the base body, but not the robot
         collides = (m.geom_contype > 0) | (m.geom_conaffinity > 0)
         self._collides = np.nonzero(collides)[0]
         is_plane = m.geom_type == mujoco.mjtGeom.mjGEOM_PLANE
@@ -294,12 +304,34 @@ class CollisionChecker:
             law.arc_length(replay_times(float(law.duration(length))), length), dtype=float
         )
 
+    @staticmethod
+    def _support(cell: Any) -> float:
+        """Height [m] along the base z axis, in the base frame, of the plane the robot's
+        base stands on: the lowest point of the base body's collision geoms (0 without
+        any). The cell is assembled with the base at the identity."""
+        m = cell.model
+        d = mujoco.MjData(m)
+        mujoco.mj_kinematics(m, d)
+        base = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, cell.base_body)
+        pos, rot = d.xpos[base], d.xmat[base].reshape(3, 3)
+        down = -rot[:, 2]
+        lows = [
+            -geom_support(m, d, g, down) - pos @ down
+            for g in range(m.ngeom)
+            if m.geom_bodyid[g] == base
+            and (m.geom_contype[g] or m.geom_conaffinity[g])
+            and m.geom_type[g] != mujoco.mjtGeom.mjGEOM_PLANE
+        ]
+        return min(lows) if lows else 0.0
+
     @classmethod
     def _collision_model(
-        cls, cell: Any, never: set[tuple[int, int]] = frozenset()
+        cls, cell: Any, never: set[tuple[int, int]] = frozenset(), floor: float | None = None
     ) -> tuple[mujoco.MjModel, list[tuple[str, str, str | None]]]:
         """The assembled cell (collision geometry alone, see
-        :func:`placement.cell.workcell.assemble`) with the robot's parent-child pairs
+        :func:`placement.cell.workcell.assemble`); with ``floor`` (no workcell), the
+        default world's ground replaced by :data:`FLOOR_GEOM`, a plane on the robot's base
+        body ``floor`` [m] below its origin along its z axis; with the robot's parent-child pairs
         below a body welded to the world excluded (MuJoCo skips parent-child pairs itself
         except there; the base and its first link touch by design), and the robot's body
         pairs whose relative pose follows one joint (:meth:`_single_joint_pairs`) made
@@ -308,6 +340,14 @@ class CollisionChecker:
         full = cell.model
         base_id = mujoco.mj_name2id(full, mujoco.mjtObj.mjOBJ_BODY, cell.base_body)
         spec = cell.spec.copy()
+        if floor is not None:
+            ground = spec.geom(FLOOR_GEOM)  # the default world's ground plane
+            if ground is not None:
+                spec.delete(ground)
+            spec.body(cell.base_body).add_geom(
+                name=FLOOR_GEOM, type=mujoco.mjtGeom.mjGEOM_PLANE, pos=[0.0, 0.0, floor],
+                size=[0.0, 0.0, 0.05],
+            )  # fmt: skip
 
         def name(b: int) -> str:
             return mujoco.mj_id2name(full, mujoco.mjtObj.mjOBJ_BODY, int(b))

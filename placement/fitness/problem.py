@@ -54,7 +54,13 @@ class Placement:
 
 @dataclass(frozen=True)
 class CollisionOptions:
-    """How the motion is checked for contacts (robot vs cell, robot vs itself).
+    """How the motion is checked for contacts (robot vs cell, robot vs itself, robot vs floor).
+
+    These are the defaults of the scene's ``collisions:`` section (one source: the scene
+    reader takes every default from here). Contacts are checked by default, with or
+    without a workcell: the robot against itself and its tool, against the floor it
+    stands on (without a workcell: the plane under its base, see
+    :mod:`placement.fitness.collision`) and against the cell's collision geoms.
 
     The verdict is that of the full check of :mod:`placement.fitness.collision`: the
     nodes, ``samples_per_segment - 1`` spline points between each pair, and the spline at
@@ -62,7 +68,8 @@ class CollisionOptions:
     by a screen that visits a few of those configurations (see ``screen_ratio``).
 
     Attributes:
-        enabled: Reject placements whose motion touches the cell or the robot itself.
+        enabled: Reject placements whose motion touches the cell, the floor or the robot
+            itself (False: collision-blind, as in the paper).
         samples_per_segment: Spline points per segment in the full check (nodes
             included), besides the replay instants.
         margin: Penetration depth tolerated [m] (0: any touching contact counts).
@@ -72,7 +79,7 @@ class CollisionOptions:
             path).
     """
 
-    enabled: bool = False
+    enabled: bool = True
     samples_per_segment: int = 8
     margin: float = 0.0
     screen_ratio: float = 0.25
@@ -93,7 +100,8 @@ class Problem:
         options: The approximation's tolerances and checks; ``options.tolerance`` is the
             one tolerance of the problem.
         placement: The placement under study (may be empty).
-        collisions: Collision settings, or None (collision-blind, as in the paper).
+        collisions: Collision settings (default :class:`CollisionOptions`: checked), or
+            None (collision-blind, as in the paper).
         workcell: The cell the robot stands in (default: a plain world).
         other_paths: Further paths the same base serves, each a single-path problem (same
             robot, weights, collisions and cell; its own path, speed law, options, name and
@@ -111,7 +119,7 @@ class Problem:
     weights: MvrWeights
     options: ApproximationOptions
     placement: Placement = field(default_factory=Placement)
-    collisions: CollisionOptions | None = None
+    collisions: CollisionOptions | None = field(default_factory=CollisionOptions)
     workcell: WorkcellConfig = field(default_factory=WorkcellConfig)
     other_paths: tuple[Problem, ...] = ()
     path_name: str | None = None

@@ -7,8 +7,9 @@
       frame: robot_mount                     # optional: a site or frame of the cell
 
 Without the section the robot stands in a plain world (sky, ground plane, lights). The
-frame is checked against the cell when the cell is assembled
-(:func:`placement.cell.workcell.assemble`).
+cell is parsed when the scene is read (:func:`placement.cell.workcell.load_cell`: MuJoCo
+can load it, the frame is one of its sites or frames); a cell error is reported here as a
+scene error naming ``workcell.model`` or ``workcell.frame``.
 """
 
 from __future__ import annotations
@@ -16,8 +17,8 @@ from __future__ import annotations
 from pathlib import Path as FilePath
 from typing import Any
 
-from placement.cell.workcell import WorkcellConfig
-from placement.errors import SceneError
+from placement.cell.workcell import WorkcellConfig, load_cell
+from placement.errors import CellError, SceneError
 from placement.scene.fields import Fields
 
 WORKCELL_KEYS = {"model", "frame"}
@@ -55,4 +56,9 @@ def workcell_from_dict(data: Any, file: FilePath) -> WorkcellConfig:
             f"must be the name of a site or frame of the cell, got {frame!r}",
             "e.g. frame: robot_mount, or drop the key to attach at the world origin",
         )
-    return WorkcellConfig(model, frame)
+    config = WorkcellConfig(model, frame)
+    try:
+        load_cell(config)
+    except CellError as exc:
+        wf.fail(exc.field, exc.problem, exc.fix)
+    return config

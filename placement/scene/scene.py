@@ -26,12 +26,12 @@ A scene is a YAML file (keys below; lengths in m, angles in rad unless a key end
     workcell: {model: ../models/cells/x.xml, frame: robot_mount}
     collisions: {enabled: true, samples_per_segment: 8, margin: 0.0}
 
-Collisions are checked by default when the ``workcell:`` cell has collision geometry
-(a geom with contype or conaffinity != 0) and the scene has no ``collisions:`` section;
-``collisions: {enabled: false}`` switches them off explicitly
-(:attr:`~placement.fitness.problem.Problem.collisions_disabled` then holds). Without a
-cell, or with a cell that has no collision geometry, the fitness is collision-blind, as
-in the paper, unless the section enables it.
+Collisions are checked by default, with or without a ``workcell:``: the robot against
+itself and its tool, the floor it stands on, and the cell's collision geometry; the keys
+left out take the defaults of :class:`~placement.fitness.problem.CollisionOptions`.
+``collisions: {enabled: false}`` makes the fitness collision-blind, as in the paper
+(:attr:`~placement.fitness.problem.Problem.collisions_disabled` then holds when the cell
+has collision geometry, worth a warning); ``placement validate`` checks contacts anyway.
 
 The file is read by :func:`placement.scene.yaml_file.read_yaml`: YAML with the numbers and
 booleans of YAML 1.2 (``1e-3`` is a number; ``yes`` is text, write ``true``), and no key
@@ -48,7 +48,6 @@ from typing import Any
 
 import numpy as np
 
-from placement.cell.workcell import has_collision_geometry
 from placement.errors import RobotModelError, SceneError, one_line
 from placement.fitness.approximation import ApproximationOptions, Tolerance
 from placement.fitness.mvr import MvrWeights
@@ -100,6 +99,24 @@ class Scene(Problem):
 
 def _fields(file: FilePath, prefix: str, data: Any, allowed: set[str] | None) -> Fields:
     return Fields(file, prefix, data, allowed, error=SceneError)
+
+
+def _collisions(file: FilePath, data: Any) -> CollisionOptions:
+    """The ``collisions:`` section; every key left out (or the whole section) takes the
+    default of :class:`~placement.fitness.problem.CollisionOptions` (checked)."""
+    default = CollisionOptions()
+    if data is None:
+        return default
+    keys = {"enabled", "samples_per_segment", "margin", "margin_mm"}
+    kf = _fields(file, "collisions", data, keys)
+    return CollisionOptions(
+        enabled=kf.boolean("enabled", default.enabled),
+        samples_per_segment=kf.integer(
+            "samples_per_segment", default.samples_per_segment, maximum=1000
+        ),
+        margin=kf.number("margin", default.margin, minimum=0.0, scale={"_mm": 1e-3}),
+        screen_ratio=default.screen_ratio,
+    )
 
 
 @dataclass(frozen=True)
@@ -365,27 +382,7 @@ def scene_from_dict(raw: Any, file: FilePath) -> Scene:
         )
     optimizer = optimizer_from_dict(raw.get("optimizer"), file)
     workcell = workcell_from_dict(raw.get("workcell"), file)
-    collisions = None
-    if raw.get("collisions") is None:
-        # A cell the robot can hit is checked unless the scene says otherwise.
-        try:
-            hit = has_collision_geometry(workcell)
-        except SceneError as exc:
-            raise SceneError(f"{file}: workcell.model: {exc}") from None
-        if hit:
-            collisions = CollisionOptions(enabled=True)
-    else:
-        kf = _fields(
-            file,
-            "collisions",
-            raw["collisions"],
-            {"enabled", "samples_per_segment", "margin", "margin_mm"},
-        )
-        collisions = CollisionOptions(
-            enabled=kf.boolean("enabled", True),
-            samples_per_segment=kf.integer("samples_per_segment", 8, maximum=1000),
-            margin=kf.number("margin", 0.0, minimum=0.0, scale={"_mm": 1e-3}),
-        )
+    collisions = _collisions(file, raw.get("collisions"))
 
     other_paths = tuple(
         Problem(
