@@ -175,7 +175,7 @@ def hermite_segments(
         h: Segment lengths (S,) [m].
         q0, q1: Joint values at both ends (S, n) [rad].
         d0, d1: dq/ds at both ends (S, n) [rad/m].
-        t: Fractions (m,) in [0, 1].
+        t: Fractions (m,) in [0, 1], the same for every segment, or (S, m), per segment.
 
     Returns:
         q (S, m, n) [rad] and dq/ds (S, m, n) [rad/m].
@@ -184,7 +184,8 @@ def hermite_segments(
     dq = q1 - q0
     qc = 3.0 * dq / hh**2 - (d1 + 2.0 * d0) / hh
     qd = -2.0 * dq / hh**3 + (d1 + d0) / hh**2
-    x = (np.asarray(t)[None, :] * hh)[:, :, None]
+    t = np.asarray(t)
+    x = ((t[None, :] if t.ndim == 1 else t) * hh)[:, :, None]
     q = q0[:, None] + d0[:, None] * x + qc[:, None] * x**2 + qd[:, None] * x**3
     dqds = d0[:, None] + 2.0 * qc[:, None] * x + 3.0 * qd[:, None] * x**2
     return q, dqds

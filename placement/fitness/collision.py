@@ -53,7 +53,8 @@ import numpy as np
 
 from placement.cell.workcell import assemble
 from placement.errors import CellError
-from placement.fitness.approximation import hermite
+from placement.fitness.approximation import hermite, hermite_segments
+from placement.fitness.clearance import Clearance
 from placement.fitness.problem import CollisionOptions, Problem
 from placement.fitness.spheres import geom_support
 from placement.geometry.pose import Pose
@@ -126,13 +127,8 @@ def _hermite_rows(
     h: np.ndarray, q0: np.ndarray, q1: np.ndarray, d0: np.ndarray, d1: np.ndarray, t: np.ndarray
 ) -> np.ndarray:
     """Eq. (8)-(9) per row: q (R, n) [rad] at fraction t (R,) of segments of length h (R,)
-    [m] (the arithmetic of :func:`placement.fitness.approximation.hermite_segments`)."""
-    hh = h[:, None]
-    dq = q1 - q0
-    qc = 3.0 * dq / hh**2 - (d1 + 2.0 * d0) / hh
-    qd = -2.0 * dq / hh**3 + (d1 + d0) / hh**2
-    x = (t * h)[:, None]
-    return q0 + d0 * x + qc * x**2 + qd * x**3
+    [m] (:func:`placement.fitness.approximation.hermite_segments`, one fraction a row)."""
+    return hermite_segments(h, q0, q1, d0, d1, np.asarray(t)[:, None])[0][:, 0]
 
 
 def _hull(
@@ -146,26 +142,28 @@ def _hull(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Range (lo, hi) (R, n) [rad] of the spline between fractions ta and tb (R,) of
     segments of length h (R,) [m]: the convex hull of the Bezier points of that piece."""
-    hh = h[:, None]
-    dq = q1 - q0
-    qc = 3.0 * dq / hh**2 - (d1 + 2.0 * d0) / hh
-    qd = -2.0 * dq / hh**3 + (d1 + d0) / hh**2
-    xa, xb = (ta * h)[:, None], (tb * h)[:, None]
-    qa = q0 + d0 * xa + qc * xa**2 + qd * xa**3
-    qb = q0 + d0 * xb + qc * xb**2 + qd * xb**3
-    third = (xb - xa) / 3.0
-    pa = qa + third * (d0 + 2.0 * qc * xa + 3.0 * qd * xa**2)
-    pb = qb - third * (d0 + 2.0 * qc * xb + 3.0 * qd * xb**2)
+    q, dqds = hermite_segments(h, q0, q1, d0, d1, np.stack([ta, tb], axis=1))
+    qa, qb = q[:, 0], q[:, 1]
+    third = ((tb - ta) * h / 3.0)[:, None]
+    pa = qa + third * dqds[:, 0]
+    pb = qb - third * dqds[:, 1]
     pad = 1e-9
     lo = np.minimum(np.minimum(qa, qb), np.minimum(pa, pb)) - pad
     hi = np.maximum(np.maximum(qa, qb), np.maximum(pa, pb)) + pad
     return lo, hi
 
 
+BOUND_EPS = 1e-6
+"""A piece of motion is certified free when its clearance bound exceeds this [m] (the
+slack covers rounding between the bound and MuJoCo's distances)."""
+LEAF_POINTS = 8
+"""A piece with at most this many configurations of the full grid is checked point by
+point (bounded alone, then MuJoCo)."""
+
 FLOOR_GEOM = "floor"
 """Name of the floor plane under the base of a scene without a workcell."""
 
-TABLE_SIZE = 256
+TABLE_SIZE = 4096
 """Samples of a single-joint pair's distance over its joint's range."""
 TABLE_PAD = 0.2
 """Margin of those tables beyond the joint range [rad]."""
@@ -213,10 +211,18 @@ class CollisionChecker:
     Assembling the cell is the expensive part (tens of ms): build one checker per run and
     reuse it for every candidate (the evaluators own theirs).
 
+    Attributes:
+        bounded: Screen with the sphere bound of :mod:`placement.fitness.clearance`
+            (:meth:`_screen_bounded`, the default); False: the bisection with MuJoCo
+            alone (the earlier screen, kept for models the bound cannot handle and for
+            ``benchmarks/bench_collisions.py``'s before/after).
+
     Args:
         scene: The problem (its workcell, robot, path, speed law and ``collisions``
             options; without options the defaults of :class:`CollisionOptions`).
     """
+
+    bounded: bool = True
 
     def __init__(self, scene: Problem):
         self.scene = scene
@@ -299,6 +305,9 @@ class CollisionChecker:
         )
         self._b_world = data.geom_xpos[self._pair_b].copy()
         self._reach = m.geom_rbound[self._pair_a] + m.geom_rbound[self._pair_b]
+        self._clearance: Clearance | bool | None = False  # built on first use
+        self.exact_checks = 0  # configurations the bounded screen sent to MuJoCo
+        self._blocks: list[tuple[np.ndarray, np.ndarray]] | None = None
         law, length = scene.speed_law, scene.path.length
         self._s_replay = np.asarray(
             law.arc_length(replay_times(float(law.duration(length))), length), dtype=float
@@ -691,6 +700,10 @@ class CollisionChecker:
         pos, quat = np.atleast_2d(pos), np.atleast_2d(quat)
         cand = np.repeat(np.arange(npop), stop - start)
         self._screen_base(bases, cand, s, q, start, alive, out, pos, quat)
+        if self.bounded and self.clearance is not None:
+            self._screen_bounded(bases, cand, s, q, dq, start, stop, alive, out, pos, quat)
+            self._set_margin(0.0)
+            return out
         ratio = self.options.screen_ratio
         rows, clear = self._screen_nodes(cand, s, q, start, stop, alive, out, pos, quat)
         iv = {
@@ -743,6 +756,174 @@ class CollisionChecker:
             iv = {key: v[order] for key, v in iv.items()}
         self._set_margin(0.0)
         return out
+
+    @property
+    def clearance(self) -> Clearance | None:
+        """The sphere bound of the robot's clearance (:class:`Clearance`), or None for a
+        model it cannot bound (a ball or free joint on the arm): then the screen runs
+        MuJoCo alone."""
+        if self._clearance is False:
+            try:
+                tabulated = {(t.g1, t.g2) for t in self._tables}  # bounded by their tables
+                self._clearance = Clearance(
+                    self.model, self.base_id, self.robot_geom, self.qpos_adr, tabulated
+                )
+            except ValueError:
+                self._clearance = None
+        return self._clearance  # type: ignore[return-value]
+
+    def _screen_bounded(self, bases, cand, s, q, dq, start, stop, alive, out, pos, quat):
+        """The arm's motion of each free candidate, certified piece by piece.
+
+        A piece of a segment (from a whole segment down, halved while uncertified) is
+        free when :meth:`Clearance.bound` over its joint-space hull (:func:`_hull`) is
+        positive and the tables of the single-joint pairs (:meth:`_tables_clear`, which
+        the spheres leave out) clear it. A piece with at most :data:`LEAF_POINTS`
+        configurations of the full grid (:meth:`full_grid`) is a leaf: each of its grid
+        configurations is bounded alone, and those not certified go to MuJoCo, candidate
+        by candidate in order of arc length. Every grid configuration is either certified
+        free or checked exactly, so the verdict and the first contact are the full check's.
+        """
+        bound = self.clearance.bound
+        wpos = np.atleast_2d(np.asarray(bases.pos, dtype=float))
+        wrot = np.asarray(bases.rot, dtype=float).reshape(-1, 3, 3)
+        # The nodes first, exactly where not certified: a node in contact ends its
+        # candidate before any bisection.
+        rows = np.nonzero(alive[cand])[0]
+        near = bound(wpos[cand[rows]], wrot[cand[rows]], q[rows], np.zeros_like(q[rows]))
+        near = near <= BOUND_EPS
+        if self._tables:
+            near |= ~self._tables_free(q[rows], q[rows])
+        rows = rows[near]
+        self.exact_checks += len(rows)
+        self._screen_points(
+            cand[rows], s[rows], q[rows], np.zeros(len(rows)), alive, out, pos, quat
+        )
+        inner = np.ones(len(s), dtype=bool)
+        inner[stop - 1] = False
+        k = np.nonzero(inner & alive[cand])[0]
+        c, sa, sb = cand[k], s[k], s[k + 1]
+        per = self.options.samples_per_segment
+        r_all = self._s_replay
+        tiny = 1e-9
+        leaves: list[tuple[np.ndarray, ...]] = []
+        while len(k):
+            h = s[k + 1] - s[k]
+            ta, tb = (sa - s[k]) / h, (sb - s[k]) / h
+            lo, hi = _hull(h, q[k], q[k + 1], dq[k], dq[k + 1], ta, tb)
+            near = bound(wpos[c], wrot[c], 0.5 * (lo + hi), 0.5 * (hi - lo)) <= BOUND_EPS
+            if self._tables:
+                near |= ~self._tables_free(lo, hi)
+            k, c, sa, sb, ta, tb = k[near], c[near], sa[near], sb[near], ta[near], tb[near]
+            j0 = np.ceil(ta * per - tiny).astype(int)
+            j1 = np.floor(tb * per + tiny).astype(int)
+            count = np.maximum(j1 - j0 + 1, 0)
+            count += np.searchsorted(r_all, sb, "right") - np.searchsorted(r_all, sa, "left")
+            leaf = (count <= LEAF_POINTS) | (sb - sa <= tiny * max(float(s[-1]), 1.0))
+            leaves.append((c[leaf], k[leaf], sa[leaf], sb[leaf], j0[leaf], j1[leaf]))
+            split = ~leaf
+            mid = 0.5 * (sa[split] + sb[split])
+            k = np.tile(k[split], 2)
+            c = np.tile(c[split], 2)
+            sa, sb = np.concatenate([sa[split], mid]), np.concatenate([mid, sb[split]])
+        if not leaves:
+            return
+        lc, lk, lsa, lsb, lj0, lj1 = (np.concatenate(x) for x in zip(*leaves, strict=True))
+        if not len(lc):
+            return
+        # The grid configurations of the leaves: spline samples j / per, replay instants.
+        n_spl = np.maximum(lj1 - lj0 + 1, 0)
+        rep0 = np.searchsorted(r_all, lsa, "left")
+        n_rep = np.searchsorted(r_all, lsb, "right") - rep0
+        owner = np.repeat(np.arange(len(lc)), n_spl)
+        offset = np.arange(len(owner)) - np.repeat(np.cumsum(n_spl) - n_spl, n_spl)
+        t_spl = (lj0[owner] + offset) / per
+        owner_r = np.repeat(np.arange(len(lc)), n_rep)
+        offset_r = np.arange(len(owner_r)) - np.repeat(np.cumsum(n_rep) - n_rep, n_rep)
+        x_rep = r_all[rep0[owner_r] + offset_r]
+        kk = lk[np.concatenate([owner, owner_r])]
+        h = s[kk + 1] - s[kk]
+        t = np.concatenate([t_spl, (x_rep - s[lk[owner_r]]) / h[len(owner) :]])
+        x = s[kk] + t * h
+        pc = lc[np.concatenate([owner, owner_r])]
+        qx = _hermite_rows(h, q[kk], q[kk + 1], dq[kk], dq[kk + 1], t)
+        near = bound(wpos[pc], wrot[pc], qx, np.zeros_like(qx)) <= BOUND_EPS
+        if self._tables:
+            near |= ~self._tables_free(qx, qx)
+        pc, x, qx = pc[near], x[near], qx[near]
+        order = np.lexsort((x, pc))
+        pc, x, qx = pc[order], x[order], qx[order]
+        self.exact_checks += len(pc)
+        self._screen_points(pc, x, qx, np.zeros(len(pc)), alive, out, pos, quat)
+
+    def _blocked(self, table: _Table) -> tuple[np.ndarray, np.ndarray]:
+        """Where on its joint a tabulated pair may be in contact: sorted disjoint closed
+        intervals (a, b) [rad] that hold every q_j with distance < -margin.
+
+        Between two samples the distance is at least the smaller minus the table's slack,
+        so a gap whose bound stays above -margin is free. A gap whose ends lie on both
+        sides of -margin is cut at the crossing, found by bisection with MuJoCo to 1e-12
+        rad (a gap is 0.06 deg wide, too narrow for a second crossing of the smooth
+        distance of two convex geoms turning about one axis); any other gap is blocked
+        whole (MuJoCo decides there)."""
+        tol = self.options.margin
+        if table.joint < 0:
+            full = table.least + tol <= 0.0
+            return (np.array([-np.inf]), np.array([np.inf])) if full else (np.zeros(0),) * 2
+        v = table.levels[0]
+        v = v[np.isfinite(v)]
+        q = table.start + table.step * np.arange(len(v))
+        neg = v < -tol
+        m, d = self.model, self.data
+        j = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, self.cell.joint_names[table.joint])
+        adr = int(m.jnt_qposadr[j])
+        far = 1e3 * max(float(m.stat.extent), 1.0)
+
+        def negative(x: float) -> bool:
+            d.qpos[:] = m.qpos0
+            d.qpos[adr] = x
+            mujoco.mj_kinematics(m, d)
+            return mujoco.mj_geomDistance(m, d, table.g1, table.g2, far, self._fromto) < -tol
+
+        spans = [(-np.inf, q[0])] if neg[0] or v[0] - table.slack < -tol else []
+        for i in range(len(v) - 1):
+            a, b = q[i], q[i + 1]
+            if min(v[i], v[i + 1]) - table.slack >= -tol:
+                continue  # free throughout
+            if neg[i] == neg[i + 1]:
+                spans.append((a, b))
+                continue
+            lo, hi = (a, b) if neg[i] else (b, a)  # lo: in contact, hi: free
+            for _ in range(60):
+                if abs(hi - lo) <= 1e-12:
+                    break
+                mid = 0.5 * (lo + hi)
+                lo, hi = (mid, hi) if negative(mid) else (lo, mid)
+            spans.append((a, hi + 1e-12) if neg[i] else (hi - 1e-12, b))
+        if neg[-1] or v[-1] - table.slack < -tol:
+            spans.append((q[-1], np.inf))
+        merged: list[list[float]] = []
+        for a, b in spans:
+            if merged and a <= merged[-1][1]:
+                merged[-1][1] = max(merged[-1][1], b)
+            else:
+                merged.append([a, b])
+        arr = np.array(merged, dtype=float).reshape(-1, 2)
+        return arr[:, 0], arr[:, 1]
+
+    def _tables_free(self, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+        """Per piece whose configurations lie in [lo, hi] (R, n) [rad]: no tabulated pair
+        can be in contact anywhere inside (:meth:`_blocked`)."""
+        if self._blocks is None:
+            self._blocks = [self._blocked(t) for t in self._tables]
+        ok = np.ones(len(lo), dtype=bool)
+        for table, (a, b) in zip(self._tables, self._blocks, strict=True):
+            if not len(a):
+                continue
+            j = max(table.joint, 0)
+            i = np.minimum(np.searchsorted(b, lo[:, j]), len(a) - 1)
+            ok &= ~((b[i] >= lo[:, j]) & (a[i] <= hi[:, j]))
+        return ok
 
     def _tables_clear(self, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
         """Per interval whose configurations lie in [lo, hi] (R, n) [rad]: no tabulated
