@@ -212,17 +212,23 @@ class CollisionChecker:
     reuse it for every candidate (the evaluators own theirs).
 
     Attributes:
-        bounded: Screen with the sphere bound of :mod:`placement.fitness.clearance`
-            (:meth:`_screen_bounded`, the default); False: the bisection with MuJoCo
-            alone (the earlier screen, kept for models the bound cannot handle and for
-            ``benchmarks/bench_collisions.py``'s before/after).
+        prefilter: In the screen's bisection, skip MuJoCo at a configuration where the
+            sphere bound of :mod:`placement.fitness.clearance` exceeds the margin MuJoCo
+            would report within (and no tabulated pair can touch): MuJoCo would report
+            nothing there (default False: on the shipped cells the bound costs more than
+            the MuJoCo calls it saves; see docs/performance.md).
+        bounded: Screen by certifying pieces of motion with the bound instead
+            (:meth:`_screen_bounded`: every full-grid configuration certified free or
+            checked exactly, the full check's verdict by construction; slower than the
+            prefiltered bisection on the shipped cells today, so off by default).
 
     Args:
         scene: The problem (its workcell, robot, path, speed law and ``collisions``
             options; without options the defaults of :class:`CollisionOptions`).
     """
 
-    bounded: bool = True
+    bounded: bool = False
+    prefilter: bool = False
 
     def __init__(self, scene: Problem):
         self.scene = scene
@@ -308,6 +314,7 @@ class CollisionChecker:
         self._clearance: Clearance | bool | None = False  # built on first use
         self.exact_checks = 0  # configurations the bounded screen sent to MuJoCo
         self._blocks: list[tuple[np.ndarray, np.ndarray]] | None = None
+        self._world: tuple[np.ndarray, np.ndarray] | None = None  # bases of a screen
         law, length = scene.speed_law, scene.path.length
         self._s_replay = np.asarray(
             law.arc_length(replay_times(float(law.duration(length))), length), dtype=float
@@ -698,6 +705,10 @@ class CollisionChecker:
         alive = np.ones(npop, dtype=bool)
         pos, quat = self._relative(bases)
         pos, quat = np.atleast_2d(pos), np.atleast_2d(quat)
+        self._world = (
+            np.atleast_2d(np.asarray(bases.pos, dtype=float)),
+            np.asarray(bases.rot, dtype=float).reshape(-1, 3, 3),
+        )
         cand = np.repeat(np.arange(npop), stop - start)
         self._screen_base(bases, cand, s, q, start, alive, out, pos, quat)
         if self.bounded and self.clearance is not None:
@@ -755,6 +766,7 @@ class CollisionChecker:
             order = np.lexsort((iv["sa"], iv["c"]))
             iv = {key: v[order] for key, v in iv.items()}
         self._set_margin(0.0)
+        self._world = None
         return out
 
     @property
@@ -795,7 +807,6 @@ class CollisionChecker:
         if self._tables:
             near |= ~self._tables_free(q[rows], q[rows])
         rows = rows[near]
-        self.exact_checks += len(rows)
         self._screen_points(
             cand[rows], s[rows], q[rows], np.zeros(len(rows)), alive, out, pos, quat
         )
@@ -853,7 +864,6 @@ class CollisionChecker:
         pc, x, qx = pc[near], x[near], qx[near]
         order = np.lexsort((x, pc))
         pc, x, qx = pc[order], x[order], qx[order]
-        self.exact_checks += len(pc)
         self._screen_points(pc, x, qx, np.zeros(len(pc)), alive, out, pos, quat)
 
     def _blocked(self, table: _Table) -> tuple[np.ndarray, np.ndarray]:
@@ -1002,11 +1012,27 @@ class CollisionChecker:
         first = np.flatnonzero(np.r_[True, cand[1:] != cand[:-1]])
         widest = np.maximum.reduceat(margin, first)
         group_of = np.repeat(np.arange(len(first)), np.diff(np.r_[first, len(cand)]))
+        # The sphere bound first: where every pair MuJoCo would test is farther than the
+        # margin (and no tabulated pair can touch), MuJoCo would report nothing.
+        skip = np.zeros(len(cand), dtype=bool)
+        if self.prefilter and self._world is not None and self.clearance is not None:
+            wpos, wrot = self._world
+            live_rows = np.nonzero(alive[cand])[0]
+            b = self.clearance.bound(
+                wpos[cand[live_rows]], wrot[cand[live_rows]], qx[live_rows],
+                np.zeros_like(qx[live_rows]),
+            )  # fmt: skip
+            ok = b > widest[group_of[live_rows]] + BOUND_EPS
+            if self._tables:
+                ok &= self._tables_free(qx[live_rows], qx[live_rows])
+            skip[live_rows] = ok
+        self.exact_checks += int(np.count_nonzero(alive[cand] & ~skip))
         cand_l, group_l, rows = cand.tolist(), group_of.tolist(), list(qx)
+        skip_l = skip.tolist()
         live = alive.tolist()
         current = -1
         for i, c in enumerate(cand_l):
-            if not live[c]:
+            if not live[c] or skip_l[i]:
                 continue
             if c != current:
                 current = c
