@@ -1,0 +1,104 @@
+"""The collision screen's sphere bound: spheres contain their geoms, the bound is below
+MuJoCo's distances, and the compiled kernel equals the numpy reference."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+from placement.fitness.clearance import geom_distance
+from placement.fitness.collision import CollisionChecker
+from placement.fitness.spheres import SphereSet
+from placement.geometry.pose import Pose
+from placement.scene.scene import load_scene
+
+from conftest import ROOT
+
+SCENES = ("pipe_weld_puma560.yaml", "ur5e_dispense.yaml", "irb2400_frame_weld.yaml")
+
+
+@pytest.fixture(scope="module", params=SCENES)
+def checker(request):
+    return CollisionChecker(load_scene(ROOT / "scenes" / request.param))
+
+
+def test_each_geoms_spheres_contain_it(checker):
+    m = checker.model
+    rng = np.random.default_rng(0)
+    geoms = np.nonzero(checker.robot_geom & (m.geom_type != mujoco.mjtGeom.mjGEOM_PLANE))[0]
+    inside_total = 0
+    for g in geoms:
+        spheres = SphereSet.fit(m, np.array([g]))
+        centre, half = m.geom_aabb[g][:3], m.geom_aabb[g][3:]
+        local = centre + rng.uniform(-1, 1, (4000, 3)) * half  # the geom's frame
+        inside = local[geom_distance(m, g, local) <= 0.0]
+        inside_total += len(inside)
+        # The spheres are in the body frame: the geom's pose there.
+        rot = np.zeros(9)
+        mujoco.mju_quat2Mat(rot, m.geom_quat[g])
+        body = m.geom_pos[g] + inside @ rot.reshape(3, 3).T
+        gap = np.linalg.norm(body[:, None] - spheres.centre[None], axis=2) - spheres.radius
+        assert (gap.min(axis=1) <= 1e-12).all(), checker.names[g]
+    assert inside_total > 1000 * len(geoms)
+
+
+def test_the_bound_is_below_mujocos_distances(checker):
+    """Random boxes of configurations and bases; a configuration inside each: wherever the
+    bound is positive, no tested pair is nearer than it."""
+    cl = checker.clearance
+    m, d = checker.model, checker.data
+    rng = np.random.default_rng(1)
+    robot = checker.scene.robot
+    rows = 400
+    q_mid = rng.uniform(robot.lower, robot.upper, (rows, len(robot.lower)))
+    delta = np.abs(rng.normal(scale=0.01, size=q_mid.shape))
+    pos = rng.normal(scale=0.4, size=(rows, 3)) * [1.0, 1.0, 0.0]
+    pos += checker.scene.placement.pos if checker.scene.placement.pos is not None else 0.0
+    rot = np.repeat(np.eye(3)[None], rows, 0)
+    bound = cl.bound(pos, rot, q_mid, delta)
+    np.testing.assert_allclose(bound, cl.bound_numpy(pos, rot, q_mid, delta), atol=1e-9)
+    m.geom_margin[checker._collides] = 1.0
+    checked = 0
+    tabulated = {(t.g1, t.g2) for t in checker._tables} | {(t.g2, t.g1) for t in checker._tables}
+    try:
+        for i in np.nonzero(bound > 0.0)[0]:
+            checker._place(Pose(pos[i], rot[i]))
+            for _ in range(3):
+                d.qpos[checker._qslice] = q_mid[i] + rng.uniform(-1, 1, q_mid.shape[1]) * delta[i]
+                mujoco.mj_kinematics(m, d)
+                mujoco.mj_collision(m, d)
+                g, dist = d.contact.geom[: d.ncon], d.contact.dist[: d.ncon]
+                for (g1, g2), x in zip(g, dist, strict=True):
+                    if not checker.counted[g1, g2] or (int(g1), int(g2)) in tabulated:
+                        continue
+                    assert x >= bound[i] - 1e-9, (checker.names[g1], checker.names[g2])
+                    checked += 1
+    finally:
+        m.geom_margin[checker._collides] = 0.0
+    assert checked >= 20
+
+
+def test_the_prefiltered_and_bounded_screens_give_the_plain_screens_verdicts(checker):
+    """On seeded configurations near the shipped placement (one-node 'motions' of a
+    candidate each, random bases around it): all three screens agree."""
+    scene = checker.scene
+    rng = np.random.default_rng(2)
+    n = 120
+    q = rng.uniform(scene.robot.lower, scene.robot.upper, (n, 6))
+    s = np.zeros(n)
+    base = Pose(
+        np.asarray(scene.placement.pos) + rng.normal(scale=0.3, size=(n, 3)) * [1, 1, 0],
+        np.repeat(np.eye(3)[None], n, 0),
+    )
+    start, stop = np.arange(n), np.arange(n) + 1
+    verdicts = []
+    for prefilter, bounded in ((False, False), (True, False), (False, True)):
+        checker.prefilter, checker.bounded = prefilter, bounded
+        try:
+            out = checker.screen(base, s, q, np.zeros_like(q), start, stop)
+        finally:
+            checker.prefilter, checker.bounded = False, False
+        verdicts.append([c is not None for c in out])
+    assert verdicts[0] == verdicts[1] == verdicts[2]
+    assert 5 <= sum(verdicts[0]) <= n - 5
