@@ -11,7 +11,12 @@ For each shipped scene whose fitness checks collisions:
   evaluator of the blind problem (``collisions=None``) and of the scene as loaded;
 - (b) a whole seeded GA run, ``placement.api.optimize(scene, method="ga", ...)``, blind
   vs aware, with explicit budgets;
-- the screen's work: candidates screened, MuJoCo configurations per candidate.
+- the screen's work: candidates screened, MuJoCo configurations per candidate;
+- (a) also per screen of :class:`placement.fitness.collision.CollisionChecker`, side by
+  side: ``mujoco`` (bisection with MuJoCo alone, the default), ``prefilter`` (the sphere
+  bound of :mod:`placement.fitness.clearance` skips MuJoCo where it clears the margin)
+  and ``bounded`` (pieces of motion certified by the bound, MuJoCo on the rest), with
+  whether their verdicts agree.
 
 Each figure is the best of ``--repeats`` runs, blind and aware interleaved, in CPU time of
 this process (``time.process_time``: other processes on the machine barely move it).
@@ -42,7 +47,11 @@ RUNS = (
     ("paper_puma560.yaml", 60, 30, 5),
     ("paper_puma560.yaml", 200, 100, 1),
     ("pipe_weld_puma560.yaml", 60, 60, 0),
+    ("ur5e_dispense.yaml", 60, 30, 0),
+    ("irb2400_frame_weld.yaml", 60, 30, 0),
 )
+SCREENS = {"mujoco": (False, False), "prefilter": (True, False), "bounded": (False, True)}
+"""CollisionChecker (prefilter, bounded) of each screen measured in (a)."""
 
 
 def recorded_batches(scene, population: int, generations: int, seed: int) -> list:
@@ -65,18 +74,26 @@ def recorded_batches(scene, population: int, generations: int, seed: int) -> lis
     return batches
 
 
-def replay_rate(problem, batches) -> tuple[float, float]:
-    """Evaluations per CPU second and CPU seconds of a fresh PopulationFitness (its
-    collision checker built beforehand) over the batches."""
-    score = PopulationFitness(problem)
-    _ = score.checker
-    t = time.process_time()
-    n = 0
-    for q, base in batches:
-        score(q, base)
-        n += len(q)
-    dt = time.process_time() - t
-    return n / dt, dt
+def replay_rate(problem, batches, screen: str = "mujoco") -> tuple[float, float, np.ndarray]:
+    """Evaluations per CPU second, CPU seconds and the fitness values of a fresh
+    PopulationFitness (its collision checker and clearance bound built beforehand) over
+    the batches, with the given screen."""
+    cls = collision.CollisionChecker
+    saved = (cls.prefilter, cls.bounded)
+    cls.prefilter, cls.bounded = SCREENS[screen]
+    try:
+        score = PopulationFitness(problem)
+        if score.checker is not None:
+            _ = score.checker.clearance
+        t = time.process_time()
+        n, out = 0, []
+        for q, base in batches:
+            out.append(np.asarray(score(q, base), dtype=float).ravel())
+            n += len(q)
+        dt = time.process_time() - t
+    finally:
+        cls.prefilter, cls.bounded = saved
+    return n / dt, dt, np.concatenate(out)
 
 
 class ScreenCount:
@@ -110,6 +127,8 @@ class ScreenCount:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--scenes", nargs="*", help="scene file names (default: all of RUNS)")
+    parser.add_argument("--no-ga", action="store_true", help="only (a), not the GA runs (b)")
     args = parser.parse_args()
     print(
         f"# bench_collisions: numpy {np.__version__}, mujoco {mujoco.__version__}, "
@@ -121,6 +140,8 @@ def main() -> None:
     seen = set()
     rows = []
     for name, population, generations, seed in RUNS:
+        if args.scenes and name not in args.scenes:
+            continue
         scene = load_scene(ROOT / "scenes" / name)
         if not scene.collision_checked:
             continue
@@ -134,18 +155,29 @@ def main() -> None:
             seen.add(name)
             batches = recorded_batches(scene, population, generations, seed)
             total = sum(len(q) for q, _ in batches)
-            rate = {"blind": [], "aware": []}
+            rate = {"blind": [], **{k: [] for k in SCREENS}}
+            fit = {}
             for _ in range(args.repeats):
-                rate["blind"].append(replay_rate(blind, batches)[0])
-                rate["aware"].append(replay_rate(scene, batches)[0])
-            b, a = max(rate["blind"]), max(rate["aware"])
+                r, _, fit["blind"] = replay_rate(blind, batches)
+                rate["blind"].append(r)
+                for k in SCREENS:
+                    r, _, fit[k] = replay_rate(scene, batches, k)
+                    rate[k].append(r)
+            b = max(rate["blind"])
             print(
                 f"(a) PopulationFitness, {len(batches)} batches / {total} candidates of a blind "
                 f"GA run ({population} x {generations}, seed {seed})"
             )
             print(f"    blind                {b:9.0f} evals/s")
-            print(f"    collision-aware      {a:9.0f} evals/s")
-            print(f"    cost ratio aware/blind {b / a:7.2f}")
+            for k in SCREENS:
+                a = max(rate[k])
+                same = np.array_equal(fit[k] > 0, fit["mujoco"] > 0)
+                print(
+                    f"    aware, {k:13s} {a:9.0f} evals/s   cost ratio aware/blind {b / a:5.2f}"
+                    f"   verdicts {'=' if same else '!='} mujoco's"
+                )
+        if args.no_ga:
+            continue
         wall = {"blind": [], "aware": []}
         best = {}
         with ScreenCount() as count:
