@@ -219,14 +219,15 @@ def hermite_segments(
         h: Segment lengths (S,) [m].
         q0, q1: Joint values at both ends (S, n) [rad].
         d0, d1: dq/ds at both ends (S, n) [rad/m].
-        t: Fractions (m,) in [0, 1].
+        t: Fractions (m,) in [0, 1], the same for every segment, or (S, m), per segment.
 
     Returns:
         q (S, m, n) [rad] and dq/ds (S, m, n) [rad/m].
     """
     _, _, qc, qd = hermite_coefficients(h, q0, q1, d0, d1)
     hh = np.asarray(h)[:, None]
-    x = (np.asarray(t)[None, :] * hh)[:, :, None]
+    t = np.asarray(t)
+    x = ((t[None, :] if t.ndim == 1 else t) * hh)[:, :, None]
     q = q0[:, None] + d0[:, None] * x + qc[:, None] * x**2 + qd[:, None] * x**3
     dqds = d0[:, None] + 2.0 * qc[:, None] * x + 3.0 * qd[:, None] * x**2
     return q, dqds
