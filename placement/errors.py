@@ -21,6 +21,7 @@ __all__ = [
     "BatchError",
     "CellError",
     "InfeasibleError",
+    "NoPlacementError",
     "NoTrajectoryError",
     "OptionError",
     "OutputError",
@@ -59,6 +60,11 @@ class PlacementError(Exception):
 
 class SceneError(PlacementError, ValueError):
     """A scene file is wrong; the message names the file, the dotted field and the fix."""
+
+
+class NoPlacementError(SceneError):
+    """A problem has no placement (no ``base:``) where one is needed: the one message
+    (:meth:`placement.fitness.problem.Problem.require_placement`)."""
 
 
 class RobotModelError(PlacementError, ValueError):

@@ -31,6 +31,7 @@ from placement.runs.batch import (
     up_to_date,
     write_summary,
 )
+from placement.scene.result import result_dict
 from placement.scene.scene import load_scene
 
 from conftest import ROOT
@@ -56,7 +57,7 @@ def test_local_batch_equals_single_runs(local):
         assert row["feasible"] and single.feasible, "every job of this budget finds a placement"
         saved = json.loads(job.out.read_text())
         assert saved["ammvr"] == row["ammvr"] == single.best.evaluation.ammvr > 0
-        assert saved["q_start"] == single.to_result_dict()["q_start"]
+        assert saved["q_start"] == result_dict(single)["q_start"]
         assert (
             row["validated"]
             == single.validation.summary()

@@ -11,6 +11,7 @@ from placement.fitness.evaluation import evaluate_at
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import rot_z
 from placement.robot.kinematics import MujocoKinematics
+from placement.scene.result import result_dict
 from placement.scene.scene import load_scene
 
 from conftest import SCENES, newton_copy
@@ -118,7 +119,7 @@ def test_a_ga_run_gives_the_same_result_with_either_evaluator():
         optimize(scene, method="ga", population=16, generations=4, seed=2, evaluator=e)
         for e in ("serial", "batched")
     ]
-    serial, batched = (r.to_result_dict() for r in runs)
+    serial, batched = (result_dict(r) for r in runs)
     assert serial["feasible"] and batched["feasible"]
     np.testing.assert_array_equal(serial["q_start"], batched["q_start"])
     assert abs(serial["ammvr"] - batched["ammvr"]) <= 1e-9

@@ -23,6 +23,7 @@ from placement.fitness.cycle_time import (
 )
 from placement.fitness.trajectory import SplineTrajectory
 from placement.path.speed_law import Trapezoidal
+from placement.scene.result import result_dict
 
 from conftest import ROOT
 
@@ -338,7 +339,7 @@ def test_the_commands_report_the_cycle_time(capsys, tmp_path):
         want.trapezoid_time, rel=1e-12
     )
     res = api.optimize(scene, samples=500, starts=2, seed=0)
-    result = res.to_result_dict()
+    result = result_dict(res)
     best = cycle_time(scene, res.best.evaluation)
     assert result["cycle_time"]["cell"]["trapezoid_time"] == pytest.approx(best.trapezoid_time)
     from placement.runs.summary import trapezoid_time

@@ -7,6 +7,7 @@ import pytest
 
 from placement.api import optimize
 from placement.errors import OptionError
+from placement.scene.result import result_dict
 from placement.scene.scene import load_scene
 from placement.search.multistart import distinct, run_multistart
 
@@ -100,7 +101,7 @@ def test_optimize_multistart_is_deterministic_and_reports_agreement():
     assert a.best.evaluation.ammvr == b.best.evaluation.ammvr
     assert np.array_equal(a.best.evaluation.q_start, b.best.evaluation.q_start)
     assert a.starts == 4 and 1 <= a.agreeing <= 4
-    d = a.to_result_dict()
+    d = result_dict(a)
     assert d["search"] == {"starts": 4, "agreeing": a.agreeing, "agreement_tolerance": 1e-3}
     for c in a.runner_ups:
         assert c.evaluation.ammvr <= a.best.evaluation.ammvr

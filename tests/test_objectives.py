@@ -16,6 +16,7 @@ from placement.errors import OptionError, SceneError
 from placement.fitness.evaluation import evaluate
 from placement.fitness.time_optimal import placements_of, traversal
 from placement.scene.optimizer_section import optimizer_from_dict
+from placement.scene.result import result_dict
 from placement.scene.scene import load_scene
 from placement.search import objectives
 from placement.search.objectives import cycle_time_of
@@ -64,7 +65,7 @@ def test_small_search_is_never_slower_than_the_ammvr_answer(monkeypatch):
     # The answer is what the result says it is: its own T and AMMVR.
     assert cycle_time_of(scene, res.best.evaluation) == pytest.approx(o["time_optimal_time"])
     assert res.best.evaluation.ammvr == pytest.approx(o["ammvr"])
-    assert res.to_result_dict()["objective"] == o
+    assert result_dict(res)["objective"] == o
     # The paper's objective leaves the result as it was.
     plain = optimize(
         scene, with_options(scene.optimizer, samples=200, starts=2, local_iterations=2)

@@ -21,6 +21,7 @@ from placement.errors import OptionError, SceneError
 from placement.fitness.evaluators import PopulationFitness
 from placement.geometry.rotations import mat_angle, quat_to_mat
 from placement.scene.optimizer_section import parse_constraints
+from placement.scene.result import result_dict
 from placement.scene.scene import load_scene
 from placement.search.base_modes import FloorBase, FreeBase, inside_polygon, make_mode
 
@@ -81,16 +82,16 @@ def written(tmp_path_factory):
 def test_ga_is_deterministic_per_seed(paper):
     a = optimize(paper, method="ga", population=16, generations=4, seed=3, evaluator="serial")
     b = optimize(paper, method="ga", population=16, generations=4, seed=3, evaluator="serial")
-    da, db = strip_volatile(a.to_result_dict()), strip_volatile(b.to_result_dict())
+    da, db = strip_volatile(result_dict(a)), strip_volatile(result_dict(b))
     assert json.dumps(da) == json.dumps(db)
     c = optimize(paper, method="ga", population=16, generations=4, seed=4, evaluator="serial")
-    assert json.dumps(strip_volatile(c.to_result_dict())) != json.dumps(da)
+    assert json.dumps(strip_volatile(result_dict(c))) != json.dumps(da)
 
 
 def test_result_dict_matches_the_schema(paper):
     # Seed 2 finds a feasible start in this tiny budget (about 1% of q_s are feasible).
     r = optimize(paper, method="ga", population=16, generations=4, seed=2, evaluator="serial")
-    d = r.to_result_dict()
+    d = result_dict(r)
     expected = {
         "scene", "scene_name", "method", "seed", "mode", "evaluator", "feasible", "ammvr",
         "q_start", "base", "branch", "nodes", "initial_best", "history", "best_generation",
@@ -107,7 +108,7 @@ def test_result_dict_matches_the_schema(paper):
         paper, method="ga", population=16, generations=4, seed=2, evaluator="serial",
         validate=False,
     )  # fmt: skip
-    assert unvalidated.validation is None and set(unvalidated.to_result_dict()) == expected - {
+    assert unvalidated.validation is None and set(result_dict(unvalidated)) == expected - {
         "validation"
     }
     assert set(d["cycle_time"]) == {"paths", "cell"} and len(d["cycle_time"]["paths"]) == 1

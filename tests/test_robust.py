@@ -20,6 +20,7 @@ from placement.fitness.evaluation import evaluate, evaluate_with_base
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import mat_angle, rot_z
 from placement.scene.optimizer_section import optimizer_from_dict
+from placement.scene.result import result_dict
 from placement.scene.scene import load_scene
 from placement.search.config import OptimizerConfig, with_options
 from placement.search.optimize import optimize
@@ -221,7 +222,7 @@ def test_a_small_robust_search_survives_an_independent_check(pipe):
         pipe, res.best.evaluation, res.best.stored.branch, "floor", DEFAULT, 16
     )
     assert (ok, n) == (16, 16) and low > 0.0
-    d = res.to_result_dict()["robustness"]
+    d = result_dict(res)["robustness"]
     assert d["robust_search"] and d["survives_tolerance"] and d["price_pct"] == r.price_pct
     text = format_summary(res, [])
     assert "robustness  survives" in text and "for robustness" in text

@@ -23,6 +23,7 @@ from placement.path.orientation import BlendedOrientation, SlerpOrientation, Tan
 from placement.path.path import Path as ToolPath
 from placement.path.speed_law import ConstantSpeed
 from placement.scene.path_section import path_from_dict
+from placement.scene.result import result_dict
 from placement.scene.scene import load_scene
 from placement.workflow.diagnosis import junctions, problem_junctions
 from placement.workflow.solve import Verdict, solve
@@ -201,7 +202,7 @@ def test_the_torch_junction_is_diagnosed_and_nothing_passes(tmp_path):
     assert "segments[0] (line) -> segments[1] (arc)" in text and "blend_mm: 20" in text
     assert d.min_duration is not None and d.min_duration > 10 * d.duration
     assert f"speed.duration >= {math.ceil(d.min_duration * 100) / 100:.2f} s" in text
-    saved = res.to_result_dict()["validation"]
+    saved = result_dict(res)["validation"]
     assert saved["passed"] is False and saved["diagnosis"]["junctions"][0]["s"] == j.s
 
 
@@ -261,7 +262,7 @@ def test_a_failing_best_falls_back_to_a_passing_basin_with_a_dense_evaluation():
     assert first.why().startswith(first.failed[0] + " at t=")
     assert all(c.evaluation.ammvr != first.ammvr for c in res.runner_ups)
     assert res.candidates[0] is res.best
-    saved = json.loads(json.dumps(res.to_result_dict()["validation"]))
+    saved = json.loads(json.dumps(result_dict(res)["validation"]))
     assert saved["chosen"] == chosen.label and saved["note"] == note
     assert [t["passed"] for t in saved["tried"]] == [a.passed for a in v.attempts]
 

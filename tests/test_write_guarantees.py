@@ -388,16 +388,3 @@ def test_a_result_file_round_trips_through_the_library(two_scenes, tmp_path):
     np.testing.assert_array_equal(p.base.pos, res.best.stored.pos)
     with pytest.raises(PlacementError, match="expected an OptimizationResult or a dict"):
         placement.save_result(tmp_path / "x.json", 3)
-
-
-def test_the_result_fields_are_those_the_search_module_still_builds(two_scenes):
-    """scene/result.py builds the result file's fields; search/optimize.py's older
-    to_result_dict (still called by runs/batch.py) must not drift from it until removed:
-    every field it builds is there with the same value, plus the budget."""
-    from placement.files import json_ready
-    from placement.scene.result import result_dict
-
-    _, _, res, _ = two_scenes
-    ours, theirs = json_ready(result_dict(res)), json_ready(res.to_result_dict())
-    assert set(ours) - set(theirs) == {"budget"}
-    assert {k: ours[k] for k in theirs} == theirs

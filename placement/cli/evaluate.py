@@ -100,11 +100,8 @@ def format_evaluation(scene: Scene, ev: Evaluation) -> str:
 def cmd_evaluate(args: argparse.Namespace) -> int:
     scene = load_scene(args.scene)
     q = _q_start(args.q_start, scene, degrees=not args.radians)
-    if q is None and scene.placement.q_start is None and scene.placement.pos is None:
-        raise UsageError(
-            f"{args.scene}: base: the scene has no placement; fix: add base: "
-            "q_start_deg, or pass --q-start"
-        )
+    if q is None:
+        scene.require_placement("evaluate", "--q-start")
     ev = evaluate(scene, q)
     if ev.feasible:  # a time_optimal speed law is timed for this placement
         with contextlib.suppress(NoTrajectoryError):  # none within the limits: it says so

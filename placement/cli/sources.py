@@ -58,11 +58,7 @@ def load_source(path_text: str, role: str, *, force: bool = False) -> tuple[Sour
     path = Path(path_text)
     if path.suffix.lower() in SCENE_SUFFIXES:
         scene = load_scene(path)
-        if scene.placement.q_start is None and scene.placement.pos is None:
-            raise UsageError(
-                f"{path}: base: the scene has no placement to {role}; fix: add base: "
-                "q_start_deg, or give a result file"
-            )
+        scene.require_placement(role)
         ev = evaluate(scene, dense=False)
         if not ev.feasible:
             raise UsageError(f"{path}: base: the scene's placement is infeasible ({ev.reason})")

@@ -433,7 +433,10 @@ def evaluate(
         checker: Collision checker to reuse (see :func:`evaluate_at`).
 
     Returns:
-        The evaluation. A problem with no placement raises ValueError.
+        The evaluation.
+
+    Raises:
+        NoPlacementError: No ``q_start`` and the problem has no placement.
     """
     kin = kinematics or MujocoKinematics(scene.robot)
     p = scene.placement
@@ -444,7 +447,7 @@ def evaluate(
         base = free_base(scene.path, kin, q_start)
         return evaluate_at(scene, q_start, base, kinematics=kin, dense=dense, checker=checker)
     if p.pos is None:
-        raise ValueError(f"{scene.file}: base: no placement; give base.q_start_deg or --q-start")
+        scene.require_placement("evaluate", "a q_start argument")
     base = Pose.from_quat(p.pos, p.quat)
     return evaluate_with_base(
         scene, base, kinematics=kin, branch=p.branch, dense=dense, checker=checker

@@ -19,6 +19,7 @@ from pathlib import Path as FilePath
 import numpy as np
 
 from placement.cell.workcell import WorkcellConfig, has_collision_geometry
+from placement.errors import NoPlacementError
 from placement.fitness.approximation import ApproximationOptions, Tolerance
 from placement.fitness.mvr import MvrWeights
 from placement.path.path import Path
@@ -123,6 +124,22 @@ class Problem:
     workcell: WorkcellConfig = field(default_factory=WorkcellConfig)
     other_paths: tuple[Problem, ...] = ()
     path_name: str | None = None
+
+    def require_placement(self, role: str = "evaluate", alternative: str = "a result file") -> None:
+        """Raises when the problem has no placement (the one check and message).
+
+        Args:
+            role: What the placement is needed for ('evaluate', 'validate', 'render').
+            alternative: The other way to give one (a result file, a q_start argument).
+
+        Raises:
+            NoPlacementError: Neither a q_s nor a base pose is set.
+        """
+        if not self.placement.given:
+            raise NoPlacementError(
+                f"{self.file}: base: the scene has no placement to {role}; fix: add base: "
+                f"q_start_deg (or pos and quat), or give {alternative}"
+            )
 
     @property
     def label(self) -> str:

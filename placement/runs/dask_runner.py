@@ -18,7 +18,7 @@ import time
 from collections.abc import Callable, Sequence
 from typing import Any
 
-from placement.runs.jobs import Job, job_row, one_line, run_job
+from placement.runs.jobs import Job, failure_reason, job_row, run_job
 from placement.runs.pool import LOST_WORKER_RETRIES, POLL_S, STOP_WAIT_S, Runner
 from placement.runs.settings import setting_error
 from placement.runs.signals import StopRequested, quiet_loggers, sigint_blocked
@@ -70,7 +70,7 @@ def run_dask(
             except Exception as exc:  # refused, timed out, a malformed address
                 raise setting_error(
                     "scheduler",
-                    f"{scheduler}: cannot reach the Dask scheduler ({one_line(exc)})",
+                    f"{scheduler}: cannot reach the Dask scheduler ({failure_reason(exc)})",
                     "start one (dask scheduler) or use the scheduler local",
                 ) from None
         for i in todo:
@@ -94,10 +94,11 @@ def run_dask(
                     reason = f"the Dask task was {f.status}"
                 elif type(exc).__name__ == "KilledWorker":
                     reason = (
-                        f"its Dask worker died {LOST_WORKER_RETRIES + 1} times ({one_line(exc)})"
+                        f"its Dask worker died {LOST_WORKER_RETRIES + 1} times "
+                        f"({failure_reason(exc)})"
                     )
                 else:
-                    reason = f"on the Dask worker: {one_line(exc)}"
+                    reason = f"on the Dask worker: {failure_reason(exc)}"
                 record(i, job_row(jobs[i], "failed", reason=reason))
         clean = True
     finally:

@@ -24,21 +24,21 @@ from pathlib import Path
 from typing import Any
 
 from placement.api import check_options, load_scene, optimize
-from placement.errors import BatchError, OptionError, PlacementError, SceneError
+from placement.errors import BatchError, OptionError, PlacementError, SceneError, one_line
 from placement.files import json_ready
 from placement.runs.settings import check_out_dir, check_seeds, first_duplicate, setting_error
 from placement.runs.summary import result_row, row
 from placement.scene.digest import scene_digest
-from placement.scene.result import load_result, save_result
+from placement.scene.result import load_result, result_dict, save_result
 from placement.search.config import METHODS
 
 __all__ = [
     "WORKFLOW",
     "Job",
+    "failure_reason",
     "job_digest",
     "job_row",
     "make_jobs",
-    "one_line",
     "remove_temp_files",
     "run_job",
     "stored_row",
@@ -146,10 +146,12 @@ def make_jobs(
     return jobs  # in the order of itertools.product(scenes, methods, seeds)
 
 
-def one_line(exc: BaseException) -> str:
-    """An exception as one line (a PlacementError's message; else 'Type: first line')."""
-    lines = str(exc).strip().splitlines()
-    text = lines[0].strip() if lines else ""
+def failure_reason(exc: BaseException) -> str:
+    """A job's failure in one line (:func:`placement.errors.one_line`; an error that is not
+    a PlacementError gets its type in front), at most 300 characters."""
+    text = one_line(exc)
+    if text == type(exc).__name__:
+        return text
     if not isinstance(exc, PlacementError):
         text = f"{type(exc).__name__}: {text}" if text else type(exc).__name__
     return text if len(text) <= 300 else text[:297] + "..."
@@ -177,7 +179,7 @@ def run_job(job: Job) -> dict[str, Any]:
         if not res.feasible and not reason:
             reason = "no feasible placement found"
         result = {
-            **res.to_result_dict(),
+            **result_dict(res),
             "scene": str(job.scene),
             "reason": None if res.feasible else reason,
             "job_digest": job.digest,
@@ -187,7 +189,8 @@ def run_job(job: Job) -> dict[str, Any]:
     except Exception as exc:
         with contextlib.suppress(OSError):
             job.out.unlink(missing_ok=True)  # no result of other inputs left at this path
-        return job_row(job, "failed", wall_time_s=time.perf_counter() - t0, reason=one_line(exc))
+        elapsed = time.perf_counter() - t0
+        return job_row(job, "failed", wall_time_s=elapsed, reason=failure_reason(exc))
 
 
 def stored_row(job: Job, status: str | None = "skipped") -> dict[str, Any] | None:

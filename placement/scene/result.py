@@ -70,9 +70,10 @@ import numpy as np
 
 from placement.errors import ArgumentError, PlacementError, ResultError
 from placement.files import json_ready, write_text_atomic
-from placement.fitness.cycle_time import cell_cycle_time, cycle_times
+from placement.fitness.cycle_time import cell_cycle_time
 from placement.fitness.evaluation import Evaluation
 from placement.fitness.problem import Problem
+from placement.fitness.time_optimal import timed_cycle_times
 from placement.fitness.trajectory import Placed, nodes_from_dicts
 from placement.geometry.pose import Pose
 from placement.scene.digest import scene_digest
@@ -280,6 +281,10 @@ def result_dict(
     }
     if res.validation is not None:  # the verdict of the replay (placement.workflow)
         out["validation"] = res.validation.to_dict()
+    if res.objective is not None:  # optimizer.objective: cycle_time
+        out["objective"] = res.objective
+    if res.robustness is not None:  # the installation tolerance the placement survives
+        out["robustness"] = res.robustness.to_dict()
     if path is not None:
         if digest is None:
             digest = scene_digest(res.scene)
@@ -288,11 +293,12 @@ def result_dict(
 
 
 def _cycle_time(scene: Problem, ev: Evaluation) -> dict[str, Any] | None:
-    """The fastest traversals the placement's splines allow (fitness.cycle_time): per path,
-    and the cell's sum (the moves between paths not included); None when infeasible."""
+    """The fastest traversals the placement's splines allow (fitness.cycle_time, and the
+    time-optimal one of fitness.time_optimal): per path, and the cell's sum (the moves
+    between paths not included); None when infeasible."""
     if not ev.feasible:
         return None
-    times = cycle_times(scene, ev)
+    times = timed_cycle_times(scene, ev)
     return {"paths": [t.to_dict() for t in times], "cell": cell_cycle_time(times).to_dict()}
 
 

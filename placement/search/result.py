@@ -1,6 +1,6 @@
 """What a search returns: :class:`Candidate` (a reported placement) and
-:class:`OptimizationResult`, with the result file's fields
-(:meth:`OptimizationResult.to_result_dict`; the schema is in :mod:`placement.scene.result`).
+:class:`OptimizationResult`. Its result file is written by
+:func:`placement.scene.result.result_dict`, the one writer (and reader) of the schema.
 """
 
 from __future__ import annotations
@@ -10,10 +10,8 @@ from typing import Any
 
 import numpy as np
 
-from placement.fitness.cycle_time import cell_cycle_time
 from placement.fitness.evaluation import Evaluation
 from placement.fitness.problem import Problem
-from placement.fitness.time_optimal import timed_cycle_times
 from placement.search.base_modes import Stored
 from placement.search.config import OptimizerConfig
 from placement.search.engine import GaHistory
@@ -125,67 +123,6 @@ class OptimizationResult:
         a0 = self.initial_best.evaluation.ammvr
         return self.best.evaluation.ammvr / a0 if a0 > 0 else float("nan")
 
-    def to_result_dict(self) -> dict[str, Any]:
-        """The result file's fields (schema in :mod:`placement.scene.result`)."""
-        ev, st = self.best.evaluation, self.best.stored
-        return {
-            "scene": str(self.scene.file),
-            "scene_name": self.scene.name,
-            "method": self.config.method,
-            "seed": self.config.seed,
-            "mode": self.config.mode,
-            "evaluator": self.evaluator,
-            "feasible": ev.feasible,
-            "ammvr": ev.ammvr,
-            "q_start": ev.q_start.tolist(),
-            "base": {"pos": st.pos.tolist(), "quat": st.quat.tolist()},
-            "branch": st.branch,
-            "nodes": [n.to_dict() for n in ev.nodes],
-            # A multi-path scene: each path's start, branch, AMMVR and nodes (path 1 first).
-            **(
-                {
-                    "paths": [
-                        {
-                            "name": p.label,
-                            "feasible": e.feasible,
-                            "ammvr": e.ammvr,
-                            "branch": e.branch,
-                            "q_start": e.q_start.tolist(),
-                            "nodes": [n.to_dict() for n in e.nodes],
-                        }
-                        for p, e in zip(self.scene.paths, ev.per_path, strict=False)
-                    ]
-                }
-                if ev.paths
-                else {}
-            ),
-            "cycle_time": _cycle_time_dict(self.scene, ev),
-            "initial_best": self.initial_best.to_dict(),
-            "history": {
-                "best": self.history.best.tolist(),
-                "mean": self.history.mean.tolist(),
-                "feasible_share": self.history.feasible_share.tolist(),
-            },
-            "best_generation": self.best_generation,
-            "generations": self.generations,
-            "evaluations": self.evaluations,
-            "wall_time_s": self.wall_time_s,
-            "stop_reason": self.stop_reason,
-            "max_position_deviation": _finite_or_none(ev.max_position_deviation),
-            "max_orientation_deviation": _finite_or_none(ev.max_orientation_deviation),
-            "candidates": [c.to_dict() for c in self.candidates],
-            "search": {
-                "starts": self.starts,
-                "agreeing": self.agreeing,
-                "agreement_tolerance": AGREEMENT,
-            },
-            "runner_ups": [c.to_dict() for c in self.runner_ups],
-            "date": self.date,
-            **({"validation": self.validation.to_dict()} if self.validation is not None else {}),
-            **({"objective": self.objective} if self.objective is not None else {}),
-            **({"robustness": self.robustness.to_dict()} if self.robustness is not None else {}),
-        }
-
 
 def budget_dict(res: OptimizationResult) -> dict[str, Any]:
     """What ran beside what was asked, for the result file's ``budget`` field."""
@@ -221,19 +158,3 @@ def budget_note(res: OptimizationResult, genes: int) -> str | None:
     if not parts:
         return None
     return "de ran " + " and ".join(parts)
-
-
-def _cycle_time_dict(scene: Problem, ev: Evaluation) -> dict[str, Any] | None:
-    """The fastest traversals the placement's splines allow (fitness.cycle_time): per path,
-    and the cell's sum (the moves between paths not included); None when infeasible."""
-    if not ev.feasible:
-        return None
-    times = timed_cycle_times(scene, ev)
-    return {
-        "paths": [t.to_dict() for t in times],
-        "cell": cell_cycle_time(times).to_dict(),
-    }
-
-
-def _finite_or_none(x: float) -> float | None:
-    return float(x) if np.isfinite(x) else None

@@ -10,7 +10,7 @@ import dataclasses
 
 import numpy as np
 
-from placement.errors import NoTrajectoryError, SceneError
+from placement.errors import NoTrajectoryError
 from placement.fitness.evaluation import evaluate, evaluate_with_base
 from placement.fitness.problem import Problem
 from placement.fitness.trajectory import Placed
@@ -55,11 +55,7 @@ def scene_placement(scene: Problem) -> tuple[Placed, str | None]:
         NoTrajectoryError: The path cannot be approximated from this placement
             (unreachable, singular, joint limit, ...), so there is nothing to replay.
     """
-    if scene.placement.q_start is None and scene.placement.pos is None:
-        raise SceneError(
-            f"{scene.file}: base: the scene has no placement to validate; fix: add base: "
-            "q_start_deg (or pos and quat), or give a result file"
-        )
+    scene.require_placement("validate")
     ev = evaluate(scene, dense=False)
     if ev.feasible:
         return Placed(ev.q_start, Pose.from_quat(ev.base_pos, ev.base_quat), ev.nodes), None
