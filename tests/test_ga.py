@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from placement.search.de import de_population_size, run_de
-from placement.search.engine import Archive, GaHistory, GaResult
+from placement.search.engine import Archive, SearchHistory, SearchResult
 from placement.search.ga import (
     BITS,
     GaSettings,
@@ -41,14 +41,14 @@ def half_infeasible(x: np.ndarray) -> np.ndarray:
     return np.where(x[:, 0] > 0, gaussian(x), 0.0)
 
 
-def assert_same(a: GaResult, b: GaResult) -> None:
+def assert_same(a: SearchResult, b: SearchResult) -> None:
     """Bit-identical in every field but the wall time."""
-    for f in dataclasses.fields(GaResult):
+    for f in dataclasses.fields(SearchResult):
         if f.name == "wall_time_s":
             continue
         va, vb = getattr(a, f.name), getattr(b, f.name)
-        if isinstance(va, GaHistory):
-            for h in dataclasses.fields(GaHistory):
+        if isinstance(va, SearchHistory):
+            for h in dataclasses.fields(SearchHistory):
                 x, y = getattr(va, h.name), getattr(vb, h.name)
                 assert x.shape == y.shape and x.tobytes() == y.tobytes(), h.name
         elif isinstance(va, np.ndarray):

@@ -1,4 +1,4 @@
-"""Tests of placement.path (curves, orientation laws, Path, speed laws) and their scene readers."""
+"""Tests of placement.path (curves, orientation laws, ToolPath, speed laws), their readers."""
 
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ from placement.path.orientation import (
     SlerpOrientation,
     TangentOrientation,
 )
-from placement.path.path import Path
+from placement.path.path import ToolPath
 from placement.path.speed_law import ConstantSpeed, Trapezoidal
 from placement.scene.path_section import path_from_dict
 from placement.scene.scene import load_scene
@@ -306,17 +306,17 @@ def test_tangent_orientation_frame_conventions() -> None:
     Rf = TangentOrientation(use_frenet=True).rotation(0.0, arc)
     np.testing.assert_allclose(Rf[:, 2], [1, 0, 0], atol=1e-15)  # z = -principal normal
     with pytest.raises(ValueError, match="curvature vanishes"):
-        Path(line, TangentOrientation(use_frenet=True))
+        ToolPath(line, TangentOrientation(use_frenet=True))
     with pytest.raises(ValueError, match="parallel to the tangent"):
-        Path(Line([0, 0, 0], [0, 0, 1]), TangentOrientation())
+        ToolPath(Line([0, 0, 0], [0, 0, 1]), TangentOrientation())
 
 
-# ------------------------------------------------------------------------------------ Path
+# ------------------------------------------------------------------------------------ ToolPath
 
 
 def test_path_pose_twist_and_breakpoints() -> None:
     c = CURVES["composite"]
-    path = Path(c, LAWS["slerp"], speed_law=Trapezoidal(4.0, 0.25))
+    path = ToolPath(c, LAWS["slerp"], speed_law=Trapezoidal(4.0, 0.25))
     s = np.linspace(0.0, path.length, 50)
     pos, quat = path.pose(s)
     assert pos.shape == (50, 3) and quat.shape == (50, 4)
@@ -333,7 +333,7 @@ def test_path_pose_twist_and_breakpoints() -> None:
     np.testing.assert_allclose(path.twist(s[0]), np.zeros(6))  # trapezoidal starts at rest
     const = ConstantSpeed(duration=2.0)
     np.testing.assert_allclose(path.twist(s, const), path.length / 2.0 * d)
-    plain = Path(c, LAWS["fixed"])
+    plain = ToolPath(c, LAWS["fixed"])
     np.testing.assert_allclose(plain.twist(s), plain.dpose_ds(s))  # s(t) = t: sdot = 1
     assert plain.duration() == pytest.approx(path.length)
     assert path.duration() == 4.0
@@ -348,7 +348,7 @@ def test_path_pose_twist_and_breakpoints() -> None:
 
 
 def test_scalar_memo_returns_independent_copies() -> None:
-    path = Path(CURVES["spline3d"], LAWS["tangent"])
+    path = ToolPath(CURVES["spline3d"], LAWS["tangent"])
     s = 0.123
     pos, quat = path.pose(s)
     d = path.dpose_ds(s)
@@ -706,7 +706,7 @@ def test_misspelled_curve_key_gives_one_line_with_did_you_mean() -> None:
     assert field == "path.curve.segments[1].strat_mm"
     assert problem == (
         "unknown key for type arc; fix: did you mean 'start_mm'? (valid keys: angle, "
-        "angle_deg, center, center_mm, normal, start, start_mm, type)"
+        "angle_deg, angle_rad, center, center_mm, normal, start, start_mm, type)"
     )
 
 

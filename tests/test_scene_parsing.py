@@ -12,7 +12,6 @@ import re
 import subprocess
 import sys
 import warnings
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -21,7 +20,7 @@ from placement.cell.workcell import assemble
 from placement.errors import CellError, SceneError, one_line
 from placement.geometry.pose import Pose
 from placement.path.curves import Arc, Helix, Line, SplineCurve
-from placement.path.path import Path as ToolPath
+from placement.path.path import ToolPath
 from placement.scene.scene import load_scene
 from placement.scene.yaml_file import parse_yaml, read_yaml
 
@@ -35,7 +34,7 @@ def _text(name: str) -> str:
     return (SCENES / name).read_text().replace("../models/", f"{ROOT / 'models'}/")
 
 
-def _scene_file(tmp_path: Path, text: str, name: str = "scene.yaml") -> Path:
+def _scene_file(tmp_path: ToolPath, text: str, name: str = "scene.yaml") -> ToolPath:
     path = tmp_path / name
     path.write_text(text)
     return path
@@ -47,7 +46,7 @@ def _edit(name: str, old: str, new: str) -> str:
     return text.replace(old, new)
 
 
-def _load_error(path: Path) -> str:
+def _load_error(path: ToolPath) -> str:
     """The one-line SceneError of loading ``path``, with every warning an error."""
     with warnings.catch_warnings():
         warnings.simplefilter("error")
@@ -59,7 +58,7 @@ def _load_error(path: Path) -> str:
     return message
 
 
-def _load(path: Path):
+def _load(path: ToolPath):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         return load_scene(path)
@@ -352,7 +351,7 @@ def test_degenerate_or_non_finite_values_are_refused(tmp_path, scene, old, new, 
 
 
 def _curve_scene(
-    tmp_path: Path, curve: str, orientation: str = "{type: fixed, quat: [0, 1, 0, 0]}"
+    tmp_path: ToolPath, curve: str, orientation: str = "{type: fixed, quat: [0, 1, 0, 0]}"
 ):
     text = _text(CUT)
     start = text.index("  curve: {type: arc")

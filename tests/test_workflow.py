@@ -20,7 +20,7 @@ from placement.errors import SceneError
 from placement.geometry.rotations import mat_angle, so3_log
 from placement.path.curves import Arc, Composite, Line
 from placement.path.orientation import BlendedOrientation, SlerpOrientation, TangentOrientation
-from placement.path.path import Path as ToolPath
+from placement.path.path import ToolPath
 from placement.path.speed_law import ConstantSpeed
 from placement.scene.path_section import path_from_dict
 from placement.scene.result import result_dict
@@ -244,10 +244,15 @@ def test_an_acceleration_bound_spline_gets_its_duration(tmp_path):
 
 
 def test_a_failing_best_falls_back_to_a_passing_basin_with_a_dense_evaluation():
-    """The paper scene with a short search: the best placement (AMMVR ~1.74) fails the
-    joint accelerations; the best passing other basin is reported, densely evaluated (no
-    NaN deviation), with a note saying why, and the failed one is not a runner-up."""
-    scene = load_scene(PAPER)
+    """The paper scene searched under the paper's node checks only (``checks:
+    spline_limits: false``) with a short search: the best placement (AMMVR ~1.74) fails
+    the joint accelerations the replay checks; the best passing other basin is reported,
+    densely evaluated (no NaN deviation), with a note saying why, and the failed one is
+    not a runner-up."""
+    paper = load_scene(PAPER)
+    scene = dataclasses.replace(
+        paper, options=dataclasses.replace(paper.options, spline_limits=False)
+    )
     res = solve(scene, dataclasses.replace(scene.optimizer, samples=3000, starts=3))
     v = res.validation
     assert v.passed and v.fallback, [a.why() for a in v.attempts]
@@ -276,7 +281,11 @@ def test_the_command_line_writes_nothing_and_prints_the_diagnosis(tmp_path, caps
     err = capsys.readouterr().err
     assert "no placement found passes `placement validate`" in err and "nothing written" in err
     assert "blend_mm: 20" in err and "speed.duration >=" in err
-    assert "the best placement found" in err and "base pos [" in err and "q_start [" in err
+    assert (
+        "the best placement under the other checks" in err
+        and "base pos [" in err
+        and "q_start [" in err
+    )
     assert "nan" not in err.lower()
     assert sorted(p.name for p in tmp_path.iterdir()) == before
 

@@ -26,7 +26,7 @@ import numbers
 import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from pathlib import Path as FilePath
+from pathlib import Path
 from typing import Any, Protocol
 
 import mujoco
@@ -35,7 +35,7 @@ import numpy as np
 from placement.errors import CellError, RobotModelError, one_line
 from placement.geometry.pose import Pose, check_single_pose
 from placement.geometry.rotations import mat_to_quat, quat_to_mat
-from placement.path.path import Path
+from placement.path.path import ToolPath
 from placement.robot.model import Robot
 
 ROBOT_PREFIX = "robot/"
@@ -83,7 +83,7 @@ class WorkcellConfig:
             the world.
     """
 
-    model: FilePath | None = None
+    model: Path | None = None
     frame: str | None = None
 
 
@@ -143,9 +143,9 @@ class CellProblem(Protocol):
     has these attributes; the cell layer sits below it, so it names them here)."""
 
     name: str
-    file: FilePath
+    file: Path
     robot: Robot
-    path: Path
+    path: ToolPath
     workcell: WorkcellConfig
 
 
@@ -190,7 +190,7 @@ class Workcell:
     node_geoms: list[str]
     axis_geoms: list[str]
     cameras: list[str]
-    cell_file: FilePath | None
+    cell_file: Path | None
     mount: str | None
     mount_offset: Pose
     base: Pose

@@ -35,7 +35,7 @@ from placement.search.engine import GenerationStats
 from placement.search.optimize import SearchInterrupted
 from placement.search.result import AGREEMENT, Candidate, OptimizationResult
 from placement.workflow.diagnosis import problem_junctions
-from placement.workflow.solve import Verdict, solve
+from placement.workflow.solve import RELAXED_LABEL, Verdict, solve
 
 HELP = """\
 Searches the base placement with the highest AMMVR (the worst manipulator velocity ratio
@@ -294,7 +294,13 @@ def refused_lines(scene: Scene, res: OptimizationResult) -> list[str]:
     out = [head]
     if verdict.diagnosis is not None:
         out += [f"placement: {line}" for line in verdict.diagnosis.lines()]
-    out.append("placement: the best placement found (it passes the search's checks):")
+    if verdict.attempts[0].label == RELAXED_LABEL:
+        out.append(
+            "placement: the best placement under the other checks (joint speed, acceleration "
+            "and torque limits off):"
+        )
+    else:
+        out.append("placement: the best placement found (it passes the search's checks):")
     out += [f"placement:   {line}" for line in placement_lines(res.best)]
     return out
 

@@ -28,7 +28,7 @@ from placement.errors import InfeasibleError
 from placement.fitness.mvr import MvrWeights, mvr
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import mat_angle
-from placement.path.path import Path
+from placement.path.path import ToolPath
 from placement.path.speed_law import SpeedLaw
 from placement.robot.ik import BranchSolver
 from placement.robot.kinematics import Kinematics
@@ -253,7 +253,7 @@ def node_mvr(node: Node, weights: MvrWeights) -> float:
     return float(mvr(node.jac, node.jac @ node.dq_ds, weights))
 
 
-def free_base(path: Path, kinematics: Kinematics, q_start: np.ndarray) -> Pose:
+def free_base(path: ToolPath, kinematics: Kinematics, q_start: np.ndarray) -> Pose:
     """The base pose that puts the TCP at X_d(0) in configuration q_s (Fig. 2).
 
     T_base = T_d(0) FK(q_s)^-1, FK in the base frame.
@@ -266,7 +266,7 @@ def free_base(path: Path, kinematics: Kinematics, q_start: np.ndarray) -> Pose:
 MIN_SEGMENT = 2.0**-24
 
 
-def march_schedule(path: Path, samples: int) -> tuple[np.ndarray, np.ndarray]:
+def march_schedule(path: ToolPath, samples: int) -> tuple[np.ndarray, np.ndarray]:
     """The s values of the coarse IK march and which of them are initial nodes.
 
     The initial nodes are the path's breakpoints (0, L, segment joins, inflections); the
@@ -298,7 +298,7 @@ class _Approximator:
         robot: Robot,
         kinematics: Kinematics,
         solver: BranchSolver,
-        path: Path,
+        path: ToolPath,
         speed_law: SpeedLaw,
         base: Pose,
         options: ApproximationOptions,
@@ -478,7 +478,7 @@ def approximate(
     robot: Robot,
     kinematics: Kinematics,
     solver: BranchSolver,
-    path: Path,
+    path: ToolPath,
     speed_law: SpeedLaw,
     base: Pose,
     q_start: np.ndarray,

@@ -14,7 +14,7 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass, field
 from functools import cached_property
-from pathlib import Path as FilePath
+from pathlib import Path
 
 import numpy as np
 
@@ -22,7 +22,7 @@ from placement.cell.workcell import WorkcellConfig, has_collision_geometry
 from placement.errors import NoPlacementError
 from placement.fitness.approximation import ApproximationOptions, Tolerance
 from placement.fitness.mvr import MvrWeights
-from placement.path.path import Path
+from placement.path.path import ToolPath
 from placement.path.speed_law import SpeedLaw
 from placement.robot.ik import ClosedFormIK, analytic_ik
 from placement.robot.model import Robot
@@ -112,10 +112,10 @@ class Problem:
     """
 
     name: str
-    file: FilePath
+    file: Path
     robot: Robot
     ik: str
-    path: Path
+    path: ToolPath
     speed_law: SpeedLaw
     weights: MvrWeights
     options: ApproximationOptions

@@ -1,6 +1,6 @@
 """6-D tool paths X_d(s) and their timing: the path layer, above geometry and robot.
 
-A :class:`Path` joins a position curve (:mod:`placement.path.curves`: :class:`Line`,
+A :class:`ToolPath` joins a position curve (:mod:`placement.path.curves`: :class:`Line`,
 :class:`Arc`, :class:`Helix`, :class:`SplineCurve`, :class:`Composite`), parametrized by arc
 length s [m], with an orientation law (:mod:`placement.path.orientation`:
 :class:`FixedOrientation`, :class:`EulerOrientation`, :class:`SlerpOrientation`,
@@ -24,7 +24,7 @@ from placement.path.orientation import (
     SlerpOrientation,
     TangentOrientation,
 )
-from placement.path.path import Path
+from placement.path.path import ToolPath
 from placement.path.speed_law import ConstantSpeed, SpeedLaw, Trapezoidal
 
 __all__ = [
@@ -37,10 +37,10 @@ __all__ = [
     "Helix",
     "Line",
     "OrientationLaw",
-    "Path",
     "SlerpOrientation",
     "SpeedLaw",
     "SplineCurve",
     "TangentOrientation",
+    "ToolPath",
     "Trapezoidal",
 ]

@@ -1,6 +1,6 @@
 """6-D tool paths X_d(s) (Eq. 1 of the paper), parametrized by arc length s in [0, L] [m].
 
-A :class:`Path` is a position curve (:mod:`placement.path.curves`) plus an orientation law
+A :class:`ToolPath` is a position curve (:mod:`placement.path.curves`) plus an orientation law
 (:mod:`placement.path.orientation`), both in the world frame. Every method takes a scalar s
 or an array of s and returns batched results: positions (..., 3), rotations (..., 3, 3),
 quaternions (w, x, y, z) (..., 4), twists (..., 6). s outside [0, L] by more than
@@ -29,11 +29,11 @@ from placement.path.curves import MIN_LENGTH, Curve, _merge
 from placement.path.orientation import OrientationLaw
 from placement.path.speed_law import ConstantSpeed, SpeedLaw
 
-__all__ = ["Path"]
+__all__ = ["ToolPath"]
 
 
 @dataclass(frozen=True)
-class Path:
+class ToolPath:
     """A 6-D tool path X_d(s): a curve and an orientation law, world frame.
 
     Attributes:

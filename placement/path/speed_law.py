@@ -8,7 +8,7 @@ is given either as a duration T [s] (speed L/T) or as a speed sdot [m/s] (T = L/
 :class:`Trapezoidal` accelerates uniformly over ``accel_fraction * duration``, cruises, and
 decelerates symmetrically; accel_fraction in (0, 0.5], 0.5 being a triangular profile.
 Note that its speed is 0 at s=0 and s=L, so the twist vanishes at both ends: use
-``Path.dpose_ds`` (not the twist) where a direction of motion is needed, e.g. for the MVR.
+``ToolPath.dpose_ds`` (not the twist) where a direction of motion is needed, e.g. for the MVR.
 
 Scene files give a law as a mapping in their ``speed:`` section, read by
 :func:`placement.scene.speed_section.speed_law_from_dict` (the schema is documented there);

@@ -6,7 +6,7 @@ tolerances (1 mm / 0.1 deg or 0.1 mm / 0.001 deg, set on ``scene.tolerance`` and
 ``scene.options``). Budgets, read from Sections 5-6:
 
 - the paper's "number of generations" is the generation at termination, so it is compared
-  with our generations run (generation 0 counted, as in :class:`placement.search.ga.GaResult`);
+  with our generations run (generation 0 counted, as in :class:`placement.search.ga.SearchResult`);
 - maximum generations 500, or 1000 for rows 8 and 10 (which ran past 500);
 - stall limit 100 generations ("the best solution being constantly the same for more than
   100 generations", simulation 4), 250 for row 8 ("no better solution was produced for 250

@@ -14,7 +14,7 @@ scene error naming ``workcell.model`` or ``workcell.frame``.
 
 from __future__ import annotations
 
-from pathlib import Path as FilePath
+from pathlib import Path
 from typing import Any
 
 from placement.cell.workcell import WorkcellConfig, load_cell
@@ -24,7 +24,7 @@ from placement.scene.fields import Fields
 WORKCELL_KEYS = {"model", "frame"}
 
 
-def workcell_from_dict(data: Any, file: FilePath) -> WorkcellConfig:
+def workcell_from_dict(data: Any, file: Path) -> WorkcellConfig:
     """Reads and validates the ``workcell:`` section (None: the plain default world).
 
     Args:

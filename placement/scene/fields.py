@@ -21,7 +21,7 @@ import difflib
 import math
 import numbers
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from pathlib import Path as FilePath
+from pathlib import Path
 from typing import Any, NoReturn, TypeVar
 
 import numpy as np
@@ -174,7 +174,7 @@ class Fields:
 
     def __init__(
         self,
-        file: FilePath | None,
+        file: Path | None,
         prefix: str,
         data: Any,
         allowed: Iterable[str] | None = None,

@@ -9,7 +9,7 @@ integer value (``samples: 2e4``, a float in YAML 1.2). Errors name ``optimizer.<
 
 from __future__ import annotations
 
-from pathlib import Path as FilePath
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -24,12 +24,12 @@ from placement.search.tolerance import RobustTolerance
 SECTION_KEYS = {*OPTIONS, "constraints", "floor", "robust"}
 
 
-def section(file: FilePath, prefix: str, data: Any, allowed: set[str]) -> Fields:
+def section(file: Path, prefix: str, data: Any, allowed: set[str]) -> Fields:
     """A reader of one mapping of the ``optimizer:`` section; errors name its fields."""
     return Fields(file, prefix, data, allowed, error=SceneError)
 
 
-def optimizer_from_dict(data: Any, file: FilePath) -> OptimizerConfig:
+def optimizer_from_dict(data: Any, file: Path) -> OptimizerConfig:
     """The validated ``optimizer:`` section (None or empty: every default).
 
     Raises:
@@ -56,7 +56,7 @@ def optimizer_from_dict(data: Any, file: FilePath) -> OptimizerConfig:
     return OptimizerConfig(**values)
 
 
-def parse_constraints(file: FilePath, data: Any) -> FreeConstraints:
+def parse_constraints(file: Path, data: Any) -> FreeConstraints:
     """Reads ``optimizer.constraints`` (free mode)."""
     if data is None:
         return FreeConstraints()
@@ -68,7 +68,7 @@ def parse_constraints(file: FilePath, data: Any) -> FreeConstraints:
     return FreeConstraints(base_z, tilt)
 
 
-def parse_robust(file: FilePath, data: Any) -> RobustTolerance | str | None:
+def parse_robust(file: Path, data: Any) -> RobustTolerance | str | None:
     """Reads ``optimizer.robust``: ``auto`` (the default: 5 mm / 0.5 deg in floor mode,
     none in free mode), ``none`` (or null, false: the nominal search) or
     ``{position_mm: 5, yaw_deg: 0.5}`` (keys left out: 0, not searched over)."""
@@ -89,7 +89,7 @@ def parse_robust(file: FilePath, data: Any) -> RobustTolerance | str | None:
     return RobustTolerance(pos, yaw)
 
 
-def parse_floor(file: FilePath, data: Any) -> FloorSpec:
+def parse_floor(file: Path, data: Any) -> FloorSpec:
     """Reads ``optimizer.floor`` (floor mode)."""
     if data is None:
         raise SceneError(

@@ -1,4 +1,4 @@
-"""The ``path:`` section of a scene file: a 6-D tool path, read into a :class:`Path`.
+"""The ``path:`` section of a scene file: a 6-D tool path, read into a :class:`ToolPath`.
 
 Schema (YAML)::
 
@@ -65,7 +65,7 @@ from placement.path.orientation import (
     SlerpOrientation,
     TangentOrientation,
 )
-from placement.path.path import Path
+from placement.path.path import ToolPath
 from placement.path.speed_law import SpeedLaw
 from placement.scene.fields import ANGLE, LENGTH, Fields, Units, bound_text, spellings
 from placement.scene.speed_section import SPEED_EXAMPLE, speed_law_from_fields
@@ -353,8 +353,8 @@ def _law(f: Fields, kind: str, length: float) -> OrientationLaw:
     return f.construct(TangentOrientation, ref, tilt, travel, frenet)
 
 
-def path_from_fields(f: Fields, speed_law: SpeedLaw | None = None) -> Path:
-    """Builds a :class:`Path` from the ``path:`` mapping ``f`` (schema in the module docstring).
+def path_from_fields(f: Fields, speed_law: SpeedLaw | None = None) -> ToolPath:
+    """Builds a :class:`ToolPath` from the ``path:`` mapping ``f`` (schema in the module docstring).
 
     Args:
         f: The mapping, named and with the file and error type of the scene.
@@ -372,13 +372,13 @@ def path_from_fields(f: Fields, speed_law: SpeedLaw | None = None) -> Path:
         if speed_law is not None:
             f.fail("speed_law", "given here and by the scene as well", "keep only one of the two")
         speed_law = speed_law_from_fields(f.sub("speed_law", example=SPEED_EXAMPLE))
-    return f.construct(Path, curve, orient, speed_law)
+    return f.construct(ToolPath, curve, orient, speed_law)
 
 
 def path_from_dict(
     d: Mapping[str, Any], where: str = "path", speed_law: SpeedLaw | None = None
-) -> Path:
-    """Builds a :class:`Path` from a scene-file mapping (schema in the module docstring).
+) -> ToolPath:
+    """Builds a :class:`ToolPath` from a scene-file mapping (schema in the module docstring).
 
     Args:
         d: Mapping with ``curve``, ``orientation`` and optionally ``speed_law``.

@@ -48,7 +48,7 @@ from __future__ import annotations
 import dataclasses
 import os
 from dataclasses import dataclass, field
-from pathlib import Path as FilePath
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -57,7 +57,7 @@ from placement.errors import RobotModelError, SceneError, one_line
 from placement.fitness.approximation import ApproximationOptions, Tolerance
 from placement.fitness.mvr import MvrWeights
 from placement.fitness.problem import IK_SOLVERS, CollisionOptions, Placement, Problem
-from placement.path.path import Path
+from placement.path.path import ToolPath
 from placement.path.speed_law import SpeedLaw
 from placement.robot.ik import FAMILY_NUMERICS, analytic_ik, ik_family
 from placement.robot.model import Robot
@@ -106,11 +106,11 @@ class Scene(Problem):
     full_robot: Robot | None = field(default=None, repr=False)
 
 
-def _fields(file: FilePath, prefix: str, data: Any, allowed: set[str] | None) -> Fields:
+def _fields(file: Path, prefix: str, data: Any, allowed: set[str] | None) -> Fields:
     return Fields(file, prefix, data, allowed, error=SceneError)
 
 
-def _collisions(file: FilePath, data: Any) -> CollisionOptions:
+def _collisions(file: Path, data: Any) -> CollisionOptions:
     """The ``collisions:`` section; every key left out (or the whole section) takes the
     default of :class:`~placement.fitness.problem.CollisionOptions` (checked)."""
     default = CollisionOptions()
@@ -134,12 +134,12 @@ class _PathEntry:
     tolerance (the scene's ``speed:`` and ``tolerance:`` unless the entry gives its own)."""
 
     name: str
-    path: Path
+    path: ToolPath
     speed_law: SpeedLaw
     tolerance: Tolerance
 
 
-def _tolerance(file: FilePath, where: str, data: Any) -> Tolerance:
+def _tolerance(file: Path, where: str, data: Any) -> Tolerance:
     tf = _fields(file, where, data, {"position", "position_mm", "orientation", "orientation_deg"})
     pos_tol = tf.number("position", positive=True, scale={"_mm": 1e-3})
     ori_tol = tf.number("orientation", positive=True, scale={"_deg": np.pi / 180.0})
@@ -152,7 +152,7 @@ def _tolerance(file: FilePath, where: str, data: Any) -> Tolerance:
     return Tolerance(pos_tol, ori_tol)
 
 
-def _path_entries(file: FilePath, raw: dict[str, Any], top: Fields) -> list[_PathEntry]:
+def _path_entries(file: Path, raw: dict[str, Any], top: Fields) -> list[_PathEntry]:
     """The scene's paths: ``path:`` (one) or ``paths:`` (a list; one base serves them all)."""
     if "paths" in raw:
         items = top.sequence(
@@ -229,7 +229,7 @@ def _check_base_distance(bf: Fields, pos: np.ndarray | None, robot: Robot, path:
         )
 
 
-def load_scene(path: str | FilePath) -> Scene:
+def load_scene(path: str | Path) -> Scene:
     """Loads and validates a scene file.
 
     Args:
@@ -238,13 +238,13 @@ def load_scene(path: str | FilePath) -> Scene:
     Raises:
         SceneError: One line naming the file, the field and the fix.
     """
-    file = FilePath(path)
+    file = Path(path)
     if file.is_symlink():  # the target is the scene: written through, paths from its folder
-        file = FilePath(os.path.realpath(file))
+        file = Path(os.path.realpath(file))
     return scene_from_dict(read_yaml(file), file)
 
 
-def scene_from_dict(raw: Any, file: FilePath) -> Scene:
+def scene_from_dict(raw: Any, file: Path) -> Scene:
     """Builds a scene from its parsed YAML; ``file`` anchors relative paths and errors."""
     if raw is None:
         raise SceneError(

@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import math
 import re
-from pathlib import Path as FilePath
+from pathlib import Path
 from typing import Any
 
 import yaml
@@ -227,7 +227,7 @@ def _line_col(text: str, position: int) -> tuple[int, int]:
     return before.count("\n") + 1, position - (before.rfind("\n") + 1) + 1
 
 
-def parse_yaml(text: str, file: str | FilePath) -> Any:
+def parse_yaml(text: str, file: str | Path) -> Any:
     """The data of the YAML ``text`` of ``file`` (rules in the module docstring).
 
     Args:
@@ -290,13 +290,13 @@ def parse_yaml(text: str, file: str | FilePath) -> Any:
             loader.dispose()
 
 
-def read_yaml(file: str | FilePath) -> Any:
+def read_yaml(file: str | Path) -> Any:
     """The data of the YAML file ``file`` (rules in the module docstring).
 
     Raises:
         SceneError: One line: the file is missing, unreadable, not UTF-8 or not valid YAML.
     """
-    path = FilePath(file)
+    path = Path(file)
     if not path.is_file():
         raise SceneError(f"{file}: scene file not found; fix: check the path")
     try:

@@ -18,9 +18,9 @@ from placement.checks import integer
 from placement.search.engine import (
     ARCHIVE,
     Fitness,
-    GaResult,
     GenerationStats,
     SearchRecord,
+    SearchResult,
     check_bounds,
     check_init,
     checked_fitness,
@@ -61,7 +61,7 @@ def run_de(
     init: np.ndarray | None = None,
     stall: int | None = None,
     archive: int = ARCHIVE,
-) -> GaResult:
+) -> SearchResult:
     """Maximise a non-negative batch fitness over a box by differential evolution.
 
     Budget: generation 0 evaluates the initial population, each iteration one trial
@@ -92,7 +92,7 @@ def run_de(
         archive: How many best distinct feasible candidates to keep (0: none).
 
     Returns:
-        A :class:`GaResult`; ``stop_reason`` is 'max_generations' or 'stall'.
+        A :class:`SearchResult`; ``stop_reason`` is 'max_generations' or 'stall'.
     """
     integer("population", population, minimum=1, fix="give at least 1 member per generation")
     integer("generations", generations, minimum=1, fix="give at least 1 (the initial one)")

@@ -2,7 +2,7 @@
 archive, per-generation statistics, progress) and its result.
 
 Both :func:`placement.search.ga.run_ga` and :func:`placement.search.de.run_de` keep a
-:class:`SearchRecord` and return its :class:`GaResult`, so a result means the same
+:class:`SearchRecord` and return its :class:`SearchResult`, so a result means the same
 whichever engine produced it.
 """
 
@@ -47,7 +47,7 @@ class GenerationStats:
 
 
 @dataclass(frozen=True, eq=False)
-class GaHistory:
+class SearchHistory:
     """Per-generation population statistics, index = generation (0 = initial).
 
     Attributes:
@@ -62,7 +62,7 @@ class GaHistory:
 
 
 @dataclass(frozen=True, eq=False)
-class GaResult:
+class SearchResult:
     """Outcome of :func:`run_ga` (or :func:`placement.search.de.run_de`).
 
     Attributes:
@@ -91,7 +91,7 @@ class GaResult:
     generations: int
     evaluations: int
     wall_time_s: float
-    history: GaHistory
+    history: SearchHistory
     stop_reason: str
     archive_x: np.ndarray
     archive_fitness: np.ndarray
@@ -297,11 +297,11 @@ class SearchRecord:
                 )
             )
 
-    def result(self, stop_reason: str) -> GaResult:
+    def result(self, stop_reason: str) -> SearchResult:
         """The run's result; ``generations`` is the number of generations recorded."""
         assert self.initial is not None, "improve() was never called"
         ax, af = self.archive.arrays()
-        return GaResult(
+        return SearchResult(
             best_x=_frozen(self.best_x),
             best_fitness=self.best_f,
             initial_best_x=_frozen(self.initial[0]),
@@ -310,7 +310,7 @@ class SearchRecord:
             generations=len(self.best),
             evaluations=self.evaluations,
             wall_time_s=time.perf_counter() - self.t0,
-            history=GaHistory(
+            history=SearchHistory(
                 _frozen(np.array(self.best)),
                 _frozen(np.array(self.mean)),
                 _frozen(np.array(self.feasible_share)),

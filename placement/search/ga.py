@@ -52,9 +52,9 @@ from placement.errors import ArgumentError, OptionError
 from placement.search.engine import (
     ARCHIVE,
     Fitness,
-    GaResult,
     GenerationStats,
     SearchRecord,
+    SearchResult,
     check_bounds,
     check_init,
     checked_fitness,
@@ -401,7 +401,7 @@ def run_ga(
     *,
     progress: Callable[[GenerationStats], None] | None = None,
     init: np.ndarray | None = None,
-) -> GaResult:
+) -> SearchResult:
     """Maximise a non-negative batch fitness over a box with the simple GA.
 
     Generation 0 is the random initial population; each further generation is

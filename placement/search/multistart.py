@@ -37,9 +37,9 @@ from placement.checks import integer, real
 from placement.search.engine import (
     ARCHIVE,
     Fitness,
-    GaResult,
     GenerationStats,
     SearchRecord,
+    SearchResult,
     check_bounds,
     checked_fitness,
 )
@@ -78,7 +78,7 @@ class MultistartResult:
     """Outcome of :func:`run_multistart`.
 
     Attributes:
-        search: The run as a :class:`~placement.search.engine.GaResult`: generation 0 is
+        search: The run as a :class:`~placement.search.engine.SearchResult`: generation 0 is
             the sampling stage, each further generation one iteration of all local
             searches; ``initial_best_x`` is the best sample.
         runs: The local runs, best final fitness first.
@@ -86,7 +86,7 @@ class MultistartResult:
         feasible_samples: Samples with fitness > 0.
     """
 
-    search: GaResult
+    search: SearchResult
     runs: tuple[LocalRun, ...]
     samples: int
     feasible_samples: int

@@ -44,7 +44,7 @@ from placement.search.config import (
     with_options,
 )
 from placement.search.de import de_population_size, run_de
-from placement.search.engine import ARCHIVE, GaResult, GenerationStats
+from placement.search.engine import ARCHIVE, GenerationStats, SearchResult
 from placement.search.ga import GaSettings, run_ga
 from placement.search.multistart import LocalRun, MultistartResult, run_multistart
 from placement.search.objectives import with_cycle_time
@@ -92,7 +92,7 @@ def _search(
     progress: Callable[[GenerationStats], None] | None,
     screen: BaseMode | None = None,
     fitness: Callable[[np.ndarray], np.ndarray] | None = None,
-) -> GaResult | MultistartResult:
+) -> SearchResult | MultistartResult:
     fitness = fitness if fitness is not None else mode.fitness
     if cfg.method == "multistart":
         samples, starts, iterations = multistart_budget(cfg, mode.lower.size)
@@ -231,7 +231,7 @@ def reevaluate(
     return _reference(mode, candidate.x, dense=dense)
 
 
-def _best(mode: BaseMode, res: GaResult) -> Candidate:
+def _best(mode: BaseMode, res: SearchResult) -> Candidate:
     """The search's best, reference-evaluated; the next archive entries if it fails there."""
     first = _reference(mode, res.best_x, dense=True)
     if first.evaluation.feasible or res.best_fitness <= 0:

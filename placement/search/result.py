@@ -14,7 +14,7 @@ from placement.fitness.evaluation import Evaluation
 from placement.fitness.problem import Problem
 from placement.search.base_modes import Stored
 from placement.search.config import OptimizerConfig
-from placement.search.engine import GaHistory
+from placement.search.engine import SearchHistory
 
 AGREEMENT = 1e-3
 """Relative distance from the best value within which a local search agrees with it."""
@@ -97,7 +97,7 @@ class OptimizationResult:
     runner_ups: tuple[Candidate, ...]
     starts: int
     agreeing: int
-    history: GaHistory = field(repr=False)
+    history: SearchHistory = field(repr=False)
     best_generation: int
     generations: int
     evaluations: int

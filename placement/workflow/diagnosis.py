@@ -4,14 +4,14 @@ Two causes are told apart.
 
 The path itself demands unbounded accelerations
     where the desired velocity per unit arc length, dX_d/ds = [dp/ds; omega_s]
-    (:meth:`placement.path.path.Path.dpose_ds`), jumps: a corner of the position curve (the
+    (:meth:`placement.path.path.ToolPath.dpose_ds`), jumps: a corner of the position curve (the
     tangent turns at once) or a jump of the tool orientation's rate (a tangent tool where a
     line meets an arc: omega_s goes from 0 to 1/r at the join; a slerp key). At any path
     speed v > 0 the tool's angular velocity would jump by v |d omega_s| in no time; the
     joint spline through the nodes turns it over the node spacing, so the joint
     accelerations grow as the tolerance tightens and no placement passes at a useful
     speed. :func:`junctions` finds them from the path alone (the joins of the composite
-    curve and every breakpoint, :meth:`Path.breakpoints`, with the rate evaluated on both
+    curve and every breakpoint, :meth:`ToolPath.breakpoints`, with the rate evaluated on both
     sides). The fix: blend the orientation over a length across the junction
     (``orientation: {..., blend_mm: 20}``, :class:`placement.path.orientation.BlendedOrientation`),
     or round a corner of the curve with an arc.
@@ -37,7 +37,7 @@ import numpy as np
 from placement.fitness.problem import Problem
 from placement.path.curves import Composite, Curve
 from placement.path.orientation import BlendedOrientation, SlerpOrientation
-from placement.path.path import Path
+from placement.path.path import ToolPath
 from placement.path.speed_law import Trapezoidal
 from placement.sim.validate import CellReport, ValidationReport
 
@@ -123,7 +123,7 @@ def _segment_of(curve: Curve, s: float) -> tuple[int, float, float] | None:
     return None
 
 
-def _where(path: Path, s: float, prefix: str) -> tuple[str, float]:
+def _where(path: ToolPath, s: float, prefix: str) -> tuple[str, float]:
     """The name of the pieces meeting at s and the length of the shorter one [m]."""
     curve, law = path.curve, path.orientation
     inner = law.inner if isinstance(law, BlendedOrientation) else law
@@ -143,14 +143,14 @@ def _where(path: Path, s: float, prefix: str) -> tuple[str, float]:
     return f"{prefix}.curve", path.length / 2.0
 
 
-def _orientation_type(path: Path) -> str:
+def _orientation_type(path: ToolPath) -> str:
     law = path.orientation
     inner = law.inner if isinstance(law, BlendedOrientation) else law
     name = type(inner).__name__.removesuffix("Orientation").lower()
     return name or "tangent"
 
 
-def junctions(path: Path, *, label: str = "path", prefix: str = "path") -> list[Junction]:
+def junctions(path: ToolPath, *, label: str = "path", prefix: str = "path") -> list[Junction]:
     """The points of ``path`` where dX_d/ds jumps (orientation rate or tangent), in s order.
 
     Every internal breakpoint (composite joins, spline inflections, slerp keys, blend

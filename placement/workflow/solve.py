@@ -9,6 +9,12 @@
    first that passes; it is evaluated again with the dense profile
    (:func:`placement.search.optimize.reevaluate`), so its reported deviations are finite.
 
+4. When the search finds nothing feasible because of the limits that a slower traversal
+   relieves (joint speeds, accelerations, torques), search again with those limits off:
+   the best placement under every other check, validated, gives the diagnosis (what
+   binds, where, the slowest admissible duration, a junction to blend); it becomes the
+   result's ``best``, which the verdict marks failed (nothing may be written).
+
 The result is the search's :class:`~placement.search.result.OptimizationResult` with
 ``best`` the chosen placement and ``validation`` a :class:`Verdict`: the report of the
 chosen placement, why each candidate tried before it failed, and, when none passes, a
@@ -40,9 +46,23 @@ from placement.sim.validate import CellReport, ValidationReport, validate_cell
 from placement.sim.validate import validate as validate_path
 from placement.workflow.diagnosis import Diagnosis, diagnose
 
-__all__ = ["Attempt", "Verdict", "placed_of", "placed_paths_of", "solve", "validated"]
+__all__ = [
+    "Attempt",
+    "Verdict",
+    "diagnosed",
+    "placed_of",
+    "placed_paths_of",
+    "relaxed",
+    "solve",
+    "validated",
+]
 
 Report = ValidationReport | CellReport
+RELIEVED = ("joint_speed", "joint_acceleration", "joint_torque")
+"""Fitness failures that a slower traversal (or a smoother path) can relieve."""
+RELAXED_LABEL = "best under the other checks"
+"""The attempt's label of the best placement with the speed, acceleration and torque
+limits off (step 4 of the module docstring)."""
 _TIME = re.compile(r"t\s*=\s*(-?[\d.]+)\s*s")
 
 
@@ -270,6 +290,47 @@ def validated(problem: Problem, result: OptimizationResult, **options: Any) -> O
     )
 
 
+def relaxed(problem: Problem) -> Problem:
+    """The problem without the limits a slower traversal relieves: no joint-speed limits
+    (Eq. 16) and no limits between the nodes (ranges, speeds, accelerations, torques),
+    on every path; every other check (reach, singularities, ranges at the nodes,
+    deviations, collisions) kept."""
+
+    def one(p: Problem) -> Problem:
+        robot = dataclasses.replace(p.robot, speed_limits=np.full(p.robot.n, np.inf))
+        options = dataclasses.replace(p.options, spline_limits=False)
+        return dataclasses.replace(p, robot=robot, options=options)
+
+    out = one(problem)
+    if problem.other_paths:
+        out = dataclasses.replace(out, other_paths=tuple(one(p) for p in problem.other_paths))
+    return out
+
+
+def diagnosed(
+    problem: Problem,
+    result: OptimizationResult,
+    config: OptimizerConfig | None,
+    evaluator: str,
+    **options: Any,
+) -> OptimizationResult:
+    """Step 4: an infeasible search whose best fails a limit of :data:`RELIEVED` gets the
+    best placement under the other checks as its ``best`` and a failed :class:`Verdict`
+    with the diagnosis; any other infeasible result is returned as it is."""
+    failure = result.best.evaluation.failure
+    if failure is None or failure.check not in RELIEVED:
+        return result
+    other = search.optimize(relaxed(problem), config, evaluator=evaluator)
+    if not other.feasible:
+        return result
+    report = replay(problem, other.best.evaluation, **options)
+    attempt = Attempt(RELAXED_LABEL, other.best.evaluation.ammvr, report)
+    verdict = Verdict((attempt,), None, diagnose(problem, report))
+    return dataclasses.replace(
+        result, best=other.best, candidates=(other.best,), runner_ups=(), validation=verdict
+    )
+
+
 def solve(
     problem: Problem,
     config: OptimizerConfig | None = None,
@@ -292,14 +353,16 @@ def solve(
 
     Returns:
         The result; ``result.validation.passed`` says whether ``result.best`` passes
-        every check (``validation`` is None when the search found nothing feasible or
-        ``validate`` is False).
+        every check (``validation`` is None when ``validate`` is False, or when the search
+        found nothing feasible for another reason than the limits of :data:`RELIEVED`).
 
     Raises:
         OptionError: A bad setting or evaluator.
         SearchInterrupted: Ctrl-C during the search.
     """
     res = search.optimize(problem, config, evaluator=evaluator, progress=progress)
-    if not validate or not res.feasible:
+    if not validate:
         return res
+    if not res.feasible:
+        return diagnosed(problem, res, config, evaluator, **validation)
     return validated(problem, res, **validation)
