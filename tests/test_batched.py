@@ -52,12 +52,17 @@ def _candidates(scene, count: int, seed: int):
     return np.array(rows_q[:count]), Pose(np.array(rows_pos[:count]), np.array(rows_rot[:count]))
 
 
+@pytest.mark.parametrize(
+    "count", [150, pytest.param(600, marks=pytest.mark.slow)], ids=lambda c: f"{c}_candidates"
+)
 @pytest.mark.parametrize("path", SCENES, ids=[p.stem for p in SCENES])
-def test_batched_equals_serial_on_600_candidates(path):
+def test_batched_equals_serial(path, count):
+    """Batched verdicts and values equal the serial reference's (collisions and torques
+    included): 150 candidates per shipped scene in the default run, 600 in the slow one."""
     scene = load_scene(path).paths[0]  # the evaluator scores one path
-    q, base = _candidates(scene, 600, seed=0)
+    q, base = _candidates(scene, count, seed=0)
     feasible = _assert_batched_is_serial(scene, q, base)
-    assert feasible >= 12  # the mix must exercise the feasible path too
+    assert feasible >= count // 50  # the mix must exercise the feasible path too
 
 
 def _assert_batched_is_serial(scene, q, base, kinds: dict | None = None) -> int:

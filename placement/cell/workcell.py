@@ -32,6 +32,7 @@ from typing import Any, Protocol
 import mujoco
 import numpy as np
 
+from placement.checks import is_real
 from placement.errors import CellError, RobotModelError, one_line
 from placement.geometry.pose import Pose, check_single_pose
 from placement.geometry.rotations import mat_to_quat, quat_to_mat
@@ -247,7 +248,7 @@ def _node_arc_lengths(nodes: Sequence[Any] | None, length: float) -> np.ndarray:
             s = n
         else:
             s = getattr(n, "s", None)
-        if isinstance(s, bool) or not isinstance(s, numbers.Real) or not np.isfinite(s):
+        if not is_real(s):
             raise ValueError(f"nodes[{i}]: no finite arc length 's'; fix: pass the nodes as given")
         out.append(float(s))
     return np.clip(np.array(out), 0.0, length)

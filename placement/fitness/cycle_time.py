@@ -53,13 +53,13 @@ paths of one cell (the moves between the paths are not counted).
 from __future__ import annotations
 
 import math
-import numbers
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
+from placement.checks import is_integer, is_real
 from placement.errors import NoTrajectoryError, OptionError, RobotModelError
 from placement.fitness.approximation import hermite_coefficients
 from placement.fitness.problem import Problem
@@ -239,7 +239,7 @@ def cell_cycle_time(times: Sequence[CycleTime], *, moves: Sequence[float] = ()) 
             )
     extra = 0.0
     for i, m in enumerate(moves):
-        if isinstance(m, bool) or not isinstance(m, numbers.Real) or not (0.0 <= m < math.inf):
+        if not is_real(m) or m < 0.0:
             raise OptionError(f"moves[{i}]", f"{m!r} is not a duration", "give seconds >= 0")
         extra += float(m)
     return CellCycleTime(
@@ -492,7 +492,7 @@ def spline_cycle_time(
 
 
 def _check_samples(n: Any) -> None:
-    if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
+    if not is_integer(n) or n < 1:
         raise OptionError("samples_per_segment", f"must be an integer >= 1, got {n!r}", "e.g. 32")
 
 

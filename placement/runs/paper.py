@@ -42,6 +42,7 @@ from typing import Any
 import numpy as np
 
 from placement.api import optimize
+from placement.checks import is_integer
 from placement.errors import OptionError
 from placement.fitness.approximation import Tolerance
 from placement.fitness.evaluation import Evaluation
@@ -256,7 +257,7 @@ def run_table1(
         raise OptionError("budget_scale", f"must be > 0, got {budget_scale!r}", "use e.g. 0.5")
     if ga.coding not in CODINGS:
         raise OptionError("coding", f"unknown {ga.coding!r}", f"use one of {list(CODINGS)}")
-    if isinstance(seed_offset, bool) or not isinstance(seed_offset, int) or seed_offset < 0:
+    if not is_integer(seed_offset) or seed_offset < 0:
         raise OptionError(
             "seed_offset", f"must be an integer >= 0, got {seed_offset!r}", "use e.g. 1000"
         )

@@ -16,6 +16,7 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
+from placement.checks import is_integer
 from placement.errors import BatchError, OutputError
 
 __all__ = [
@@ -135,7 +136,7 @@ def check_scheduler(scheduler: str) -> None:
 
 def check_workers(workers: int) -> None:
     """Raises BatchError unless ``workers`` is an integer >= 1."""
-    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+    if not is_integer(workers) or workers < 1:
         raise setting_error("workers", f"must be >= 1, got {workers}", "e.g. 2")
 
 

@@ -39,12 +39,12 @@ keyword (the command line translates it to its flag).
 from __future__ import annotations
 
 import dataclasses
-import numbers
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
+from placement.checks import is_integer, is_real
 from placement.errors import OptionError
 from placement.search.base_modes import MODES, FloorSpec, FreeConstraints
 from placement.search.ga import CODINGS, GaSettings
@@ -142,11 +142,7 @@ OPTIONS = tuple(
 def option_problem(name: str, v: Any) -> tuple[str, str] | None:
     """(problem, fix) when ``v`` is not a valid value of setting ``name``, else None."""
 
-    def is_int(x: Any) -> bool:
-        return not isinstance(x, bool) and isinstance(x, numbers.Integral)
-
-    def is_num(x: Any) -> bool:
-        return not isinstance(x, bool) and isinstance(x, numbers.Real) and bool(np.isfinite(x))
+    is_int, is_num = is_integer, is_real
 
     choices = {
         "method": METHODS,

@@ -14,6 +14,7 @@ from typing import Any
 
 import numpy as np
 
+from placement.checks import is_real
 from placement.errors import ArgumentError
 from placement.fitness.approximation import Tolerance
 from placement.fitness.evaluation import NodeReport
@@ -102,12 +103,7 @@ def check_nodes(scene: Problem, q: np.ndarray, nodes: Any) -> list[NodeReport]:
 
 
 def check_dt(dt: Any) -> float:
-    if (
-        isinstance(dt, bool)
-        or not isinstance(dt, numbers.Real)
-        or not math.isfinite(dt)
-        or not 0.0 < dt <= MAX_DT
-    ):
+    if not is_real(dt) or not 0.0 < dt <= MAX_DT:
         raise ArgumentError(
             "dt", f"must be a time step in (0, {MAX_DT:g}] s, got {dt!r}", "e.g. dt=0.001"
         )
