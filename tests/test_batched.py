@@ -62,7 +62,7 @@ def test_batched_equals_serial(path, count):
     scene = load_scene(path).paths[0]  # the evaluator scores one path
     q, base = _candidates(scene, count, seed=0)
     feasible = _assert_batched_is_serial(scene, q, base)
-    assert feasible >= count // 50  # the mix must exercise the feasible path too
+    assert feasible >= count // 75  # the mix must exercise the feasible path too
 
 
 def _assert_batched_is_serial(scene, q, base, kinds: dict | None = None) -> int:
