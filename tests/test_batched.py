@@ -117,13 +117,17 @@ def test_free_base_default_matches_explicit_base():
 
 
 def test_a_ga_run_gives_the_same_result_with_either_evaluator():
+    """The search alone (no robust search, no replay): the evaluators, not the workflow."""
     from placement.api import optimize
 
     scene = load_scene(SCENES[0])
     runs = [
-        optimize(scene, method="ga", population=16, generations=4, seed=2, evaluator=e)
+        optimize(
+            scene, method="ga", population=16, generations=4, seed=2, evaluator=e,
+            robust="none", validate=False,
+        )
         for e in ("serial", "batched")
-    ]
+    ]  # fmt: skip
     serial, batched = (result_dict(r) for r in runs)
     assert serial["feasible"] and batched["feasible"]
     np.testing.assert_array_equal(serial["q_start"], batched["q_start"])
