@@ -96,7 +96,7 @@ def compare(scene, pairs, monkeypatch) -> dict:
     joint range: |value - bound| [rad]), reason).
     """
     monkeypatch.setattr(validate_module, "_collisions", lambda *a, **k: _stub("collisions")())
-    monkeypatch.setattr(validate_module, "_closed_loop", lambda *a, **k: _stub("closed_loop")())
+    monkeypatch.setattr(validate_module, "closed_loop", lambda *a, **k: _stub("closed_loop")())
     monkeypatch.setattr(validate_module, "spline_cycle_time", lambda *a, **k: None)
     blind = dataclasses.replace(scene, collisions=None)
     nodes_only = dataclasses.replace(
