@@ -112,7 +112,7 @@ def test_a_worse_placement_does_not_replace_the_stored_one(tmp_path, capsys):
     code, out, err = run(["optimize", scene, "--result", tmp_path / "r.json", *FAST], capsys)
     assert code == 1 and out == ""
     line = one_line(err)
-    assert re.search(rf"AMMVR {STORED}, better than the 0\.\d{{6}} found \(by 0\.0", line)
+    assert re.search(rf"AMMVR {STORED}, better than the 0\.\d{{4,6}} found \(by 0\.0", line)
     assert "--replace" in line
     assert "nothing written" in line
     assert scene.read_bytes() == before

@@ -97,7 +97,7 @@ def test_result_dict_matches_the_schema(paper):
         "q_start", "base", "branch", "nodes", "initial_best", "history", "best_generation",
         "generations", "evaluations", "wall_time_s", "stop_reason", "max_position_deviation",
         "max_orientation_deviation", "candidates", "date", "search", "runner_ups",
-        "cycle_time", "validation", "robustness",
+        "cycle_time", "validation", "robustness", "budget",
     }  # fmt: skip
     assert set(d) == expected
     # The library's optimize validates (the workflow of `placement optimize`) unless asked.
@@ -220,8 +220,9 @@ def test_placed_mjcf_puts_the_tcp_on_the_path_start(written, paper):
 def test_floor_mode_keeps_the_base_upright_in_its_region(tmp_path):
     scene = load_scene(write_scene(tmp_path, {"mode": "floor", "floor": FLOOR}))
     r = optimize(
-        scene, method="ga", population=16, generations=3, seed=1, evaluator="serial", top=3
-    )
+        scene, method="ga", population=16, generations=3, seed=1, evaluator="serial", top=3,
+        robust="none",
+    )  # fmt: skip
     assert r.feasible and r.config.mode == "floor"
     for c in r.candidates:
         u, v, z = c.stored.pos
@@ -235,7 +236,7 @@ def test_top_k_gives_distinct_bases_apart(tmp_path, capsys):
     path = write_scene(tmp_path, {"mode": "floor", "floor": FLOOR})
     argv = ["optimize", path, "--output", tmp_path / "out.yaml", "--result", tmp_path / "r.json"]
     argv += ["--method", "ga", "--population", "48", "--generations", "3"]
-    argv += ["--evaluator", "serial", "--seed", "1"]
+    argv += ["--evaluator", "serial", "--seed", "1", "--robust", "none"]
     code, out, _ = run([*argv, "--top", "3", "--min-distance", "0.3", "--json"], capsys)
     assert code == 0
     cands = json.loads(out)["candidates"]
