@@ -50,10 +50,15 @@ def scene_copy(tmp_path: Path, src: Path, name: str, **changes) -> Path:
     return out
 
 
-def replay(scene_path: Path):
+def replay(scene_path: Path, *, rejected: str | None = None):
+    """The scene's placement replayed; the fitness accepts it, or (``rejected``) rejects
+    it for a reason containing that text and it is replayed regardless."""
     scene = load_scene(scene_path)
     placed, note = scene_placement(scene)
-    assert note is None
+    if rejected is None:
+        assert note is None
+    else:
+        assert note is not None and rejected in note, note
     return scene, validate(scene, *placed, dt=0.005)
 
 
@@ -166,7 +171,7 @@ def test_torque_limit_below_the_trajectory_fails_closed_loop_for_saturation(tmp_
         "weak",
         robot={"model": str(tmp_path / "weak.xml")},
     )
-    scene, report = replay(weak)
+    scene, report = replay(weak, rejected="joint 2 torque")  # the fitness sees it too
     assert scene.robot.torque_limits[1] == 40.0
     assert report.failed == ["joint_torques", "closed_loop"]
     torques = report.check("joint_torques").figures

@@ -62,7 +62,8 @@ def test_paper_settings_are_the_default():
 
 
 def test_best_known_bounds_what_the_paper_scene_stores():
-    """BEST_KNOWN at the scene's own tolerance (1 mm, 0.1 deg) is at least the AMMVR of
+    """BEST_KNOWN at the scene's own tolerance (1 mm, 0.1 deg) is at least the (node, the
+    paper's Eq. 23) AMMVR of
     the stored base and of every optimum in its history, each evaluated again (not read
     back), and the stored multistart optimum comes within 0.1 % of it. Fails if a better
     placement is stored without BEST_KNOWN updated, or if BEST_KNOWN is mistyped."""
@@ -76,7 +77,8 @@ def test_best_known_bounds_what_the_paper_scene_stores():
     records = [base_record(scene), last_optimum(scene)]
     assert all(r is not None and r.pos is not None for r in records)
     values = [
-        evaluate_with_base(scene, Pose.from_quat(r.pos, r.quat), dense=False).ammvr for r in records
+        evaluate_with_base(scene, Pose.from_quat(r.pos, r.quat), dense=False).node_ammvr
+        for r in records
     ]
     assert len(values) == 2 and all(v > 1.0 for v in values), values
     assert max(values) <= best * (1 + 1e-9), (values, best)

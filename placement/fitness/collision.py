@@ -52,7 +52,7 @@ import mujoco
 import numpy as np
 
 from placement.cell.workcell import assemble
-from placement.errors import CellError
+from placement.errors import CellError, NoTrajectoryError
 from placement.fitness.approximation import hermite, hermite_segments
 from placement.fitness.clearance import Clearance
 from placement.fitness.problem import CollisionOptions, Problem
@@ -108,6 +108,23 @@ def spline_samples(
     s_out.append(s_nodes[-1:])
     q_out.append(q_nodes[-1:])
     return np.concatenate(s_out), np.vstack(q_out)
+
+
+MARKER_STEP = 0.005
+"""Arc-length spacing [m] of the replay samples of a law with no timing yet (the
+``time_optimal`` marker, timed per placement; its own replay checks its instants)."""
+
+
+def replay_arc_lengths(scene: Problem) -> np.ndarray:
+    """The arc lengths [m] of the instants ``placement validate`` checks collisions at
+    (:func:`replay_times` under the scene's speed law); every :data:`MARKER_STEP` of path
+    for a speed law that has no timing before a placement is given."""
+    law, length = scene.speed_law, scene.path.length
+    try:
+        duration = float(law.duration(length))
+    except NoTrajectoryError:
+        return np.linspace(0.0, length, max(2, math.ceil(length / MARKER_STEP) + 1))
+    return np.asarray(law.arc_length(replay_times(duration), length), dtype=float)
 
 
 def replay_times(duration: float, dt: float = REPLAY_DT, step: float = REPLAY_STEP) -> np.ndarray:
@@ -315,10 +332,7 @@ class CollisionChecker:
         self.exact_checks = 0  # configurations the bounded screen sent to MuJoCo
         self._blocks: list[tuple[np.ndarray, np.ndarray]] | None = None
         self._world: tuple[np.ndarray, np.ndarray] | None = None  # bases of a screen
-        law, length = scene.speed_law, scene.path.length
-        self._s_replay = np.asarray(
-            law.arc_length(replay_times(float(law.duration(length))), length), dtype=float
-        )
+        self._s_replay = replay_arc_lengths(scene)
 
     @staticmethod
     def _support(cell: Any) -> float:
