@@ -4,8 +4,9 @@ the workcell.
 
 Each check is a function of the sampled motion that returns one
 :class:`~placement.sim.report.CheckResult` (figures in SI units, the message in mm and
-deg); :func:`inverse_dynamics` gives the joint torques that ``joint_torques`` checks and
-that the closed loop (:mod:`placement.sim.servo`) starts from.
+deg). The joint torques that ``joint_torques`` checks come from the fitness's inverse
+dynamics (:func:`placement.fitness.dynamics.mj_inverse_torques`, the one source), so
+that the search and the replay see the same torques.
 
 Imports from the fitness (the collision checker), the robot and the geometry.
 """
@@ -37,26 +38,6 @@ def base_model(robot: Robot, base: Pose) -> mujoco.MjModel:
     model = copy.copy(robot.model)
     model.opt.gravity[:] = base.rot.T @ np.asarray(robot.model.opt.gravity)
     return model
-
-
-def inverse_dynamics(
-    model: mujoco.MjModel, robot: Robot, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray
-) -> np.ndarray:
-    """Joint torques (M, n) [N m] of the motion by ``mj_inverse``, constraints off:
-    M(q) q_ddot + c(q, q_dot) + g(q) minus the passive (damping, spring) forces.
-
-    Switches the constraints of ``model`` off (pass a copy, e.g. :func:`base_model`).
-    """
-    model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONSTRAINT
-    data = mujoco.MjData(model)
-    tau = np.empty_like(q)
-    for k in range(len(q)):
-        data.qpos[robot.qpos_adr] = q[k]
-        data.qvel[robot.dof_adr] = qd[k]
-        data.qacc[robot.dof_adr] = qdd[k]
-        mujoco.mj_inverse(model, data)
-        tau[k] = data.qfrc_inverse[robot.dof_adr]
-    return tau
 
 
 def fraction_check(

@@ -47,6 +47,7 @@ from placement.fitness.cycle_time import (
     joint_accel_limits,
     spline_cycle_time,
 )
+from placement.fitness.dynamics import base_gravity, mj_inverse_torques
 from placement.fitness.problem import Problem
 from placement.fitness.trajectory import Placed, SplineTrajectory, Transition, nodes_from_dicts
 from placement.geometry.pose import Pose
@@ -120,7 +121,10 @@ def _replay_checks(
     robot = scene.robot
     q, qd, qdd = traj.at_time(times)
     kin = MujocoKinematics(robot)
-    tau = checks.inverse_dynamics(checks.base_model(robot, base), robot, q, qd, qdd)
+    # The fitness's inverse dynamics (the one source): the same torques on both sides.
+    tau = mj_inverse_torques(
+        robot, q, qd, qdd, np.broadcast_to(base_gravity(robot, base.rot), (len(q), 3))
+    )
     per_s, per_s2 = ("deg/s", checks.DEG), ("deg/s^2", checks.DEG)
     no_accel = f"no limit given (the model has no '{ACCEL_LIMITS_NUMERIC}' numeric)"
     return (
