@@ -167,7 +167,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         description="Replays the spline trajectory of a scene's placement (or a result file) "
         "at a fine time step and checks it: TCP deviation, joint limits, speeds and "
         "accelerations, collisions with the workcell, inverse-dynamics torques, and "
-        "closed-loop tracking by the model's position servos under mj_step. Exit code 1 "
+        "closed-loop tracking by a computed-torque controller under mj_step. Exit code 1 "
         "when a check fails. See docs/validation.md.",
     )
     p.add_argument("source", metavar="SCENE|RESULT", help="scene YAML or result JSON")

@@ -6,7 +6,8 @@ it is added here, from the URDF's own data:
 - the joint-speed limits (Eq. 16) from each joint's ``<limit velocity>`` [rad/s], as the
   ``joint_speed_limits`` custom numeric (MuJoCo keeps ``effort`` as the joint's
   ``actuatorfrcrange`` but drops ``velocity``);
-- position servos on the arm's joints for the replay (:mod:`placement.sim.validate`):
+- position servos on the arm's joints, for a user driving the model in MuJoCo (the replay
+  of :mod:`placement.sim.servo` applies its own computed-torque control and ignores them):
   kp = 100 effort [N m/rad] (the full effort at a 10 mrad error), capped so the servo's
   natural frequency on the joint's inertia at home stays below 0.5 / timestep (a URDF has
   no motor armature, and a light wrist would make a stiffer servo unstable), critically
