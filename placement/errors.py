@@ -114,8 +114,10 @@ class ArgumentError(PlacementError, ValueError, TypeError):
     Also a ``ValueError`` and a ``TypeError``, so that code catching either keeps working.
     """
 
-    def __init__(self, argument: str, problem: str, fix: str) -> None:
-        super().__init__(f"{argument}: {problem}; fix: {fix}")
+    def __init__(self, argument: str, problem: str | None = None, fix: str | None = None) -> None:
+        # One argument: a message already worded "argument: problem; fix: ...".
+        text = argument if problem is None else f"{argument}: {problem}; fix: {fix}"
+        super().__init__(text)
         self.argument, self.problem, self.fix = argument, problem, fix
 
     def __reduce__(self):  # picklable across worker processes

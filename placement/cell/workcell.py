@@ -33,7 +33,7 @@ import mujoco
 import numpy as np
 
 from placement.checks import is_real
-from placement.errors import CellError, RobotModelError, one_line
+from placement.errors import ArgumentError, CellError, RobotModelError, one_line
 from placement.geometry.pose import Pose, check_single_pose
 from placement.geometry.rotations import mat_to_quat, quat_to_mat
 from placement.path.path import ToolPath
@@ -236,7 +236,7 @@ def _node_arc_lengths(nodes: Sequence[Any] | None, length: float) -> np.ndarray:
     if nodes is None:
         return np.zeros(0)
     if isinstance(nodes, (str, bytes)) or not isinstance(nodes, Sequence):
-        raise TypeError(
+        raise ArgumentError(
             f"nodes: must be a sequence of nodes, got {type(nodes).__name__}; "
             "fix: pass Evaluation.nodes or the result's 'nodes' list"
         )
@@ -249,7 +249,9 @@ def _node_arc_lengths(nodes: Sequence[Any] | None, length: float) -> np.ndarray:
         else:
             s = getattr(n, "s", None)
         if not is_real(s):
-            raise ValueError(f"nodes[{i}]: no finite arc length 's'; fix: pass the nodes as given")
+            raise ArgumentError(
+                f"nodes[{i}]: no finite arc length 's'; fix: pass the nodes as given"
+            )
         out.append(float(s))
     return np.clip(np.array(out), 0.0, length)
 
@@ -261,16 +263,18 @@ def _check_options(base: Pose, path_samples: Any, path_radius: Any, prefix: Any)
         or not isinstance(path_samples, numbers.Integral)
         or path_samples < 2
     ):
-        raise ValueError(f"path_samples: must be an integer >= 2, got {path_samples!r}")
+        raise ArgumentError(f"path_samples: must be an integer >= 2, got {path_samples!r}")
     if path_radius is not None and (
         isinstance(path_radius, bool)
         or not isinstance(path_radius, numbers.Real)
         or not np.isfinite(path_radius)
         or path_radius <= 0
     ):
-        raise ValueError(f"path_radius: must be a positive number [m] or None, got {path_radius!r}")
+        raise ArgumentError(
+            f"path_radius: must be a positive number [m] or None, got {path_radius!r}"
+        )
     if not isinstance(prefix, str) or not prefix:
-        raise ValueError(f"prefix: must be a non-empty string, got {prefix!r}")
+        raise ArgumentError(f"prefix: must be a non-empty string, got {prefix!r}")
 
 
 def default_path_radius(scene: CellProblem, bases: Sequence[Pose]) -> float:

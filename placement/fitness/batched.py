@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from placement.errors import ArgumentError
 from placement.fitness.approximation import CHECKS, MIN_SEGMENT, hermite_segments, march_schedule
 from placement.fitness.collision import CollisionChecker
 from placement.fitness.dynamics import (
@@ -544,7 +545,7 @@ class ParallelEvaluator:
         import multiprocessing as mp
 
         if workers < 2:
-            raise ValueError(f"workers: must be >= 2, got {workers}; fix: use BatchedEvaluator")
+            raise ArgumentError(f"workers: must be >= 2, got {workers}; fix: use BatchedEvaluator")
         self.workers = workers
         # fork: the scene (compiled model, path) is inherited, not pickled.
         self._pool = mp.get_context("fork").Pool(workers, _worker_init, (scene,))

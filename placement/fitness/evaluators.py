@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from placement.errors import ArgumentError
 from placement.fitness.approximation import free_base
 from placement.fitness.batched import BatchedEvaluator, MemoizedFitness
 from placement.fitness.collision import CollisionChecker
@@ -45,7 +46,7 @@ class PopulationFitness:
 
     def __init__(self, problem: Problem, evaluator: str = "batched") -> None:
         if evaluator not in EVALUATORS:
-            raise ValueError(f"evaluator: unknown {evaluator!r}; fix: use one of {EVALUATORS}")
+            raise ArgumentError(f"evaluator: unknown {evaluator!r}; fix: use one of {EVALUATORS}")
         self.problem = problem
         # One path: with several, the base modes score paths 2.. with their own instances.
         self._first = problem.paths[0]

@@ -20,6 +20,7 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
+from placement.errors import ArgumentError
 from placement.geometry.rotations import (
     euler_sequence,
     euler_to_mat,
@@ -105,7 +106,7 @@ class FixedOrientation(OrientationLaw):
     def __init__(self, quat: ArrayLike) -> None:
         q = np.asarray(quat, dtype=float)
         if q.shape != (4,) or not np.all(np.isfinite(q)):
-            raise ValueError(f"quat: expected 4 finite numbers (w, x, y, z), got {quat!r}")
+            raise ArgumentError(f"quat: expected 4 finite numbers (w, x, y, z), got {quat!r}")
         self.quat = quat_normalize(q)
         self._R = quat_to_mat(self.quat)
 
@@ -144,18 +145,18 @@ class EulerOrientation(OrientationLaw):
         self.convention = convention
         if coefficients is not None:
             if start is not None or end is not None:
-                raise ValueError(
+                raise ArgumentError(
                     "coefficients: given together with start/end; fix: give one of the two"
                 )
             C = np.asarray(coefficients, dtype=float)
             if C.ndim != 2 or C.shape[1] != 3 or C.shape[0] < 1 or not np.all(np.isfinite(C)):
-                raise ValueError(
+                raise ArgumentError(
                     f"coefficients: expected shape (K, 3) of finite numbers, got {C.shape}; "
                     "fix: one row of 3 angles per power of s/L"
                 )
         else:
             if start is None or end is None:
-                raise ValueError("start/end: both required; fix: give start and end angles")
+                raise ArgumentError("start/end: both required; fix: give start and end angles")
             a0, a1 = _vec3(start, "start"), _vec3(end, "end")
             C = np.stack([a0, a1 - a0])
         self.coefficients = C
@@ -204,16 +205,16 @@ class SlerpOrientation(OrientationLaw):
 
     def __init__(self, keys: Sequence[tuple[float, ArrayLike]]) -> None:
         if len(keys) < 2:
-            raise ValueError("keys: need at least two keys (at 0 and at 1); fix: add keys")
+            raise ArgumentError("keys: need at least two keys (at 0 and at 1); fix: add keys")
         f = np.array([float(k[0]) for k in keys])
         if f[0] != 0.0 or f[-1] != 1.0 or np.any(np.diff(f) <= 0.0):
-            raise ValueError(
+            raise ArgumentError(
                 f"keys: fractions must increase strictly from 0 to 1, got {f.tolist()}; "
                 "fix: sort the keys and start at 0.0, end at 1.0"
             )
         Q = np.array([np.asarray(k[1], dtype=float) for k in keys])
         if Q.shape[1:] != (4,) or not np.all(np.isfinite(Q)):
-            raise ValueError("keys: each quaternion needs 4 finite numbers (w, x, y, z)")
+            raise ArgumentError("keys: each quaternion needs 4 finite numbers (w, x, y, z)")
         self.fractions, self.quats = f, quat_normalize(Q)
         R = quat_to_mat(self.quats)
         phi = so3_log(np.swapaxes(R[:-1], -1, -2) @ R[1:])  # body-frame relative rotations
@@ -274,7 +275,7 @@ class TangentOrientation(OrientationLaw):
         self.reference_normal = _unit(reference_normal, "reference_normal")
         self.tilt, self.travel, self.use_frenet = float(tilt), float(travel), bool(use_frenet)
         if not (math.isfinite(self.tilt) and math.isfinite(self.travel)):
-            raise ValueError("tilt/travel: must be finite angles [rad]")
+            raise ArgumentError("tilt/travel: must be finite angles [rad]")
         self._C = rot_x(self.tilt) @ rot_y(self.travel)
 
     def __repr__(self) -> str:
@@ -293,7 +294,7 @@ class TangentOrientation(OrientationLaw):
         mn = np.linalg.norm(m, axis=-1, keepdims=True)
         bad = mn[..., 0] < 1e-9
         if np.any(bad):
-            raise ValueError(
+            raise ArgumentError(
                 f"orientation: {what} at s = {float(np.asarray(s)[bad].ravel()[0]):.6g} m, "
                 f"so the tool frame is undefined; fix: {fix}"
             )
@@ -369,7 +370,7 @@ class BlendedOrientation(OrientationLaw):
 
     def __init__(self, inner: OrientationLaw, blend: float) -> None:
         if not (math.isfinite(blend) and blend > 0.0):
-            raise ValueError(f"blend: must be a length > 0 [m], got {blend!r}")
+            raise ArgumentError(f"blend: must be a length > 0 [m], got {blend!r}")
         self.inner, self.blend = inner, float(blend)
         self._zones: tuple[Curve, np.ndarray, tuple[np.ndarray, ...]] | None = None
 

@@ -24,6 +24,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
+from placement.errors import ArgumentError
+
 __all__ = ["ConstantSpeed", "SpeedLaw", "Trapezoidal"]
 
 
@@ -35,7 +37,7 @@ def _out(x: np.ndarray) -> np.ndarray:
 def _check_length(length: float) -> float:
     length = float(length)
     if not (math.isfinite(length) and length > 0.0):
-        raise ValueError(f"length: must be a finite number > 0 [m], got {length}")
+        raise ArgumentError(f"length: must be a finite number > 0 [m], got {length}")
     return length
 
 
@@ -86,13 +88,13 @@ class ConstantSpeed(SpeedLaw):
 
     def __init__(self, duration: float | None = None, speed: float | None = None) -> None:
         if (duration is None) == (speed is None):
-            raise ValueError(
+            raise ArgumentError(
                 "ConstantSpeed: give exactly one of duration [s] or speed [m/s]; "
                 "fix: e.g. ConstantSpeed(speed=1.0) for the paper's s(t) = t"
             )
         for name, v in (("duration", duration), ("speed", speed)):
             if v is not None and not (math.isfinite(v) and v > 0.0):
-                raise ValueError(f"{name}: must be a finite number > 0, got {v}")
+                raise ArgumentError(f"{name}: must be a finite number > 0, got {v}")
         self._duration = None if duration is None else float(duration)
         self._speed = None if speed is None else float(speed)
 
@@ -146,9 +148,9 @@ class Trapezoidal(SpeedLaw):
 
     def __init__(self, duration: float, accel_fraction: float) -> None:
         if not (math.isfinite(duration) and duration > 0.0):
-            raise ValueError(f"duration: must be a finite number > 0 [s], got {duration}")
+            raise ArgumentError(f"duration: must be a finite number > 0 [s], got {duration}")
         if not (math.isfinite(accel_fraction) and 0.0 < accel_fraction <= 0.5):
-            raise ValueError(f"accel_fraction: must be in (0, 0.5], got {accel_fraction}")
+            raise ArgumentError(f"accel_fraction: must be in (0, 0.5], got {accel_fraction}")
         self._T = float(duration)
         self._f = float(accel_fraction)
 

@@ -15,7 +15,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from placement.errors import OutputError
+from placement.errors import ArgumentError, OutputError
 from placement.files import json_ready, write_text_atomic
 from placement.runs.settings import setting_error
 
@@ -65,7 +65,7 @@ def row(scene: Path, method: str, seed: int, status: str, **values: Any) -> dict
         ValueError: ``status`` is not one of :data:`STATUSES` (a bug, not a user's mistake).
     """
     if status not in STATUSES:
-        raise ValueError(f"status: unknown {status!r}; fix: use one of {list(STATUSES)}")
+        raise ArgumentError(f"status: unknown {status!r}; fix: use one of {list(STATUSES)}")
     out: dict[str, Any] = dict.fromkeys(SUMMARY_FIELDS)
     out.update(
         scene=scene.stem,
@@ -115,7 +115,7 @@ def result_row(
     """
     feasible = result["feasible"]
     if not isinstance(feasible, bool):
-        raise TypeError("feasible is not a bool")
+        raise ArgumentError("feasible is not a bool")
     validated, note = _verdict(result)
     if status is None:
         status = "infeasible" if not feasible else "ok" if validated == "passed" else "rejected"

@@ -40,6 +40,7 @@ from typing import Any
 
 import numpy as np
 
+from placement.errors import ArgumentError
 from placement.fitness.evaluators import PopulationFitness
 from placement.fitness.problem import Placement, Problem
 from placement.geometry.pose import Pose
@@ -426,7 +427,7 @@ def assess(
         The assessment (``robust_search`` False; the search sets it).
     """
     if kind not in KINDS:
-        raise ValueError(f"kind: unknown {kind!r}; fix: use one of {KINDS}")
+        raise ArgumentError(f"kind: unknown {kind!r}; fix: use one of {KINDS}")
     scorer = scorer if scorer is not None else ShiftScorer(problem)
     start = scorer.evaluations
     scales = tolerance.scales(kind)
