@@ -105,16 +105,8 @@ def load_cell(config: WorkcellConfig) -> mujoco.MjSpec:
             f"{config.model}: MuJoCo cannot load the workcell: {one_line(exc)}",
             "repair the MJCF there",
         ) from None
-    frame = config.frame
-    if frame is not None and spec.site(frame) is None and spec.frame(frame) is None:
-        names = sorted(
-            [s.name for s in spec.sites if s.name] + [f.name for f in spec.frames if f.name]
-        )
-        raise CellError(
-            "frame",
-            f"no site or frame named {frame!r} in {config.model}",
-            f"use one of {names} or drop the key",
-        )
+    if config.frame is not None:
+        _mount_element(spec, config)
     if spec.body(PATH_BODY) is not None:
         raise CellError(
             "model",
@@ -324,22 +316,32 @@ def _body_world_pose(model: mujoco.MjModel, body_id: int) -> Pose:
     return Pose(data.xpos[body_id].copy(), data.xmat[body_id].reshape(3, 3).copy())
 
 
-def _mount(
-    cell: mujoco.MjSpec, config: WorkcellConfig, scene: CellProblem
-) -> tuple[Any, Pose, Pose]:
-    """The spec element to attach under, its world pose and the mount's world pose."""
-    if config.frame is None:
-        return cell.worldbody, Pose.identity(), Pose.identity()
-    site, frame = cell.site(config.frame), cell.frame(config.frame)
+def _mount_element(spec: mujoco.MjSpec, config: WorkcellConfig) -> tuple[Any, Any]:
+    """The cell's site and frame named ``config.frame`` (one of them may be None).
+
+    Raises:
+        CellError: Neither exists; the message lists the names there are.
+    """
+    site, frame = spec.site(config.frame), spec.frame(config.frame)
     if site is None and frame is None:
         names = sorted(
-            [s.name for s in cell.sites if s.name] + [f.name for f in cell.frames if f.name]
+            [s.name for s in spec.sites if s.name] + [f.name for f in spec.frames if f.name]
         )
         raise CellError(
             "frame",
             f"no site or frame named {config.frame!r} in {config.model}",
             f"use one of {names} or drop the key",
         )
+    return site, frame
+
+
+def _mount(
+    cell: mujoco.MjSpec, config: WorkcellConfig, scene: CellProblem
+) -> tuple[Any, Pose, Pose]:
+    """The spec element to attach under, its world pose and the mount's world pose."""
+    if config.frame is None:
+        return cell.worldbody, Pose.identity(), Pose.identity()
+    site, _ = _mount_element(cell, config)
     probe_spec = cell.copy()
     probe_name = "__placement_mount_probe__"
     if site is not None:
