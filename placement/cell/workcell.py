@@ -5,6 +5,13 @@ A scene may name an MJCF workcell (a top-level key of the scene file)::
     workcell:
       model: ../models/cells/pipe_cell.xml   # relative to the scene file
       frame: robot_mount                     # optional: a site or frame of the cell
+      meshes:                                # optional: STL/OBJ fixtures, beside or
+        - {file: fixture.stl, pos: [0.5, 0, 0], quat: [1, 0, 0, 0], scale: 0.001}
+
+Mesh fixtures (:class:`MeshFixture`) are added to the cell (or to the default world) as
+two geoms on the world each, sharing one mesh asset: a visual one (group 2, no contacts)
+and a collision one (group 3, contype = conaffinity = 1), the classes the shipped cells
+use (docs/cells.md). MuJoCo collides a mesh by its convex hull.
 
 The robot's spec (:meth:`placement.robot.model.Robot.spec`: its MJCF, or its URDF completed,
 with a scene-given TCP site) has its base body attached into the cell spec under a new frame
@@ -74,6 +81,53 @@ _DEFAULT_WORLD = """<mujoco model="{name}">
 """
 
 
+MESH_SUFFIXES = (".stl", ".obj")
+"""Mesh files a fixture may be (MuJoCo reads both)."""
+MESH_PREFIX = "fixture_"
+"""Prefix of the names of a mesh fixture's asset and geoms."""
+MESH_RGBA = (0.55, 0.57, 0.6, 1.0)
+"""Colour of a mesh fixture's visual geom (steel grey)."""
+VISUAL_GROUP = 2
+"""Geom group of drawn, non-colliding geometry (the shipped cells' ``visual`` class)."""
+COLLISION_GROUP = 3
+"""Geom group of collision geometry (the shipped cells' ``collision`` class)."""
+BASE_FRAME = "placement_base"
+"""Name of the frame the robot's base body is attached under."""
+SITE_GROUP = 5
+"""Group of the path's sites (hidden in MuJoCo's viewer until group 5 is shown)."""
+
+
+@dataclass(frozen=True)
+class MeshFixture:
+    """One entry of ``workcell.meshes``: an STL or OBJ fixture fixed in the world.
+
+    Attributes:
+        file: The mesh file (absolute).
+        pos: Position of the mesh's origin in the world [m] (3,).
+        quat: Orientation of the mesh (w, x, y, z), unit (4,).
+        scale: Scale of the file's coordinates to metres per axis (3,) (0.001 for a file
+            in mm).
+        name: Name of the fixture; its geoms are ``fixture_<name>`` (visual) and
+            ``fixture_<name>_collision``.
+    """
+
+    file: Path
+    pos: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    quat: tuple[float, float, float, float] = (1.0, 0.0, 0.0, 0.0)
+    scale: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    name: str = "mesh"
+
+    @property
+    def geom(self) -> str:
+        """Name of the visual geom."""
+        return MESH_PREFIX + self.name
+
+    @property
+    def collision_geom(self) -> str:
+        """Name of the collision geom."""
+        return MESH_PREFIX + self.name + "_collision"
+
+
 @dataclass(frozen=True)
 class WorkcellConfig:
     """The ``workcell:`` section of a scene.
@@ -82,10 +136,12 @@ class WorkcellConfig:
         model: The cell's MJCF file (absolute), or None for the plain default world.
         frame: Name of the site or frame of the cell that carries the robot, or None for
             the world.
+        meshes: Mesh fixtures added to the cell (or to the default world).
     """
 
     model: Path | None = None
     frame: str | None = None
+    meshes: tuple[MeshFixture, ...] = ()
 
 
 def load_cell(config: WorkcellConfig) -> mujoco.MjSpec:
@@ -113,18 +169,102 @@ def load_cell(config: WorkcellConfig) -> mujoco.MjSpec:
             f"{config.model}: the cell already has a body named {PATH_BODY!r}",
             "rename it (the path drawing uses that name)",
         )
+    _absolute_assets(spec, Path(config.model).parent)
     return spec
 
 
-def has_collision_geometry(config: WorkcellConfig) -> bool:
-    """Whether the cell MJCF has a geom that can collide (contype or conaffinity != 0).
+def _absolute_assets(spec: mujoco.MjSpec, folder: Path) -> None:
+    """Makes the spec's mesh, height-field and texture files absolute (they resolve from
+    ``folder``, the model file's, and the compiler's ``meshdir`` / ``texturedir``), so the
+    assembled spec compiles and writes out (:mod:`placement.scene.placed_mjcf`) wherever
+    it goes."""
+    left = False  # a file not found there: keep the folders for MuJoCo's own error
+    for assets, sub in (
+        (spec.meshes, spec.compiler.meshdir),
+        (spec.hfields, spec.compiler.meshdir),
+        (spec.textures, spec.compiler.texturedir),
+    ):
+        for a in assets:
+            if a.file and not Path(a.file).is_absolute():
+                f = (folder / sub / a.file).resolve()
+                if f.is_file():
+                    a.file = str(f)
+                else:
+                    left = True
+    if not left:
+        spec.compiler.meshdir = ""
+        spec.compiler.texturedir = ""
 
-    Parses the file alone (no compile); the plain default world (``model`` None) has
-    none that the robot can hit but its ground plane, and counts as none.
+
+def check_mesh(fixture: MeshFixture) -> None:
+    """MuJoCo can read the fixture's mesh file (a one-mesh model compiles).
+
+    Raises:
+        CellError: Field ``file``: naming the mesh file and the fix.
+    """
+    if Path(fixture.file).suffix.lower() not in MESH_SUFFIXES:
+        raise CellError(
+            "file",
+            f"{fixture.file}: not a mesh file MuJoCo reads",
+            f"give an {' or '.join(x[1:].upper() for x in MESH_SUFFIXES)} file",
+        )
+    spec = mujoco.MjSpec()
+    spec.add_mesh(name="m", file=str(fixture.file), scale=list(fixture.scale))
+    spec.worldbody.add_geom(type=mujoco.mjtGeom.mjGEOM_MESH, meshname="m")
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            spec.compile()
+    except Exception as exc:
+        raise CellError(
+            "file",
+            f"{fixture.file}: MuJoCo cannot read the mesh: {one_line(exc)}",
+            "export it again as a binary or ASCII STL, or an OBJ, with at least one "
+            "non-degenerate triangle",
+        ) from None
+
+
+def _add_meshes(cell: mujoco.MjSpec, config: WorkcellConfig) -> None:
+    """Adds each mesh fixture: one mesh asset, a visual and a collision geom on the world."""
+    for m in config.meshes:
+        if cell.mesh(m.geom) is not None or cell.geom(m.geom) is not None:
+            raise CellError(
+                "meshes",
+                f"{config.model}: the cell already has a mesh or geom named {m.geom!r}",
+                f"give the entry of {m.file.name} another name: (name: ...)",
+            )
+        cell.add_mesh(name=m.geom, file=str(m.file), scale=list(m.scale))
+        common = {
+            "type": mujoco.mjtGeom.mjGEOM_MESH,
+            "meshname": m.geom,
+            "pos": list(m.pos),
+            "quat": list(m.quat),
+        }
+        cell.worldbody.add_geom(
+            name=m.geom, contype=0, conaffinity=0, group=VISUAL_GROUP, rgba=MESH_RGBA, **common
+        )
+        cell.worldbody.add_geom(
+            name=m.collision_geom,
+            contype=1,
+            conaffinity=1,
+            group=COLLISION_GROUP,
+            rgba=(0.9, 0.4, 0.2, 0.4),
+            **common,
+        )
+
+
+def has_collision_geometry(config: WorkcellConfig) -> bool:
+    """Whether the cell has a geom that can collide (contype or conaffinity != 0).
+
+    Parses the file alone (no compile); a mesh fixture always collides; the plain
+    default world (``model`` None, no meshes) has none that the robot can hit but its
+    ground plane, and counts as none.
 
     Raises:
         CellError: The cell cannot be loaded (:func:`load_cell`).
     """
+    if config.meshes:
+        return True
     if config.model is None:
         return False
     spec = load_cell(config)
@@ -366,6 +506,7 @@ def _add_path(
     node_s: np.ndarray,
     samples: int,
     radius: float,
+    sites: bool = False,
 ) -> tuple[list[str], list[str], list[str]]:
     if cell.body(PATH_BODY) is not None:
         raise CellError(
@@ -422,6 +563,18 @@ def _add_path(
                 **common,
             )
             axis_geoms.append(aname)
+    if sites:
+        # The desired pose at the path's ends and at the nodes: frames a viewer shows
+        # (site frames, group 5) and a script can read (site_xpos, site_xmat).
+        ends = [0.0, scene.path.length]
+        where = [("path_start", ends[0]), ("path_end", ends[1])]
+        where += [(f"node{i}_pose", float(s)) for i, s in enumerate(node_s)]
+        spos, squat = scene.path.pose(np.array([s for _, s in where]))
+        for (name, _), p, q in zip(where, spos, squat, strict=True):
+            body.add_site(
+                name=name, pos=p, quat=q, size=[1.5 * radius, 0.0, 0.0], group=SITE_GROUP,
+                rgba=PATH_RGBA,
+            )  # fmt: skip
     return path_geoms, node_geoms, axis_geoms
 
 
@@ -447,6 +600,7 @@ def assemble(
     path_radius: float | None = None,
     prefix: str = ROBOT_PREFIX,
     collision_only: bool = False,
+    path_sites: bool = False,
 ) -> Workcell:
     """Builds the workcell model: cell (or default world) + robot at ``base`` + path drawing.
 
@@ -463,6 +617,9 @@ def assemble(
         collision_only: Keep only what can collide (:func:`strip_visual`: no visual
             geoms, materials or textures) and draw no path: a model for contact checks
             that compiles in a fraction of the time.
+        path_sites: Also mark the desired pose at the path's ends and at the nodes with
+            sites (``path_start``, ``path_end``, ``node<i>_pose``; group
+            :data:`SITE_GROUP`), as the placed MJCF does.
 
     Returns:
         The compiled workcell.
@@ -479,8 +636,10 @@ def assemble(
     radius = float(path_radius) if path_radius is not None else default_path_radius(scene, [base])
     config = scene.workcell
     cell = load_cell(config) if config.model is not None else _default_world(scene, base)
+    _add_meshes(cell, config)
 
     robot_spec = scene.robot.spec()  # the spec Robot.load compiled (URDF completed, TCP site)
+    _absolute_assets(robot_spec, Path(scene.robot.model_path).parent)
     if collision_only:
         strip_visual(cell)
         strip_visual(robot_spec)
@@ -494,14 +653,16 @@ def assemble(
 
     parent, parent_pose, mount_pose = _mount(cell, config, scene)
     rel = parent_pose.inverse() @ base
-    frame = parent.add_frame(pos=rel.pos, quat=mat_to_quat(rel.rot))
+    frame = parent.add_frame(name=BASE_FRAME, pos=rel.pos, quat=mat_to_quat(rel.rot))
     frame.attach_body(robot_base, prefix, "")
 
     path_geoms: list[str] = []
     node_geoms: list[str] = []
     axis_geoms: list[str] = []
     if not collision_only:
-        path_geoms, node_geoms, axis_geoms = _add_path(cell, scene, node_s, path_samples, radius)
+        path_geoms, node_geoms, axis_geoms = _add_path(
+            cell, scene, node_s, path_samples, radius, sites=path_sites
+        )
 
     if not np.all(np.isfinite(cell.stat.center)) or not np.isfinite(cell.stat.extent):
         pts = scene.path.position(np.linspace(0.0, scene.path.length, 64))
