@@ -205,10 +205,10 @@ def test_placed_mjcf_puts_the_tcp_on_the_path_start(written, paper):
     model = mujoco.MjModel.from_xml_path(str(xml))
     data = mujoco.MjData(model)
     for i, name in enumerate(paper.robot.joint_names):
-        jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
+        jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, "robot/" + name)
         data.qpos[model.jnt_qposadr[jid]] = result["q_start"][i]
     mujoco.mj_kinematics(model, data)
-    site = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, "tcp")
+    site = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, "robot/tcp")
     pos, quat = paper.path.pose(0.0)
     assert np.linalg.norm(data.site_xpos[site] - pos) < 1e-9
     assert mat_angle(data.site_xmat[site].reshape(3, 3), quat_to_mat(quat)) < 1e-9

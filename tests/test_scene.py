@@ -91,6 +91,7 @@ def test_shipped_placed_mjcf_matches_the_scene_placement(path):
     import mujoco
 
     from placement import evaluate
+    from placement.scene.placed_mjcf import placed_names
 
     placed = path.with_name(path.stem + ".placed.xml")
     assert placed.is_file()
@@ -98,9 +99,11 @@ def test_shipped_placed_mjcf_matches_the_scene_placement(path):
     ev = evaluate(scene)
     model = mujoco.MjModel.from_xml_path(str(placed))
     data = mujoco.MjData(model)
-    data.qpos[scene.robot.qpos_adr] = ev.q_start
+    joints, site_name = placed_names(scene)  # the robot's names, prefixed in the cell
+    jid = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, n) for n in joints]
+    data.qpos[model.jnt_qposadr[jid]] = ev.q_start
     mujoco.mj_kinematics(model, data)
-    site = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, scene.robot.site)
+    site = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, site_name)
     pos, quat = scene.path.pose(0.0)
     np.testing.assert_allclose(data.site_xpos[site], pos, atol=1e-9)
     rot = data.site_xmat[site].reshape(3, 3)

@@ -284,7 +284,7 @@ def _write_locked(
                    else f"written to {out} anyway (it moves to history: there)")
             )  # fmt: skip
         written = round_trip_check(current, res, text, out)
-        xml = placed_mjcf(current, res.best.stored, out.parent)
+        xml = placed_mjcf(current, res.best.stored, out.parent, res.best.evaluation)
         payload = result_dict(res, result, out, scene_digest(written))
         # All three temporary files first; the renames only once every write succeeded
         # and the scene file is as it was read, so a failure or a concurrent edit leaves
