@@ -15,7 +15,6 @@ import yaml
 
 from placement.cli.main import main
 from placement.cli.view import has_display, play
-from placement.errors import RenderError
 from placement.files import write_text_atomic
 from placement.fitness.evaluation import evaluate
 from placement.fitness.trajectory import SplineTrajectory
@@ -134,6 +133,7 @@ def test_the_shipped_placed_mjcf_is_the_whole_answer(file):
 def test_view_without_a_display_says_how_to_get_one(monkeypatch, capsys):
     monkeypatch.delenv("DISPLAY", raising=False)
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    monkeypatch.setattr("placement.cli.view.sys.platform", "linux")
     assert not has_display()
     code = main(["view", str(PIPE)])
     out, err = capsys.readouterr()
@@ -141,8 +141,9 @@ def test_view_without_a_display_says_how_to_get_one(monkeypatch, capsys):
     assert err.count("\n") == 1, err
     assert "DISPLAY" in err and "xvfb-run -a placement view" in err and "fix: " in err
     assert "python -m mujoco.viewer --mjcf" in err and "pipe_weld_puma560.placed.xml" in err
-    assert has_display({"WAYLAND_DISPLAY": "wayland-0"}) and has_display({"DISPLAY": ":0"})
-    assert issubclass(RenderError, Exception)
+    assert has_display({"WAYLAND_DISPLAY": "wayland-0"}, "linux")
+    assert has_display({"DISPLAY": ":0"}, "linux") and not has_display({}, "linux")
+    assert has_display({}, "darwin")
 
 
 class _FakeViewer:

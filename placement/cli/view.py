@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 import time
 from collections.abc import Callable, Mapping
 from pathlib import Path
@@ -33,9 +34,13 @@ FRAME = 1.0 / 60.0
 """Seconds between viewer updates."""
 
 
-def has_display(env: Mapping[str, str] | None = None) -> bool:
-    """Whether a window can open: an X11 (``DISPLAY``) or Wayland display is set."""
+def has_display(env: Mapping[str, str] | None = None, platform: str | None = None) -> bool:
+    """Whether a window can open: an X11 (``DISPLAY``) or Wayland display is set (macOS
+    and Windows always have their window system)."""
     env = os.environ if env is None else env
+    platform = sys.platform if platform is None else platform
+    if platform == "darwin" or platform.startswith("win"):
+        return True
     return bool(env.get("DISPLAY") or env.get("WAYLAND_DISPLAY"))
 
 
