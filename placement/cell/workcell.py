@@ -5,8 +5,9 @@ A scene may name an MJCF workcell (a top-level key of the scene file)::
     workcell:
       model: ../models/cells/pipe_cell.xml   # relative to the scene file
       frame: robot_mount                     # optional: a site or frame of the cell
-      meshes:                                # optional: STL/OBJ fixtures, beside or
+      meshes:                                # optional: STL/OBJ fixtures (beside or
         - {file: fixture.stl, pos: [0.5, 0, 0], quat: [1, 0, 0, 0], scale: 0.001}
+                                             # instead of model)
 
 Mesh fixtures (:class:`MeshFixture`) are added to the cell (or to the default world) as
 two geoms on the world each, sharing one mesh asset: a visual one (group 2, no contacts)
@@ -24,7 +25,8 @@ like the robot's sibling ``scene.xml``.
 The desired path is drawn as visual-only geometry in a ``path`` body on the world: thin
 capsules between consecutive samples of the path (contype = conaffinity = 0, group 1), and
 the nodes, when given, as small spheres with a short stub along the desired approach axis
-(the tool z axis), as in Fig. 10 of the paper.
+(the tool z axis), as in Fig. 10 of the paper; with ``path_sites``, sites at the desired
+pose of the path's ends and nodes (the placed MJCF's, :mod:`placement.scene.placed_mjcf`).
 """
 
 from __future__ import annotations
