@@ -170,3 +170,30 @@ def test_the_worked_example_of_docs_cells_md_loads():
     assert [m.file for m in scene.workcell.meshes] == [STL]
     assert scene.workcell.model == (ROOT / "models" / "cells" / "pipe_cell.xml")
     assert isinstance(scene.workcell, WorkcellConfig)
+
+
+def test_a_scene_written_elsewhere_keeps_naming_its_mesh_files(tmp_path):
+    """The write-back's path rewrite (``--output`` in another folder) covers the meshes."""
+    from placement.scene.relative_paths import rewrite_paths, same_files
+
+    scene_dir = tmp_path / "cell"
+    scene_dir.mkdir()
+    (scene_dir / "block.stl").write_bytes(STL.read_bytes())
+    raw = yaml.safe_load(PIPE.read_text())
+    raw["robot"]["model"] = str(ROOT / "models/puma560/puma560.xml")
+    raw["workcell"] = {"meshes": [{"file": "block.stl", "name": "a"}, _block(FAR, name="b")]}
+    raw["workcell"]["meshes"][1]["file"] = "block.stl"  # the same file twice
+    file = scene_dir / "s.yaml"
+    file.write_text(yaml.safe_dump(raw, sort_keys=False))
+    out = tmp_path / "results" / "s.yaml"
+    out.parent.mkdir()
+    lines = file.read_text().splitlines(keepends=True)
+    rewrite_paths(lines, raw, file, out)
+    out.write_text("".join(lines))
+    written = yaml.safe_load(out.read_text())
+    assert [m["file"] for m in written["workcell"]["meshes"]] == ["../cell/block.stl"] * 2
+    assert same_files(raw, file, written, out)
+    written["workcell"]["meshes"][1]["pos"] = [0.0, 0.0, 0.0]
+    assert not same_files(raw, file, written, out)
+    scene = scene_from_dict(yaml.safe_load(out.read_text()), out)
+    assert [m.file for m in scene.workcell.meshes] == [scene_dir / "block.stl"] * 2
