@@ -26,6 +26,7 @@ LAYERS = (
     ("placement.workflow",),
     ("placement.api",),
     ("placement.runs",),
+    ("placement.export",),
     ("placement.cli",),
 )
 """Bottom to top (docs/architecture.md); a module may import its own layer and those below."""

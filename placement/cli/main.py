@@ -17,10 +17,11 @@ import sys
 from collections.abc import Sequence
 
 from placement.cli import batch, evaluate, optimize, paper, plot, render, validate
+from placement.cli import export, report
 from placement.cli import map as map_  # not `map`: the builtin stays usable here
 from placement.errors import PlacementError
 
-SUBCOMMANDS = (evaluate, optimize, paper, render, plot, validate, batch, map_)
+SUBCOMMANDS = (evaluate, optimize, paper, render, plot, validate, batch, map_, export, report)
 """The subcommand modules, in the order ``placement --help`` lists them."""
 BROKEN_PIPE = 141
 """Exit code when stdout's reader closed the pipe early (128 + SIGPIPE)."""

@@ -166,6 +166,7 @@ def format_summary(res: OptimizationResult, written: list[Path]) -> str:
         deviation_line(ev.max_position_deviation, ev.max_orientation_deviation),
         f"base pos    [{', '.join(f'{v:.4f}' for v in st.pos)}] m",
         f"base quat   [{', '.join(f'{v:.6f}' for v in st.quat)}] (w, x, y, z)",
+        *_floor_line(st.pos, st.quat),
         f"q_start     [{', '.join(f'{v:.3f}' for v in np.degrees(ev.q_start))}] deg",
         format_margin(smallest_margin(res.scene, ev), _asked_margin(res.scene)),
         *_objective_lines(res),
@@ -201,6 +202,17 @@ def format_summary(res: OptimizationResult, written: list[Path]) -> str:
             lines.append(f"  {i + 1:>2}  AMMVR {c.evaluation.ammvr:.6f}  base pos [{p}] m")
     lines.append("wrote       " + ", ".join(str(p) for p in written))
     return "\n".join(lines)
+
+
+def _floor_line(pos: np.ndarray, quat: np.ndarray) -> list[str]:
+    """``base x, y, z [m], yaw [deg]`` for an upright (floor) base, else nothing."""
+    from placement.export.frames import BaseFrame
+
+    yaw = BaseFrame.from_pos_quat(pos, quat).floor_yaw_deg
+    if yaw is None:
+        return []
+    x, y, z = (float(v) for v in pos)
+    return [f"floor base  x {x:.4f}, y {y:.4f}, z {z:.4f} m, yaw {yaw:.3f} deg"]
 
 
 INT_FLAGS = ("population", "generations", "stall", "seed", "top", "samples", "starts")
