@@ -16,8 +16,7 @@ import os
 import sys
 from collections.abc import Sequence
 
-from placement.cli import batch, evaluate, optimize, paper, plot, render, validate
-from placement.cli import export, report
+from placement.cli import batch, evaluate, export, optimize, paper, plot, render, report, validate
 from placement.cli import map as map_  # not `map`: the builtin stays usable here
 from placement.errors import PlacementError
 
