@@ -51,6 +51,15 @@ def _as_flag(exc: PlacementError) -> PlacementError:
     return exc
 
 
+def _pane_label(stem: str, scene_name: str) -> str:
+    """A result's pane label: its file stem without the scene's name both panes share
+    (``pipe_weld_puma560.ga.seed0`` -> ``ga.seed0``)."""
+    for sep in (".", "_", "-"):
+        if stem.startswith(scene_name + sep) and len(stem) > len(scene_name) + 1:
+            return stem[len(scene_name) + 1 :]
+    return stem
+
+
 def _check_size(args: argparse.Namespace) -> None:
     for name in ("width", "height"):
         v = getattr(args, name)
@@ -94,9 +103,9 @@ def cmd_render(args: argparse.Namespace) -> int:
                     f"{scene.file}; fix: compare placements of the same scene"
                 )
             if other.label == "optimum":
-                other.label = Path(args.compare).stem
+                other.label = _pane_label(Path(args.compare).stem, scene.name)
             if main.label == "optimum":
-                main.label = Path(args.source).stem
+                main.label = _pane_label(Path(args.source).stem, scene.name)
         sources = [other, main]
     placements: list[Any] = [
         Placed(s.q_start, Pose.from_quat(s.base_pos, s.base_quat), s.nodes or []) for s in sources

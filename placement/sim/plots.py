@@ -130,6 +130,7 @@ def plot_convergence(history: Mapping[str, Any], out: Path, title: str = "") -> 
     ax.plot(gen, best, color=COLORS[1], label="best AMMVR")
     if mean.size == best.size:
         ax.plot(gen, mean, color=COLORS[0], lw=0.8, label="mean fitness")
+    handles, labels = ax.get_legend_handles_labels()
     share = history.get("feasible_share")
     if share is not None and len(share) == best.size:
         ax2 = ax.twinx()
@@ -139,14 +140,16 @@ def plot_convergence(history: Mapping[str, Any], out: Path, title: str = "") -> 
             color="0.6",
             lw=0.6,
             ls="--",
-            label="feasible share",
+            label="feasible share (right axis)",
         )
         ax2.set_ylabel("feasible share", color="0.4")
         ax2.set_ylim(0, 1.05)
+        more = ax2.get_legend_handles_labels()  # the twin's line joins the one legend
+        handles, labels = handles + more[0], labels + more[1]
     ax.set_xlabel("generation")
     ax.set_ylabel("AMMVR")
     ax.set_title(title or "AMMVR through the generations")
-    ax.legend(fontsize=8, loc="lower right")
+    ax.legend(handles, labels, fontsize=8, loc="lower right")
     return _save(fig, out / "convergence.png")
 
 
@@ -158,7 +161,11 @@ def _joint_grid(
     title: str,
     file: Path,
     limits: np.ndarray | None = None,
+    bounds: tuple[np.ndarray, np.ndarray, str] | None = None,
 ) -> Path:
+    """One panel per joint, placements overlaid; ``limits`` [rad/s] adds each one's
+    share of its limit to the legend; ``bounds`` (lower, upper [rad or rad/s], label)
+    draws them as dashed lines (the axes then hold them)."""
     n = scene.robot.n
     rows = (n + 1) // 2
     fig = Figure(figsize=(9, 2.0 * rows + 0.8), layout="constrained")
@@ -173,6 +180,13 @@ def _joint_grid(
                 extra = f", max {np.max(np.abs(values[:, j])) / np.degrees(limits[j]):.0%} of limit"
             axes[j].plot(t, values[:, j], color=c, label=f"{label}{extra}")
     for j in range(n):
+        if bounds is not None:
+            lower, upper, what = bounds
+            for k, v in enumerate((lower[j], upper[j])):
+                if np.isfinite(v):
+                    axes[j].axhline(
+                        np.degrees(v), color="k", ls="--", lw=0.8, label=what if k == 0 else None
+                    )
         axes[j].set_ylabel(f"joint {j + 1} {ylabel}")
         axes[j].legend(fontsize=6)
         axes[j].grid(alpha=0.3)
@@ -185,12 +199,23 @@ def _joint_grid(
 
 
 def plot_joint_angles(scene: Problem, evals: Mapping[str, Evaluation], out: Path) -> Path:
-    """Fig. 11: joint angles along the trajectory, placements overlaid."""
-    return _joint_grid(scene, evals, "q", "[deg]", "joint angles", out / "joint_angles.png")
+    """Fig. 11: joint angles along the trajectory, placements overlaid, with the ranges."""
+    robot = scene.robot
+    return _joint_grid(
+        scene,
+        evals,
+        "q",
+        "[deg]",
+        "joint angles",
+        out / "joint_angles.png",
+        bounds=(robot.lower, robot.upper, "joint range"),
+    )
 
 
 def plot_joint_speeds(scene: Problem, evals: Mapping[str, Evaluation], out: Path) -> Path:
-    """Fig. 12: joint speeds along the trajectory, with each one's share of its limit."""
+    """Fig. 12: joint speeds along the trajectory, with each one's share of its limit
+    and the limits +-v_max (Eq. 16) as lines."""
+    v = scene.robot.speed_limits
     return _joint_grid(
         scene,
         evals,
@@ -198,7 +223,8 @@ def plot_joint_speeds(scene: Problem, evals: Mapping[str, Evaluation], out: Path
         "[deg/s]",
         "joint speeds",
         out / "joint_speeds.png",
-        limits=scene.robot.speed_limits,
+        limits=v,
+        bounds=(-v, v, "speed limit"),
     )
 
 

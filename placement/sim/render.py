@@ -407,18 +407,74 @@ def _view_blocked(cell: Workcell, lookat: np.ndarray, az: float, el: float, dist
     return False
 
 
+MIN_FONT_PX = 12
+"""The smallest caption font [px]: below it a space is as narrow as the gap between two
+letters, and ``AMMVR 0.4338`` reads ``AMMVR0.4338``."""
+ELLIPSIS = "\u2026"
+
+
+def _font_file() -> str | None:
+    """DejaVu Sans, the font matplotlib ships (found without importing matplotlib)."""
+    import importlib.util
+
+    spec = importlib.util.find_spec("matplotlib")
+    if spec is None or spec.origin is None:
+        return None
+    path = Path(spec.origin).parent / "mpl-data" / "fonts" / "ttf" / "DejaVuSans.ttf"
+    return str(path) if path.is_file() else None
+
+
 def _font(height: int) -> Any:
+    """The caption font for frames ``height`` px high: DejaVu Sans (a clear space and
+    digits at small sizes), else Pillow's default, at least :data:`MIN_FONT_PX`."""
     from PIL import ImageFont
 
-    size = max(9, round(height / 24))
+    size = max(MIN_FONT_PX, round(height / 24))
+    file = _font_file()
     try:
+        if file is not None:
+            return ImageFont.truetype(file, size)
         return ImageFont.load_default(size=size)
     except (TypeError, OSError):  # Pillow < 10.1 or no FreeType: the fixed bitmap font
         return ImageFont.load_default()
 
 
+def _shorten(text: str, font: Any, width: float) -> str:
+    """``text`` cut in the middle (an ellipsis there) until it is ``width`` px wide."""
+    from PIL import Image, ImageDraw
+
+    draw = ImageDraw.Draw(Image.new("L", (1, 1)))
+    if draw.textlength(text, font=font) <= width:
+        return text
+    head, tail = len(text) // 2, len(text) - len(text) // 2
+    while head + tail > 1:
+        if head >= tail:
+            head -= 1
+        else:
+            tail -= 1
+        cut = text[:head] + ELLIPSIS + text[len(text) - tail :]
+        if draw.textlength(cut, font=font) <= width:
+            return cut
+    return text[:1] + ELLIPSIS
+
+
+def fit_caption(text: str, font: Any, width: float) -> list[str]:
+    """The lines of a caption within ``width`` px: as it is when it fits; else broken
+    after its label (``NAME: AMMVR 0.4338`` -> ``NAME:``, ``AMMVR 0.4338``); a line still
+    too wide is cut in the middle (an ellipsis there), by the font's text extent."""
+    from PIL import Image, ImageDraw
+
+    draw = ImageDraw.Draw(Image.new("L", (1, 1)))
+    if not text or draw.textlength(text, font=font) <= width:
+        return [text] if text else []
+    head, sep, tail = text.rpartition(": ")
+    parts = [head + ":", tail] if sep else [text]
+    return [_shorten(p, font, width) for p in parts]
+
+
 def _annotate(image: np.ndarray, lines: Sequence[str], footer: str, font: Any) -> np.ndarray:
-    """Draws caption lines at the top left and a footer at the bottom left (Pillow)."""
+    """Draws caption lines at the top left and a footer at the bottom left (Pillow); a
+    caption too wide for the pane is wrapped or shortened (:func:`fit_caption`)."""
     from PIL import Image, ImageDraw
 
     img = Image.fromarray(image).convert("RGBA")
@@ -426,7 +482,9 @@ def _annotate(image: np.ndarray, lines: Sequence[str], footer: str, font: Any) -
     draw = ImageDraw.Draw(overlay)
     pad = max(2, img.height // 120)
     y = pad
-    for text in [t for t in lines if t]:
+    room = img.width - 3 * pad  # the text's box reaches pad beyond the text on the right
+    fitted = [part for t in lines if t for part in fit_caption(t, font, room)]
+    for text in fitted:
         box = draw.textbbox((pad, y), text, font=font)
         draw.rectangle(
             (box[0] - pad, box[1] - pad, box[2] + pad, box[3] + pad), fill=(0, 0, 0, 150)
