@@ -241,24 +241,27 @@ def figures_section(scene: Problem, result: Mapping[str, Any] | None, folder: Pa
     return "".join(parts)
 
 
-def stills_section(scene: Problem, placements: Sequence[Placed], folder: Path) -> str:
+def stills_section(
+    scene: Problem, placements: Sequence[Placed], folder: Path, size: tuple[int, int]
+) -> str:
     """Stills of the replay (offscreen); a note instead where rendering is unavailable."""
     from placement.fitness.time_optimal import resolve
-    from placement.sim.render import render_poster
+    from placement.sim.render import render_stills
 
     multi = bool(scene.other_paths)
     side: Any = [list(placements)] if multi else [placements[0]]
     timed = resolve(scene, list(placements) if multi else placements[0])
-    parts = ["<h2>The replay</h2>"]
-    width, height = STILL_SIZE
-    for at, caption in STILLS:
-        png = folder / f"still_{at:.2f}.png"
-        try:
-            render_poster(timed, side, png, width=width, height=height, at=at)
-        except PlacementError as exc:
-            return parts[0] + f'<p class="note">No stills: {_e(one_line(str(exc)))}</p>'
-        parts.append(_figure(png, caption, f"the robot at {caption}"))
-    return "".join(parts)
+    pngs = [(at, folder / f"still_{at:.2f}.png") for at, _ in STILLS]
+    head = "<h2>The replay</h2>"
+    try:
+        render_stills(timed, side, pngs, width=size[0], height=size[1])
+    except PlacementError as exc:
+        return head + f'<p class="note">No stills: {_e(one_line(str(exc)))}</p>'
+    figures = [
+        _figure(png, caption, f"the robot at {caption}")
+        for (_, png), (_, caption) in zip(pngs, STILLS, strict=True)
+    ]
+    return head + "".join(figures)
 
 
 def map_section(map_png: Path | None) -> str:
@@ -292,6 +295,7 @@ def placement_page(
     ammvr: float | None = None,
     map_png: str | Path | None = None,
     stills: bool = True,
+    still_size: tuple[int, int] = STILL_SIZE,
 ) -> str:
     """The HTML of one placement's page.
 
@@ -304,6 +308,7 @@ def placement_page(
         ammvr: The placement's AMMVR.
         map_png: A placement map picture to include, or None.
         stills: Render stills of the replay (offscreen OpenGL).
+        still_size: Their width and height [px].
     """
     report, where = _validation(scene, result, placements)
     with tempfile.TemporaryDirectory(prefix="placement-report-") as tmp:
@@ -325,7 +330,7 @@ def placement_page(
             checks_section(report, where),
             runner_ups_section(result),
             figures_section(scene, result, folder),
-            stills_section(scene, placements, folder) if stills else "",
+            stills_section(scene, placements, folder, still_size) if stills else "",
             map_section(None if map_png is None else Path(map_png)),
         ]
         return _page(f"placement: {scene.name}", "\n".join(body))

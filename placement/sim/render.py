@@ -789,29 +789,69 @@ def render_poster(
         ArgumentError: A bad option, named, before any rendering.
         RenderError: No offscreen OpenGL, or an unknown camera (one line with the fix).
     """
-    o = check_options(
-        video=False,
+    return render_stills(
+        scene,
+        placements,
+        [(at, out_path)],
         width=width,
         height=height,
         camera=camera,
         captions=captions,
-        at=at,
         quality=quality,
-    )
-    width, height, camera, at, quality = (
-        o[k] for k in ("width", "height", "camera", "at", "quality")
-    )
-    out = check_output("out_path", out_path, ".png")
+    )[0]
+
+
+def render_stills(
+    scene: Problem,
+    placements: Sequence[Placed] | Placed,
+    stills: Sequence[tuple[float, str | Path]],
+    *,
+    width: int = 640,
+    height: int = 480,
+    camera: str | None = None,
+    captions: Sequence[str] | None = None,
+    quality: str = "high",
+) -> list[Path]:
+    """:func:`render_poster` at several fractions of the trajectory, from one assembled
+    stage (the cell is assembled and the renderers made once).
+
+    Args:
+        stills: (fraction of the duration in [0, 1], ``.png`` file) per still.
+        (the others): As for :func:`render_poster`.
+
+    Returns:
+        The written files, in order.
+
+    Raises:
+        ArgumentError: A bad option or fraction, named, before any rendering.
+        RenderError: No offscreen OpenGL, or an unknown camera (one line with the fix).
+    """
+    checked = []
+    for at, out_path in stills:
+        o = check_options(
+            video=False,
+            width=width,
+            height=height,
+            camera=camera,
+            captions=captions,
+            at=at,
+            quality=quality,
+        )
+        checked.append((o["at"], check_output("out_path", out_path, ".png")))
+    width, height, camera, quality = (o[k] for k in ("width", "height", "camera", "quality"))
     placed = _check_placements(scene, placements)
     caps = _check_captions(captions, len(placed))
     stage = _Stage(scene, placed, width, height, camera, caps, quality)
-    try:
-        image = stage.frame(float(at) * stage.duration)
-    finally:
-        stage.close()
     import mediapy
 
-    with atomic_path(out, suffix=".png") as tmp:
-        mediapy.write_image(tmp, image)
-        _umask_permissions(tmp)
-    return out
+    written = []
+    try:
+        for at, out in checked:
+            image = stage.frame(float(at) * stage.duration)
+            with atomic_path(out, suffix=".png") as tmp:
+                mediapy.write_image(tmp, image)
+                _umask_permissions(tmp)
+            written.append(out)
+    finally:
+        stage.close()
+    return written
