@@ -295,7 +295,7 @@ def placement_page(
     ammvr: float | None = None,
     map_png: str | Path | None = None,
     stills: bool = True,
-    still_size: tuple[int, int] = STILL_SIZE,
+    still_size: tuple[int, int] | None = None,
 ) -> str:
     """The HTML of one placement's page.
 
@@ -308,7 +308,7 @@ def placement_page(
         ammvr: The placement's AMMVR.
         map_png: A placement map picture to include, or None.
         stills: Render stills of the replay (offscreen OpenGL).
-        still_size: Their width and height [px].
+        still_size: Their width and height [px] (default :data:`STILL_SIZE`).
     """
     report, where = _validation(scene, result, placements)
     with tempfile.TemporaryDirectory(prefix="placement-report-") as tmp:
@@ -330,7 +330,7 @@ def placement_page(
             checks_section(report, where),
             runner_ups_section(result),
             figures_section(scene, result, folder),
-            stills_section(scene, placements, folder, still_size) if stills else "",
+            stills_section(scene, placements, folder, still_size or STILL_SIZE) if stills else "",
             map_section(None if map_png is None else Path(map_png)),
         ]
         return _page(f"placement: {scene.name}", "\n".join(body))
