@@ -84,7 +84,7 @@ def reported(tmp_path_factory):
     other = SimpleNamespace(
         ammvr=0.9 * ev.ammvr,
         q_start=ev.q_start + DQ,
-        base_pos=ev.base_pos + [0.02, 0.0, 0.0],
+        base_pos=ev.base_pos + np.array([0.02, 0.0, 0.0]),
         base_quat=ev.base_quat,
     )
     res = {
