@@ -125,6 +125,40 @@ def test_the_joint_figures_plot_the_dense_profile_of_each_placement(drawn):
     assert checked == 2 * scene.robot.n * len(evals) == 24
 
 
+def test_the_joint_figures_draw_the_limits_within_their_axes(drawn):
+    """Fig. 11-12: each joint's range [deg] and its speed limit +-v_max [deg/s] as lines
+    the axes show, named in the legend; fails if a limit is missing, in radians, or off
+    the axes' range."""
+    scene, _, figures, _, _ = drawn
+    robot = scene.robot
+    bounds = {
+        "joint_angles.png": (robot.lower, robot.upper, "joint range"),
+        "joint_speeds.png": (-robot.speed_limits, robot.speed_limits, "speed limit"),
+    }
+    checked = 0
+    for name, (lower, upper, label) in bounds.items():
+        axes = [ax for ax in figures[name].axes if ax.get_visible()]
+        for j, ax in enumerate(axes):
+            lo, hi = ax.get_ylim()
+            for v in (np.degrees(lower[j]), np.degrees(upper[j])):
+                assert _holds(_ydata(ax), np.full(2, v)), (name, j, v)
+                assert lo <= v <= hi, (name, j, v)
+                checked += 1
+            texts = [t.get_text() for t in ax.get_legend().get_texts()]
+            assert texts.count(label) == 1, (name, j, texts)
+    assert checked == 2 * 2 * robot.n
+
+
+def test_the_convergence_legend_names_the_feasible_share(drawn):
+    """Fig. 9: the grey feasible share (on the twin axis) has its legend entry beside the
+    best and mean AMMVR, in the one legend."""
+    _, _, figures, _, _ = drawn
+    ax, share = figures["convergence.png"].axes
+    texts = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert texts == ["best AMMVR", "mean fitness", "feasible share (right axis)"]
+    assert share.get_legend() is None
+
+
 def test_the_deviation_and_mvr_figures_plot_the_checks(drawn):
     """Fig. 6-8: the deviations [mm, deg] under the scene's tolerance lines, the MVR along
     the spline and the AMMVR line at the evaluation's value; the optimum's MVR stays at or

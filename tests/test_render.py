@@ -242,3 +242,63 @@ def test_cli_names_the_flag_of_a_renderer_error():
     )
     other = ArgumentError("placements", "got int", "use placement.placed")
     assert _as_flag(other) is other
+
+
+def _ink_columns(text: str, font) -> np.ndarray:
+    """Which pixel columns of ``text`` drawn with ``font`` hold ink."""
+    from PIL import Image, ImageDraw
+
+    img = Image.new("L", (600, 60), 0)
+    ImageDraw.Draw(img).text((0, 0), text, font=font, fill=255)
+    return (np.asarray(img) > 64).any(axis=0)
+
+
+def _blank_runs(cols: np.ndarray) -> list[tuple[int, int]]:
+    """(start, length) of the blank runs between the first and last inked column."""
+    ink = np.flatnonzero(cols)
+    runs, start = [], None
+    for x in range(ink[0], ink[-1] + 1):
+        if not cols[x] and start is None:
+            start = x
+        elif cols[x] and start is not None:
+            runs.append((start, x - start))
+            start = None
+    return runs
+
+
+def test_the_caption_at_320x240_shows_its_space():
+    """At 320x240 the caption ``AMMVR 0.4338`` keeps a gap at its space clearly wider
+    than any gap between two letters (Pillow's default font at 10 px drew both 2 px
+    wide: ``AMMVR0.4338``)."""
+    from placement.sim.render import _font
+
+    font = _font(240)
+    runs = _blank_runs(_ink_columns("AMMVR 0.4338", font))
+    end_of_word = np.flatnonzero(_ink_columns("AMMVR", font))[-1]
+    (space,) = [r for r in runs if r[0] == end_of_word + 1]
+    letters = [length for r in runs if r != space for length in [r[1]]]
+    assert space[1] >= 4 and space[1] >= max(letters) + 2, (space, letters)
+
+
+def test_a_long_pane_caption_is_wrapped_then_shortened_to_the_pane():
+    """The --compare caption of a 320x240 frame (two 160 px panes): broken after its
+    label, the label cut in the middle, every line within the pane by its text extent."""
+    from PIL import Image, ImageDraw
+
+    from placement.cli.render import _pane_label
+    from placement.sim.render import _font, fit_caption
+
+    font = _font(240)
+    draw = ImageDraw.Draw(Image.new("L", (1, 1)))
+    room = 160 - 3 * max(2, 240 // 120)
+    text = "pipe_weld_puma560.ga.seed0: AMMVR 0.4338"
+    assert draw.textlength(text, font=font) > room  # the case to fix
+    lines = fit_caption(text, font, room)
+    assert len(lines) == 2 and lines[1] == "AMMVR 0.4338"
+    assert lines[0].startswith("pipe_") and lines[0].endswith("seed0:") and "\u2026" in lines[0]
+    assert all(draw.textlength(line, font=font) <= room for line in lines)
+    assert fit_caption("before: AMMVR 0.4338", font, room) == ["before: AMMVR 0.4338"]
+    short = f"{_pane_label('pipe_weld_puma560.ga.seed0', 'pipe_weld_puma560')}: AMMVR 0.4338"
+    assert short == "ga.seed0: AMMVR 0.4338"
+    assert all(draw.textlength(line, font=font) <= room for line in fit_caption(short, font, room))
+    assert _pane_label("other_scene.ga.seed0", "pipe_weld_puma560") == "other_scene.ga.seed0"
