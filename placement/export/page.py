@@ -198,10 +198,12 @@ def checks_section(report: Mapping[str, Any], where: str) -> str:
 
 def runner_ups_section(result: Mapping[str, Any] | None) -> str:
     """The best placements of other basins (a result's ``runner_ups``)."""
-    ups = [] if result is None else [u for u in result.get("runner_ups") or [] if u]
+    if result is None:
+        return "<h2>Runner-ups</h2><p>None: a scene's own placement (no search was run).</p>"
+    ups = [u for u in result.get("runner_ups") or [] if u]
     if not ups:
         return "<h2>Runner-ups</h2><p>None: the search found no other basin.</p>"
-    best = float(result.get("ammvr") or 0.0) if result is not None else 0.0
+    best = float(result.get("ammvr") or 0.0)
     rows = []
     for i, u in enumerate(ups):
         try:
