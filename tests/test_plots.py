@@ -11,6 +11,7 @@ import pytest
 
 from placement.cli.main import main
 from placement.errors import ArgumentError
+from placement.fitness.cycle_time import joint_accel_limits
 from placement.fitness.evaluation import evaluate, evaluate_at
 from placement.scene.result import save_result
 from placement.scene.scene import load_scene
@@ -28,6 +29,7 @@ EXPECTED = {
     "convergence.png",
     "joint_angles.png",
     "joint_speeds.png",
+    "joint_accelerations.png",
     "max_min_variation.png",
     "tcp_speed.png",
     "twist.png",
@@ -125,15 +127,45 @@ def test_the_joint_figures_plot_the_dense_profile_of_each_placement(drawn):
     assert checked == 2 * scene.robot.n * len(evals) == 24
 
 
+def test_the_acceleration_figure_plots_the_derivative_of_the_speeds(drawn):
+    """Joint j's acceleration panel holds d(qdot_j)/dt [deg/s^2] of the dense profile:
+    compared with finite differences of the plotted speeds away from the nodes (where
+    the C1 spline's acceleration jumps). Fails on another joint, radians or a lost s_dot."""
+    scene, _, figures, _, evals = drawn
+    axes = [ax for ax in figures["joint_accelerations.png"].axes if ax.get_visible()]
+    checked = 0
+    for ev in evals.values():
+        d = ev.dense
+        t = plots._time(scene, d.s)
+        fd = np.degrees(np.gradient(d.qdot, t, axis=0))
+        s_nodes = np.array([n.s for n in ev.nodes])
+        far = np.min(np.abs(d.s[:, None] - s_nodes[None]), axis=1) > 3 * np.diff(d.s).max()
+        far[[0, -1]] = False
+        assert far.sum() > len(d.s) // 2
+        for j, ax in enumerate(axes):
+            (series,) = [
+                y
+                for y in _ydata(ax)
+                if y.shape == d.s.shape
+                and np.allclose(y[far], fd[far, j], rtol=1e-3, atol=1e-3 * np.abs(fd[:, j]).max())
+            ]
+            assert series.shape == d.s.shape
+            checked += 1
+    assert checked == len(evals) * scene.robot.n
+
+
 def test_the_joint_figures_draw_the_limits_within_their_axes(drawn):
     """Fig. 11-12: each joint's range [deg] and its speed limit +-v_max [deg/s] as lines
     the axes show, named in the legend; fails if a limit is missing, in radians, or off
     the axes' range."""
     scene, _, figures, _, _ = drawn
     robot = scene.robot
+    accel = joint_accel_limits(robot)
+    assert accel is not None  # the shipped PUMA states them
     bounds = {
         "joint_angles.png": (robot.lower, robot.upper, "joint range"),
         "joint_speeds.png": (-robot.speed_limits, robot.speed_limits, "speed limit"),
+        "joint_accelerations.png": (-accel, accel, "acceleration limit"),
     }
     checked = 0
     for name, (lower, upper, label) in bounds.items():
@@ -146,7 +178,7 @@ def test_the_joint_figures_draw_the_limits_within_their_axes(drawn):
                 checked += 1
             texts = [t.get_text() for t in ax.get_legend().get_texts()]
             assert texts.count(label) == 1, (name, j, texts)
-    assert checked == 2 * 2 * robot.n
+    assert checked == 3 * 2 * robot.n
 
 
 def test_the_convergence_legend_names_the_feasible_share(drawn):
@@ -241,7 +273,7 @@ def test_cli_plot_scene_and_result(result, tmp_path, capsys):
     out = tmp_path / "scene_figs"
     assert main(["plot", str(PIPE), "-o", str(out)]) == 0
     printed = capsys.readouterr().out
-    assert printed.count("wrote") == 7  # no history, one placement
+    assert printed.count("wrote") == 8  # no history, one placement
     _assert_images(sorted(out.glob("*.png")))
     path = tmp_path / "res.json"
     save_result(path, res)

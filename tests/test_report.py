@@ -40,7 +40,7 @@ from conftest import ROOT
 PIPE = ROOT / "scenes" / "pipe_weld_puma560.yaml"
 DQ = np.array([0.0, 0.0, 0.0, 0.3, -0.2, 0.0])
 CHROMIUM = "/usr/bin/chromium"
-FIGURES = 8  # deviation, MVR, convergence, joint angles and speeds, variation, TCP, twist
+FIGURES = 9  # deviation, MVR, convergence, joint q, qdot, qddot, variation, TCP, twist
 STILLS = len(page_module.STILLS)
 SMALL = (160, 120)
 

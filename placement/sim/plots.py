@@ -16,6 +16,7 @@ file                              content                                     pa
                                   (results with a ``history`` only)
 ``joint_angles.png``              q_i(t) [deg], placements overlaid           Fig. 11
 ``joint_speeds.png``              q_dot_i(t) [deg/s], placements overlaid     Fig. 12
+``joint_accelerations.png``       q_ddot_i(t) [deg/s^2] of the timed spline   (beyond)
 ``max_min_variation.png``         max - min of each joint's angle and speed,  Fig. 13
                                   and their sums, as bars
 ``tcp_speed.png``                 |v|(t) [m/s] and |omega|(t) [deg/s]         Fig. 14
@@ -36,8 +37,10 @@ from matplotlib.figure import Figure
 
 from placement.errors import ArgumentError, ResultError
 from placement.files import atomic_path
+from placement.fitness.cycle_time import joint_accel_limits
 from placement.fitness.evaluation import Evaluation, evaluate, evaluate_at
 from placement.fitness.problem import Problem
+from placement.fitness.trajectory import SplineTrajectory
 from placement.geometry.pose import Pose
 
 COLORS = ("#d1495b", "#00798c", "#edae49", "#30638e")
@@ -153,6 +156,19 @@ def plot_convergence(history: Mapping[str, Any], out: Path, title: str = "") -> 
     return _save(fig, out / "convergence.png")
 
 
+def _series(scene: Problem, ev: Evaluation, key: str) -> tuple[np.ndarray, np.ndarray]:
+    """t [s] and a joint quantity (M, n) at the dense profile's arc lengths: ``q`` [rad]
+    or ``qdot`` [rad/s] as the profile holds them, ``qddot`` [rad/s^2] from the timed
+    spline through the nodes (:class:`~placement.fitness.trajectory.SplineTrajectory`,
+    the one the replay plays and validate checks)."""
+    d = ev.dense
+    t = _time(scene, d.s)
+    if key != "qddot":
+        return t, np.asarray(getattr(d, key))
+    spline = SplineTrajectory(list(ev.nodes), scene.path.length, scene.speed_law)
+    return t, spline.at_time(t)[2]
+
+
 def _joint_grid(
     scene: Problem,
     evals: Mapping[str, Evaluation],
@@ -171,13 +187,13 @@ def _joint_grid(
     fig = Figure(figsize=(9, 2.0 * rows + 0.8), layout="constrained")
     axes = np.atleast_1d(fig.subplots(rows, 2, sharex=True)).ravel()
     for (label, ev), c in zip(evals.items(), COLORS, strict=False):
-        d = ev.dense
-        t = _time(scene, d.s)
-        values = np.degrees(getattr(d, key))
+        t, values = _series(scene, ev, key)
+        values = np.degrees(values)
         for j in range(n):
             extra = ""
             if limits is not None:
-                extra = f", max {np.max(np.abs(values[:, j])) / np.degrees(limits[j]):.0%} of limit"
+                share = np.max(np.abs(values[:, j])) / np.degrees(limits[j])
+                extra = f", max {share:.0%} of limit"
             axes[j].plot(t, values[:, j], color=c, label=f"{label}{extra}")
     for j in range(n):
         if bounds is not None:
@@ -225,6 +241,23 @@ def plot_joint_speeds(scene: Problem, evals: Mapping[str, Evaluation], out: Path
         out / "joint_speeds.png",
         limits=v,
         bounds=(-v, v, "speed limit"),
+    )
+
+
+def plot_joint_accelerations(scene: Problem, evals: Mapping[str, Evaluation], out: Path) -> Path:
+    """Joint accelerations along the trajectory (beyond the paper: the spline is C1, so
+    they jump at the nodes), with the model's ``joint_accel_limits`` as lines when it
+    has them."""
+    a = joint_accel_limits(scene.robot)
+    return _joint_grid(
+        scene,
+        evals,
+        "qddot",
+        "[deg/s²]",
+        "joint accelerations (steps at the nodes: the spline is C1)",
+        out / "joint_accelerations.png",
+        limits=a,
+        bounds=None if a is None else (-a, a, "acceleration limit"),
     )
 
 
@@ -355,6 +388,7 @@ def plot_placements(
     files += [
         plot_joint_angles(scene, evals, out),
         plot_joint_speeds(scene, evals, out),
+        plot_joint_accelerations(scene, evals, out),
         plot_max_min_variation(scene, evals, out),
         plot_tcp_speed(scene, evals, out),
         plot_twist(scene, evals, out),
