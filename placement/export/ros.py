@@ -12,6 +12,7 @@ description). ``.xacro``: a macro ``placement_base`` with the origin as properti
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
+from collections.abc import Iterable
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
@@ -24,8 +25,8 @@ MACRO = "placement_base"
 """The xacro macro's name."""
 
 
-def _numbers(values: object) -> str:
-    return " ".join(repr(float(v)) for v in values)  # type: ignore[attr-defined]
+def _numbers(values: Iterable[float]) -> str:
+    return " ".join(repr(float(v)) for v in values)
 
 
 def origin_attributes(frame: BaseFrame) -> dict[str, str]:
