@@ -16,6 +16,7 @@ file                              content                                     pa
                                   (results with a ``history`` only)
 ``joint_angles.png``              q_i(t) [deg], placements overlaid           Fig. 11
 ``joint_speeds.png``              q_dot_i(t) [deg/s], placements overlaid     Fig. 12
+``joint_accelerations.png``       q_ddot_i(t) [deg/s^2] of the timed spline   (beyond)
 ``max_min_variation.png``         max - min of each joint's angle and speed,  Fig. 13
                                   and their sums, as bars
 ``tcp_speed.png``                 |v|(t) [m/s] and |omega|(t) [deg/s]         Fig. 14
@@ -36,8 +37,10 @@ from matplotlib.figure import Figure
 
 from placement.errors import ArgumentError, ResultError
 from placement.files import atomic_path
+from placement.fitness.cycle_time import joint_accel_limits
 from placement.fitness.evaluation import Evaluation, evaluate, evaluate_at
 from placement.fitness.problem import Problem
+from placement.fitness.trajectory import SplineTrajectory
 from placement.geometry.pose import Pose
 
 COLORS = ("#d1495b", "#00798c", "#edae49", "#30638e")
@@ -130,6 +133,7 @@ def plot_convergence(history: Mapping[str, Any], out: Path, title: str = "") -> 
     ax.plot(gen, best, color=COLORS[1], label="best AMMVR")
     if mean.size == best.size:
         ax.plot(gen, mean, color=COLORS[0], lw=0.8, label="mean fitness")
+    handles, labels = ax.get_legend_handles_labels()
     share = history.get("feasible_share")
     if share is not None and len(share) == best.size:
         ax2 = ax.twinx()
@@ -139,15 +143,30 @@ def plot_convergence(history: Mapping[str, Any], out: Path, title: str = "") -> 
             color="0.6",
             lw=0.6,
             ls="--",
-            label="feasible share",
+            label="feasible share (right axis)",
         )
         ax2.set_ylabel("feasible share", color="0.4")
         ax2.set_ylim(0, 1.05)
+        more = ax2.get_legend_handles_labels()  # the twin's line joins the one legend
+        handles, labels = handles + more[0], labels + more[1]
     ax.set_xlabel("generation")
     ax.set_ylabel("AMMVR")
     ax.set_title(title or "AMMVR through the generations")
-    ax.legend(fontsize=8, loc="lower right")
+    ax.legend(handles, labels, fontsize=8, loc="lower right")
     return _save(fig, out / "convergence.png")
+
+
+def _series(scene: Problem, ev: Evaluation, key: str) -> tuple[np.ndarray, np.ndarray]:
+    """t [s] and a joint quantity (M, n) at the dense profile's arc lengths: ``q`` [rad]
+    or ``qdot`` [rad/s] as the profile holds them, ``qddot`` [rad/s^2] from the timed
+    spline through the nodes (:class:`~placement.fitness.trajectory.SplineTrajectory`,
+    the one the replay plays and validate checks)."""
+    d = ev.dense
+    t = _time(scene, d.s)
+    if key != "qddot":
+        return t, np.asarray(getattr(d, key))
+    spline = SplineTrajectory(list(ev.nodes), scene.path.length, scene.speed_law)
+    return t, spline.at_time(t)[2]
 
 
 def _joint_grid(
@@ -158,21 +177,32 @@ def _joint_grid(
     title: str,
     file: Path,
     limits: np.ndarray | None = None,
+    bounds: tuple[np.ndarray, np.ndarray, str] | None = None,
 ) -> Path:
+    """One panel per joint, placements overlaid; ``limits`` [rad/s] adds each one's
+    share of its limit to the legend; ``bounds`` (lower, upper [rad or rad/s], label)
+    draws them as dashed lines (the axes then hold them)."""
     n = scene.robot.n
     rows = (n + 1) // 2
     fig = Figure(figsize=(9, 2.0 * rows + 0.8), layout="constrained")
     axes = np.atleast_1d(fig.subplots(rows, 2, sharex=True)).ravel()
     for (label, ev), c in zip(evals.items(), COLORS, strict=False):
-        d = ev.dense
-        t = _time(scene, d.s)
-        values = np.degrees(getattr(d, key))
+        t, values = _series(scene, ev, key)
+        values = np.degrees(values)
         for j in range(n):
             extra = ""
             if limits is not None:
-                extra = f", max {np.max(np.abs(values[:, j])) / np.degrees(limits[j]):.0%} of limit"
+                share = np.max(np.abs(values[:, j])) / np.degrees(limits[j])
+                extra = f", max {share:.0%} of limit"
             axes[j].plot(t, values[:, j], color=c, label=f"{label}{extra}")
     for j in range(n):
+        if bounds is not None:
+            lower, upper, what = bounds
+            for k, v in enumerate((lower[j], upper[j])):
+                if np.isfinite(v):
+                    axes[j].axhline(
+                        np.degrees(v), color="k", ls="--", lw=0.8, label=what if k == 0 else None
+                    )
         axes[j].set_ylabel(f"joint {j + 1} {ylabel}")
         axes[j].legend(fontsize=6)
         axes[j].grid(alpha=0.3)
@@ -185,12 +215,23 @@ def _joint_grid(
 
 
 def plot_joint_angles(scene: Problem, evals: Mapping[str, Evaluation], out: Path) -> Path:
-    """Fig. 11: joint angles along the trajectory, placements overlaid."""
-    return _joint_grid(scene, evals, "q", "[deg]", "joint angles", out / "joint_angles.png")
+    """Fig. 11: joint angles along the trajectory, placements overlaid, with the ranges."""
+    robot = scene.robot
+    return _joint_grid(
+        scene,
+        evals,
+        "q",
+        "[deg]",
+        "joint angles",
+        out / "joint_angles.png",
+        bounds=(robot.lower, robot.upper, "joint range"),
+    )
 
 
 def plot_joint_speeds(scene: Problem, evals: Mapping[str, Evaluation], out: Path) -> Path:
-    """Fig. 12: joint speeds along the trajectory, with each one's share of its limit."""
+    """Fig. 12: joint speeds along the trajectory, with each one's share of its limit
+    and the limits +-v_max (Eq. 16) as lines."""
+    v = scene.robot.speed_limits
     return _joint_grid(
         scene,
         evals,
@@ -198,7 +239,25 @@ def plot_joint_speeds(scene: Problem, evals: Mapping[str, Evaluation], out: Path
         "[deg/s]",
         "joint speeds",
         out / "joint_speeds.png",
-        limits=scene.robot.speed_limits,
+        limits=v,
+        bounds=(-v, v, "speed limit"),
+    )
+
+
+def plot_joint_accelerations(scene: Problem, evals: Mapping[str, Evaluation], out: Path) -> Path:
+    """Joint accelerations along the trajectory (beyond the paper: the spline is C1, so
+    they jump at the nodes), with the model's ``joint_accel_limits`` as lines when it
+    has them."""
+    a = joint_accel_limits(scene.robot)
+    return _joint_grid(
+        scene,
+        evals,
+        "qddot",
+        "[deg/s²]",
+        "joint accelerations (steps at the nodes: the spline is C1)",
+        out / "joint_accelerations.png",
+        limits=a,
+        bounds=None if a is None else (-a, a, "acceleration limit"),
     )
 
 
@@ -329,6 +388,7 @@ def plot_placements(
     files += [
         plot_joint_angles(scene, evals, out),
         plot_joint_speeds(scene, evals, out),
+        plot_joint_accelerations(scene, evals, out),
         plot_max_min_variation(scene, evals, out),
         plot_tcp_speed(scene, evals, out),
         plot_twist(scene, evals, out),
