@@ -363,9 +363,10 @@ class SplineCurve(Curve):
     """C2 cubic spline through waypoints, re-parametrized exactly by arc length.
 
     The spline is scipy's CubicSpline on the chord-length parameter u (natural end
-    conditions, or periodic when ``closed``). s(u) is tabulated at 8 sub-intervals per piece
-    by 16-point Gauss-Legendre quadrature; s -> u is inverted by cubic Hermite interpolation
-    of that table followed by Newton steps on the quadrature, so |dp/ds| = 1 to rounding.
+    conditions by default, or ``end_conditions``; periodic when ``closed``). s(u) is
+    tabulated at 8 sub-intervals per piece by 16-point Gauss-Legendre quadrature; s -> u is
+    inverted by cubic Hermite interpolation of that table followed by Newton steps on the
+    quadrature, so |dp/ds| = 1 to rounding.
 
     ``breakpoints()`` adds the inflection points: where the signed curvature in the
     best-fit plane of the waypoints changes sign (the paper approximates convex and concave
@@ -374,11 +375,16 @@ class SplineCurve(Curve):
     Args:
         waypoints: Points [m], shape (n, 3), n >= 3, no two consecutive ones equal.
         closed: Close the loop back to the first waypoint with a periodic spline.
+        end_conditions: scipy's ``bc_type`` of an open spline: 'natural' (zero curvature
+            at the ends, the default) or 'not-a-knot' (the end curvature of the data: the
+            better fit to points sampled from a curve, :mod:`placement.path.pose_file`).
     """
 
     _N_SUB = 8
 
-    def __init__(self, waypoints: ArrayLike, closed: bool = False) -> None:
+    def __init__(
+        self, waypoints: ArrayLike, closed: bool = False, end_conditions: str = "natural"
+    ) -> None:
         try:
             P = np.asarray(waypoints, dtype=float)
         except (TypeError, ValueError):  # strings, ragged lists
@@ -391,6 +397,10 @@ class SplineCurve(Curve):
             )
         self.waypoints = P.copy()
         self.closed = bool(closed)
+        if end_conditions not in ("natural", "not-a-knot"):
+            raise ArgumentError(
+                "end_conditions", f"unknown {end_conditions!r}", "use 'natural' or 'not-a-knot'"
+            )
         if self.closed:
             if np.linalg.norm(P[-1] - P[0]) < MIN_LENGTH:
                 P = P[:-1]
@@ -409,7 +419,7 @@ class SplineCurve(Curve):
                 f"remove one of them or keep consecutive points >= {MIN_LENGTH:g} m apart",
             )
         u = np.concatenate([[0.0], np.cumsum(chords)])
-        cs = CubicSpline(u, P, axis=0, bc_type="periodic" if self.closed else "natural")
+        cs = CubicSpline(u, P, axis=0, bc_type="periodic" if self.closed else end_conditions)
         self._x = cs.x  # knots (n_pieces + 1,)
         self._c = np.moveaxis(cs.c, 0, 1)  # (n_pieces, 4, 3), highest power first
         n_pc = self._c.shape[0]

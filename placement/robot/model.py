@@ -11,14 +11,16 @@ import numpy as np
 from placement.errors import RobotModelError
 from placement.robot.urdf import (
     SPEED_LIMITS_NUMERIC,
+    ModelOptions,
     ToolFrame,
     is_urdf,
     mujoco_message,
+    prepared_robot_spec,
     robot_spec,
     root_link,
 )
 
-__all__ = ["SPEED_LIMITS_NUMERIC", "Robot", "ToolFrame"]
+__all__ = ["SPEED_LIMITS_NUMERIC", "ModelOptions", "Robot", "ToolFrame"]
 
 
 @dataclass(frozen=True)
@@ -43,6 +45,8 @@ class Robot:
         torque_limits: Symmetric joint-torque limits [N m] from ``actuatorfrcrange``
             (a URDF's ``effort``; inf where the model sets none).
         tool: The TCP the scene added as a site (None: the model's own site).
+        options: ROS package folders and locked joints (:class:`ModelOptions`).
+        notes: One-line notes of what was changed to compile the file (inertias balanced).
     """
 
     model_path: Path
@@ -57,11 +61,14 @@ class Robot:
     speed_limits: np.ndarray = field(repr=False)
     torque_limits: np.ndarray = field(repr=False)
     tool: ToolFrame | None = None
+    options: ModelOptions | None = None
+    notes: tuple[str, ...] = ()
 
     def spec(self) -> mujoco.MjSpec:
         """A fresh MjSpec of the robot as :meth:`load` compiled it (URDF completed, the
-        scene's TCP site added), for assembling it into a cell."""
-        return robot_spec(self.model_path, self.tool)
+        scene's TCP site added, packages resolved, joints locked), for assembling it into a
+        cell."""
+        return robot_spec(self.model_path, self.tool, self.options)
 
     @property
     def n(self) -> int:
@@ -108,6 +115,7 @@ class Robot:
         base_body: str | None = None,
         *,
         tool: ToolFrame | None = None,
+        options: ModelOptions | None = None,
     ) -> Robot:
         """Loads an arm from MJCF or URDF (see :mod:`placement.robot.urdf`).
 
@@ -118,6 +126,7 @@ class Robot:
             base_body: Body whose pose is the base pose (default: ``base`` in MJCF, the
                 root link in URDF).
             tool: A TCP to add as a site on a link (for models with no TCP site).
+            options: ROS package folders (``package://`` URIs) and joints to lock.
 
         Raises:
             RobotModelError: With the file and the missing element named, or MuJoCo's
@@ -128,7 +137,8 @@ class Robot:
             raise RobotModelError(f"{path}: robot model file not found")
         if tool is not None:
             site = tool.site
-        spec = robot_spec(path, tool)
+        prepared = prepared_robot_spec(path, tool, options)
+        spec = prepared.spec
         if base_body is None:
             base_body = (root_link(spec) or "base") if is_urdf(path) else "base"
         try:
@@ -190,6 +200,8 @@ class Robot:
             speed_limits=np.zeros(0),
             torque_limits=np.zeros(0),
             tool=tool,
+            options=options,
+            notes=prepared.notes,
         )
         speed = robot.numeric(SPEED_LIMITS_NUMERIC)
         if speed is None or speed.shape != (len(joint_ids),) or np.any(speed <= 0):

@@ -30,6 +30,14 @@ Schema (YAML)::
       # length across the junction (placement.path.orientation.BlendedOrientation)
       speed_law: {type: constant, speed: 1.0}  # optional, see placement.scene.speed_section
 
+    path:                                      # or: the poses of a CSV file (docs/inputs.md)
+      poses: {file: seam.csv, convention: zyx, ignore_columns: [id]}
+      orientation: {...}                       # only when the file has no orientation columns
+
+``poses.file`` is relative to the scene's folder; its columns (``x y z`` | ``x_mm y_mm z_mm``,
+``qw qx qy qz`` | ``a_deg b_deg c_deg`` with ``convention``, ``speed`` | ``speed_mm_s``) and
+the interpolation are described in :mod:`placement.path.pose_file`.
+
 Angles are radians unless the key ends in ``_deg``; lengths are metres unless the key ends
 in ``_mm``; for each quantity give exactly one spelling. Unknown keys are errors (with a
 ``did you mean`` hint). Errors read
@@ -41,6 +49,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -66,6 +75,7 @@ from placement.path.orientation import (
     TangentOrientation,
 )
 from placement.path.path import ToolPath
+from placement.path.pose_file import path_from_table, read_pose_file
 from placement.path.speed_law import SpeedLaw
 from placement.scene.fields import ANGLE, LENGTH, Fields, Units, bound_text, spellings
 from placement.scene.speed_section import SPEED_EXAMPLE, speed_law_from_fields
@@ -122,6 +132,8 @@ BLENDED = ("slerp", "tangent")
 """The orientation types whose rate can jump, and so take a ``blend`` length."""
 
 _SLERP_KEY_KEYS = {"at", "convention", *_ROTATION_KEYS}
+_POSES_KEYS = {"file", "convention", "ignore_columns"}
+POSES_EXAMPLE = "{file: seam.csv, convention: zyx}"
 
 
 def _typed(f: Fields, keys: dict[str, set[str]]) -> str:
@@ -353,19 +365,69 @@ def _law(f: Fields, kind: str, length: float) -> OrientationLaw:
     return f.construct(TangentOrientation, ref, tilt, travel, frenet)
 
 
-def path_from_fields(f: Fields, speed_law: SpeedLaw | None = None) -> ToolPath:
+def _poses_path(f: Fields, speed_law: SpeedLaw | None, folder: Path | None) -> ToolPath:
+    """The path through the poses of ``f``'s ``poses:`` file (:mod:`placement.path.pose_file`)."""
+    if "curve" in f.data:
+        f.fail("poses", "given together with curve", "keep one: curve or poses")
+    pf = f.sub("poses", _POSES_KEYS, example=POSES_EXAMPLE)
+    name = pf.data.get("file")
+    if not isinstance(name, str) or not name:
+        pf.fail("file", "missing", "name the CSV of poses, relative to the scene's folder")
+    file = Path(name) if folder is None else folder / name
+    conv = pf.choice("convention", EULER_CONVENTIONS, None) if "convention" in pf.data else None
+    ignore = pf.data.get("ignore_columns", [])
+    if not isinstance(ignore, list) or not all(isinstance(c, str) for c in ignore):
+        pf.fail("ignore_columns", f"{ignore!r} is not a list of names", "give [id, label]")
+    try:
+        table = read_pose_file(file, conv, ignore)
+    except ValueError as exc:
+        problem, _, fix = str(exc).partition("; fix: ")
+        pf.fail("file", problem, fix or "give a CSV of poses (docs/inputs.md)")
+    orient = None
+    if "orientation" in f.data:
+        if table.quats is not None:
+            f.fail(
+                "orientation",
+                f"given while {name} has orientation columns",
+                "drop orientation: (the file's orientations are followed)",
+            )
+        chords = float(np.linalg.norm(np.diff(table.positions, axis=0), axis=1).sum())
+        orient = _orientation(f.sub("orientation", example=ORIENTATION_EXAMPLE), chords)
+    if table.speeds is not None and speed_law is not None:
+        pf.fail(
+            "file",
+            f"{name} has a speed column and the scene a speed law too",
+            "drop the file's speed column or the scene's speed:",
+        )
+    try:
+        return path_from_table(table, orient, speed_law)
+    except ValueError as exc:
+        problem, _, fix = str(exc).partition("; fix: ")
+        pf.fail("file", problem, fix or "give a CSV of poses (docs/inputs.md)")
+
+
+def path_from_fields(
+    f: Fields, speed_law: SpeedLaw | None = None, folder: Path | None = None
+) -> ToolPath:
     """Builds a :class:`ToolPath` from the ``path:`` mapping ``f`` (schema in the module docstring).
 
     Args:
         f: The mapping, named and with the file and error type of the scene.
         speed_law: The path's default speed law when the scene gives it elsewhere; it is an
             error to give it both there and as ``speed_law`` in the mapping.
+        folder: The scene's folder, which a relative ``poses.file`` is resolved from.
 
     Raises:
         ValueError: ``f.error``, one line ``<where>.<field>: <problem>; fix: <fix>``, for any
             invalid input, including unknown keys.
     """
-    f.check_keys({"curve", "orientation", "speed_law"})
+    f.check_keys({"curve", "orientation", "speed_law", "poses"})
+    if "poses" in f.data:
+        if "speed_law" in f.data:
+            if speed_law is not None:
+                f.fail("speed_law", "given here and by the scene", "keep only one of the two")
+            speed_law = speed_law_from_fields(f.sub("speed_law", example=SPEED_EXAMPLE))
+        return _poses_path(f, speed_law, folder)
     curve = _curve(f.sub("curve", example=CURVE_EXAMPLE))
     orient = _orientation(f.sub("orientation", example=ORIENTATION_EXAMPLE), curve.length)
     if "speed_law" in f.data:
@@ -376,7 +438,10 @@ def path_from_fields(f: Fields, speed_law: SpeedLaw | None = None) -> ToolPath:
 
 
 def path_from_dict(
-    d: Mapping[str, Any], where: str = "path", speed_law: SpeedLaw | None = None
+    d: Mapping[str, Any],
+    where: str = "path",
+    speed_law: SpeedLaw | None = None,
+    folder: Path | None = None,
 ) -> ToolPath:
     """Builds a :class:`ToolPath` from a scene-file mapping (schema in the module docstring).
 
@@ -385,9 +450,11 @@ def path_from_dict(
         where: Dotted name of the mapping in the scene, used in error messages.
         speed_law: The path's default speed law when the scene gives it elsewhere; it is an
             error to give it both here and as ``speed_law`` in ``d``.
+        folder: The scene's folder, which a relative ``poses.file`` is resolved from (None:
+            the working folder).
 
     Raises:
         SceneError: A ``ValueError``, ``"<where>.<field>: <problem>; fix: <fix>"`` (without
             the file, which the caller adds) for any invalid input, including unknown keys.
     """
-    return path_from_fields(Fields(None, where, d, example=PATH_EXAMPLE), speed_law)
+    return path_from_fields(Fields(None, where, d, example=PATH_EXAMPLE), speed_law, folder)

@@ -10,6 +10,8 @@ A scene is a YAML file (keys below; lengths in m, angles in rad unless a key end
       base_body: base                       # body whose pose is the base (default base)
       ik: analytic                          # analytic (a closed-form family) | newton (any arm)
       tcp: {link: tool0, pos: [0, 0, 0.1]}  # a TCP site on a link (URDF, or no tcp site)
+      packages: {xarm_description: ../ros/xarm_description}  # package:// folders (URDF)
+      locked_joints: {joint7: 0.0}          # extra joints fixed [rad] (docs/inputs.md)
     path: {curve: {...}, orientation: {...}}    # see placement.scene.path_section
     speed: {type: constant, duration: 5.0}      # see placement.scene.speed_section
     tolerance: {position_mm: 1.0, orientation_deg: 0.1}
@@ -61,7 +63,7 @@ from placement.path.path import ToolPath
 from placement.path.speed_law import SpeedLaw
 from placement.robot.ik import FAMILY_NUMERICS, analytic_ik, ik_family
 from placement.robot.model import Robot
-from placement.robot.urdf import ToolFrame
+from placement.robot.urdf import ModelOptions, ToolFrame
 from placement.scene.cell_section import workcell_from_dict
 from placement.scene.fields import ANGLE, LENGTH, Fields, show, spellings
 from placement.scene.joint_margin import narrowed
@@ -168,19 +170,28 @@ def _path_entries(file: Path, raw: dict[str, Any], top: Fields) -> list[_PathEnt
         own = {k: item[k] for k in ("name", "speed", "tolerance") if k in item and where != "path"}
         core = {k: v for k, v in item.items() if k not in own}
         for key in ("speed", "tolerance"):
-            if key not in own and key not in raw:
+            # A pose file's speed column may stand for the speed: section (checked below).
+            if key not in own and key not in raw and not (key == "speed" and "poses" in core):
                 alt = "" if where == "path" else f", or give {where}.{key}"
                 top.fail(key, "missing", f"add a '{key}:' section{alt}")
         speed_where = f"{where}.speed" if "speed" in own else "speed"
         speed_data = own.get("speed", raw.get("speed"))
         try:
-            speed_law = speed_law_from_dict(speed_data, where=speed_where)
+            speed_law = None if speed_data is None else speed_law_from_dict(speed_data, speed_where)
         except (ValueError, TypeError, KeyError) as exc:
             raise SceneError(f"{file}: {one_line(exc)}") from None
         try:
-            path = path_from_dict(core, where=where, speed_law=speed_law)
+            path = path_from_dict(core, where=where, speed_law=speed_law, folder=file.parent)
         except (ValueError, TypeError, KeyError) as exc:
             raise SceneError(f"{file}: {one_line(exc)}") from None
+        if speed_law is None:
+            if path.speed_law is None:
+                top.fail(
+                    "speed",
+                    "missing",
+                    f"add a 'speed:' section, or a speed column to {where}.poses.file",
+                )
+            speed_law, speed_data = path.speed_law, {}
         check_timing(_fields(file, speed_where, speed_data, None), path.speed_law, path.length)
         if "tolerance" in own:
             tolerance = _tolerance(file, f"{where}.tolerance", own["tolerance"])
@@ -229,6 +240,23 @@ def _check_base_distance(bf: Fields, pos: np.ndarray | None, robot: Robot, path:
         )
 
 
+def _model_options(rf: Fields, file: Path) -> ModelOptions | None:
+    """``robot.packages`` (ROS package folders, relative to the scene) and
+    ``robot.locked_joints`` (joint values [rad]), see :mod:`placement.robot.urdf`."""
+    packages, locked = {}, {}
+    if "packages" in rf.data:
+        pf = rf.sub("packages", example="{xarm_description: ../ros/xarm_description}")
+        for name, folder in pf.data.items():
+            if not isinstance(folder, str) or not folder:
+                pf.fail(str(name), f"{folder!r} is not a folder name", "give the package folder")
+            packages[str(name)] = (file.parent / folder).resolve()
+    if "locked_joints" in rf.data:
+        lf = rf.sub("locked_joints", example="{joint7: 0.0}")
+        for name in lf.data:
+            locked[str(name)] = lf.number(str(name), required=True)
+    return ModelOptions.of(packages, locked) if packages or locked else None
+
+
 def load_scene(path: str | Path) -> Scene:
     """Loads and validates a scene file.
 
@@ -258,7 +286,12 @@ def scene_from_dict(raw: Any, file: Path) -> Scene:
         if key not in raw and not (key == "path" and "paths" in raw):
             top.fail(key, "missing", f"add a '{key}:' section (see placement/scene/scene.py)")
 
-    rf = _fields(file, "robot", raw["robot"], {"model", "site", "base_body", "ik", "tcp"})
+    rf = _fields(
+        file,
+        "robot",
+        raw["robot"],
+        {"model", "site", "base_body", "ik", "tcp", "packages", "locked_joints"},
+    )
     if "model" not in rf.data:
         rf.fail("model", "missing", "give the robot's MJCF or URDF file, relative to the scene")
     model_path = (file.parent / str(rf.data["model"])).resolve()
@@ -287,12 +320,14 @@ def scene_from_dict(raw: Any, file: Path) -> Scene:
             rf.fail(
                 "site", "differs from robot.tcp.site", "drop robot.site (robot.tcp names the site)"
             )
+    options = _model_options(rf, file)
     try:
         robot = Robot.load(
             model_path,
             site=str(rf.data.get("site", "tcp")),
             base_body=str(rf.data["base_body"]) if "base_body" in rf.data else None,
             tool=tool,
+            options=options,
         )
     except RobotModelError as exc:
         rf.fail(
@@ -315,7 +350,13 @@ def scene_from_dict(raw: Any, file: Path) -> Scene:
         except RobotModelError as exc:
             rf.fail("ik", str(exc), "fix the model's IK numerics or use ik: newton")
     if robot.n != 6:
-        rf.fail("model", f"the arm has {robot.n} joints", "use a non-redundant 6-joint arm")
+        extra = ", ".join(f"{nm}: 0.0" for nm in robot.joint_names[6:])
+        rf.fail(
+            "model",
+            f"the arm has {robot.n} joints",
+            "use a non-redundant 6-joint arm"
+            + (f", or fix the extra ones with robot.locked_joints: {{{extra}}}" if extra else ""),
+        )
 
     entries = _path_entries(file, raw, top)
     first = entries[0]
