@@ -338,6 +338,8 @@ def cmd_optimize(args: argparse.Namespace) -> int:
     result = Path(args.result) if args.result else default_result(out)
     check_outputs(scene, out, result, force=args.force)
     digest = scene_digest(scene)  # the problem as the search sees it
+    for note in scene.robot.notes:  # what the robot file needed to compile (inertias)
+        print(f"placement: note: {note}", file=sys.stderr)
     if scene.collisions_disabled:
         print(
             f"placement: warning: {scene.file}: collisions: enabled: false, but the cell "

@@ -18,6 +18,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -54,6 +55,8 @@ def _load(path_text: str, force: bool = False) -> tuple[Any, Any, str | None]:
 
     if Path(path_text).suffix.lower() in SCENE_SUFFIXES:
         scene = load_scene(path_text)
+        for robot_note in scene.robot.notes:  # what the robot file needed to compile
+            print(f"placement: note: {robot_note}", file=sys.stderr)
         try:
             placements, note = scene_placements(scene)
         except NoTrajectoryError as exc:

@@ -237,6 +237,34 @@ def _lock_joints(spec: mujoco.MjSpec, path: Path, options: ModelOptions | None) 
         spec.delete(joint)
 
 
+def _unbalanced_links(path: Path) -> list[str]:
+    """The URDF's links whose principal moments of inertia fail A + B >= C (1e-9 relative)."""
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError:
+        return []
+    out = []
+    for link in root.iter("link"):
+        inertia = link.find("inertial/inertia")
+        if inertia is None:
+            continue
+        try:
+            v = {k: float(inertia.get(k, "0")) for k in ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")}
+        except ValueError:
+            continue
+        full = np.array(
+            [
+                [v["ixx"], v["ixy"], v["ixz"]],
+                [v["ixy"], v["iyy"], v["iyz"]],
+                [v["ixz"], v["iyz"], v["izz"]],
+            ]
+        )
+        a, b, c = np.linalg.eigvalsh(full)
+        if a + b < c * (1.0 - 1e-9):
+            out.append(link.get("name", "?"))
+    return out
+
+
 def _balanced(spec: mujoco.MjSpec, path: Path) -> str | None:
     """Turns MuJoCo's ``balanceinertia`` on when the file's inertias fail its triangle
     inequality (A + B >= C), and says so in one line; None when they compile as written.
@@ -249,11 +277,14 @@ def _balanced(spec: mujoco.MjSpec, path: Path) -> str | None:
         if "balanceinertia" not in message:
             return None  # another error: robot_spec's caller reports it
         spec.compiler.balanceinertia = True
-        body = re.search(r"Element name '([^']*)'", message)
-        where = f" (first: link '{body.group(1)}')" if body else ""
+        links = _unbalanced_links(path)
+        if not links:
+            body = re.search(r"Element name '([^']*)'", message)
+            links = [body.group(1)] if body else ["?"]
         return (
-            f"{path.name}: inertias that fail MuJoCo's A + B >= C{where} balanced by MuJoCo's "
-            "balanceinertia (the principal moments are raised to the smallest valid ones)"
+            f"{path.name}: the inertias of links {', '.join(links)} fail A + B >= C; MuJoCo's "
+            "balanceinertia replaced each by the mean of its principal moments (fix the "
+            "URDF's <inertia> to keep the file's values)"
         )
     return None
 

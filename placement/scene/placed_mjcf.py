@@ -53,8 +53,32 @@ def placed_mjcf(scene: Scene, stored: Stored, out_dir: Path) -> str:
         for attr in ("meshdir", "texturedir"):
             d = model.parent / getattr(spec.compiler, attr)
             setattr(spec.compiler, attr, os.path.relpath(d, out_dir.resolve()))
-    # to_xml writes 6 significant digits: restore at least the full base pose.
-    return _with_base_pose(spec.to_xml(), scene.robot.base_body, stored, model)
+    # to_xml writes 6 significant digits: restore the frames of the chain in full (a URDF's
+    # rpy="-1.5708" is off by 1e-6 rad at 6 digits), and the base pose.
+    xml = _exact_frames(spec.to_xml(), spec)
+    return _with_base_pose(xml, scene.robot.base_body, stored, model)
+
+
+def _exact_frames(xml: str, spec: mujoco.MjSpec) -> str:
+    """``xml`` with the pos/quat of each named body and site in full precision (from
+    ``spec``, whose frames are quaternions after a URDF's or to_xml's parse)."""
+    for kind, items in (("body", spec.bodies), ("site", spec.sites)):
+        for item in items:
+            if not item.name or item.name == "world":
+                continue
+            if getattr(item, "alt", None) is not None and (
+                item.alt.type != mujoco.mjtOrientation.mjORIENTATION_QUAT
+            ):
+                continue  # an euler/axisangle frame: to_xml wrote it as given
+            tag = re.search(rf'<{kind}\b[^>]*\bname="{re.escape(item.name)}"[^>]*?/?>', xml)
+            if tag is None:
+                continue
+            t = re.sub(r'\s(pos|quat)="[^"]*"', "", tag.group(0))
+            exact = f' pos="{" ".join(map(repr, map(float, item.pos)))}"'
+            exact += f' quat="{" ".join(map(repr, map(float, item.quat)))}"'
+            t = t.replace(f'name="{item.name}"', f'name="{item.name}"{exact}', 1)
+            xml = xml[: tag.start()] + t + xml[tag.end() :]
+    return xml
 
 
 def _with_base_pose(xml: str, base_body: str, stored: Stored, model: Path) -> str:

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import copy
 import math
+from pathlib import Path
 from typing import Any
 
 import mujoco
@@ -23,7 +24,8 @@ import numpy as np
 from placement.fitness.collision import REPLAY_STEP, CollisionChecker
 from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
-from placement.geometry.rotations import mat_angle
+from placement.geometry.rotations import mat_angle, quat_to_mat
+from placement.path.pose_file import given_poses
 from placement.robot.kinematics import MujocoKinematics
 from placement.robot.model import Robot
 from placement.sim.report import CheckResult
@@ -91,11 +93,40 @@ def fraction_check(
     return CheckResult(name, passed, figures, message)
 
 
+def _given_pose_deviation(
+    scene: Problem, kin: MujocoKinematics, base: Pose, traj: Any
+) -> dict[str, Any] | None:
+    """The TCP against the poses of the scene's pose file (at their arc lengths), or None
+    for a path that is not from a pose file (:func:`placement.path.pose_file.given_poses`)."""
+    g = given_poses(scene.path)
+    if g is None or traj is None:
+        return None
+    q = traj.at_time(np.asarray(scene.speed_law.time(g.s, scene.path.length)))[0]
+    actual = kin.forward(q, base)
+    dp = np.linalg.norm(actual.pos - g.positions, axis=-1)
+    do = np.zeros(len(dp)) if g.quats is None else mat_angle(quat_to_mat(g.quats), actual.rot)
+    ip, io = int(np.argmax(dp)), int(np.argmax(do))
+    return {
+        "file": str(g.file),
+        "poses": len(dp),
+        "max_position_deviation": float(dp[ip]),
+        "row_max_position_deviation": int(g.rows[ip]),
+        "max_orientation_deviation": float(do[io]),
+        "row_max_orientation_deviation": int(g.rows[io]),
+    }
+
+
 def path_deviation(
-    scene: Problem, kin: MujocoKinematics, base: Pose, times: np.ndarray, q: np.ndarray
+    scene: Problem,
+    kin: MujocoKinematics,
+    base: Pose,
+    times: np.ndarray,
+    q: np.ndarray,
+    traj: Any = None,
 ) -> CheckResult:
     """The TCP by forward kinematics (the base at its pose) against X_d(s(t)): max position
-    distance and geodesic orientation angle against the scene's tolerance."""
+    distance and geodesic orientation angle against the scene's tolerance; for a path from
+    a pose file, also at the file's poses (``traj`` evaluated there)."""
     s = scene.speed_law.arc_length(times, scene.path.length)
     actual = kin.forward(q, base)
     pos, quat = scene.path.pose(s)
@@ -117,6 +148,21 @@ def path_deviation(
         f"max {dp[ip] * 1e3:.4f} mm of {tol.position * 1e3:g} mm (t={times[ip]:.3f} s), "
         f"{DEG * do[io]:.4f} deg of {DEG * tol.orientation:g} deg (t={times[io]:.3f} s)"
     )
+    given = _given_pose_deviation(scene, kin, base, traj)
+    if given is not None:
+        figures["given_poses"] = given
+        passed = bool(
+            passed
+            and given["max_position_deviation"] <= tol.position
+            and given["max_orientation_deviation"] <= tol.orientation
+        )
+        message += (
+            f"; at the {given['poses']} poses of {Path(given['file']).name}: max "
+            f"{given['max_position_deviation'] * 1e3:.4f} mm (row "
+            f"{given['row_max_position_deviation']}), "
+            f"{DEG * given['max_orientation_deviation']:.4f} deg (row "
+            f"{given['row_max_orientation_deviation']})"
+        )
     return CheckResult("path_deviation", passed, figures, message)
 
 

@@ -128,7 +128,7 @@ def _replay_checks(
     per_s, per_s2 = ("deg/s", checks.DEG), ("deg/s^2", checks.DEG)
     no_accel = f"no limit given (the model has no '{ACCEL_LIMITS_NUMERIC}' numeric)"
     return (
-        checks.path_deviation(scene, kin, base, times, q),
+        checks.path_deviation(scene, kin, base, times, q, traj),
         checks.joint_limits(robot, times, q),
         checks.fraction_check(
             "joint_speed", "q_dot", robot, times, qd, robot.speed_limits, per_s, "max_abs_qdot"
