@@ -200,25 +200,19 @@ def _xarm6_urdf() -> Path | None:
 
 @pytest.mark.skipif(_xarm6_urdf() is None, reason="no xArm6 URDF (pip install pybullet)")
 def test_third_party_xarm6_follows_its_trajectory(tmp_path):
-    """The xArm6 of pybullet's data (UFACTORY's URDF), on a circle that passes every other
-    check: the former servo failed it (28 mm, 1025 % effort on joint1: the base and link1
-    collision hulls overlap 1.3 mm and the simulated contact held joint 1). Two workarounds
-    of the loader's limits in the copy: ``package://`` paths made absolute, and MuJoCo's
-    ``balanceinertia`` (link2's inertia fails the triangle inequality)."""
-    src = _xarm6_urdf()
-    text = src.read_text().replace("package://xarm_description/", f"{src.parent}/xarm_description/")
-    text = text.replace(
-        '<robot name="xarm6">',
-        '<robot name="xarm6"><mujoco><compiler balanceinertia="true" discardvisual="true"/>'
-        "</mujoco>",
-    )
-    (tmp_path / "xarm6.urdf").write_text(text)
+    """The xArm6 of pybullet's data (UFACTORY's URDF), as installed (no edits: the loader
+    resolves its ``package://`` meshes and balances link2's and link3's inertias), on a
+    circle that passes every other check: the former position servo failed it (28 mm,
+    1025 % effort on joint1: the base and link1 collision hulls overlap 1.3 mm and the
+    simulated contact held joint 1; the replay now simulates no contacts, which the
+    ``collisions`` check covers)."""
     raw = yaml.safe_load((DATA / "arm6_scene.yaml").read_text())
     raw["robot"] = {
-        "model": "xarm6.urdf",
+        "model": str(_xarm6_urdf()),
         "ik": "newton",
         "tcp": {"link": "link6", "pos": [0, 0, 0.1]},
     }
     (tmp_path / "xarm.yaml").write_text(yaml.safe_dump(raw))
-    _, report = replay(tmp_path / "xarm.yaml")
+    scene, report = replay(tmp_path / "xarm.yaml")
+    assert any("balanceinertia" in n for n in scene.robot.notes)
     assert_follows(report)
