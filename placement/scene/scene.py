@@ -330,8 +330,11 @@ def scene_from_dict(raw: Any, file: Path) -> Scene:
             options=options,
         )
     except RobotModelError as exc:
+        problem, _, fix = str(exc).partition("; fix: ")  # the loader's own fix, when it has one
         rf.fail(
-            "model", str(exc), "fix the model or the robot.site / robot.base_body / robot.tcp keys"
+            "model",
+            problem,
+            fix or "fix the model or the robot.site / robot.base_body / robot.tcp keys",
         )
     ik = str(rf.data.get("ik", "analytic" if ik_family(robot) is not None else "newton"))
     if ik not in IK_SOLVERS:
