@@ -231,3 +231,37 @@ def test_the_write_back_rewrites_the_pose_file_for_another_folder(tmp_path, samp
     assert same_files(raw, src, moved, out) and not same_files(raw, src, raw, out)
     a, b = load_scene(src), load_scene(out)
     np.testing.assert_array_equal(a.path.position(a.path.length), b.path.position(b.path.length))
+
+
+def test_paths_entries_take_pose_files_and_the_digest_covers_them(tmp_path):
+    """Two ``paths:`` entries on one pose file: both read, both rewritten on write-back,
+    and the scene's digest changes with the file's bytes."""
+    from placement.scene.digest import scene_digest
+
+    raw = yaml.safe_load(ARM6.read_text())
+    raw["robot"]["model"] = str(ARM6.parent / raw["robot"]["model"])
+    ang = np.linspace(0.0, 1.5 * np.pi, 20)
+    pts = np.column_stack([0.35 + 0.08 * np.cos(ang), 0.08 * np.sin(ang), np.full(20, 0.15)])
+    (tmp_path / "a").mkdir()
+    write_csv(tmp_path / "a" / "arc.csv", ["x", "y", "z"], pts)
+    orientation = raw["path"].pop("orientation")
+    raw.pop("path")
+    raw["paths"] = [
+        {"name": "first", "poses": {"file": "arc.csv"}, "orientation": orientation},
+        {"name": "again", "poses": {"file": "arc.csv"}, "orientation": orientation},
+    ]
+    src = tmp_path / "a" / "s.yaml"
+    src.write_text(yaml.safe_dump(raw, sort_keys=False))
+    scene = load_scene(src)
+    assert len(scene.other_paths) == 1
+    assert given_poses(scene.other_paths[0].path).file == tmp_path / "a" / "arc.csv"
+    out = tmp_path / "b" / "s.yaml"
+    out.parent.mkdir()
+    lines = src.read_text().splitlines(keepends=True)
+    rewrite_paths(lines, read_yaml(src), src, out)
+    out.write_text("".join(lines))
+    assert [p["poses"]["file"] for p in read_yaml(out)["paths"]] == ["../a/arc.csv"] * 2
+    before = scene_digest(scene)
+    assert scene_digest(load_scene(src)) == before  # the same bytes: the same digest
+    write_csv(tmp_path / "a" / "arc.csv", ["x", "y", "z"], pts + np.array([0.0, 0.0, 0.001]))
+    assert scene_digest(load_scene(src)) != before

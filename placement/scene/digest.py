@@ -3,8 +3,9 @@
 The digest covers the scene's problem: every YAML section except the placement under
 study (``base:``, ``history:``: a write-back changes them, not the problem), and the bytes
 of the model files it names (the robot's MJCF or URDF and the cell's, with the files they
-``<include>``, meshes left out). Two scenes with one digest pose the same problem; a
-result whose stored digest differs was computed for another problem.
+``<include>``, meshes left out) and of the paths' pose files. Two scenes with one digest
+pose the same problem; a result whose stored digest differs was computed for another
+problem.
 """
 
 from __future__ import annotations
@@ -14,6 +15,8 @@ import json
 import re
 from pathlib import Path
 from typing import Any
+
+from placement.path.pose_file import given_poses
 
 PLACEMENT_KEYS = ("base", "history")
 _INCLUDE = re.compile(rb"<include\s+file\s*=\s*[\"']([^\"']+)[\"']")
@@ -54,4 +57,8 @@ def scene_digest(scene: Any) -> str:
     files = [Path(scene.robot.model_path)]
     if scene.workcell.model is not None:
         files.append(Path(scene.workcell.model))
+    for problem in (scene, *scene.other_paths):  # the paths' pose files
+        poses = given_poses(problem.path)
+        if poses is not None:
+            files.append(poses.file)
     return problem_digest(scene.raw, files)

@@ -40,7 +40,8 @@ def _folder(file: Path) -> Path:
 
 
 def _parts(pattern: str) -> list[str]:
-    return pattern.replace("[*]", "[*].").strip(".").split(".")
+    """``[*].poses.file`` -> ``['[*]', 'poses', 'file']``."""
+    return [p for p in pattern.replace("[*]", ".[*].").split(".") if p]
 
 
 def _slots(node: Any, parts: list[str]) -> Iterator[tuple[Any, Any]]:
