@@ -346,3 +346,31 @@ def test_the_pybullet_xarm6_optimizes_to_a_placement_that_validates(tmp_path):
     )  # fmt: skip
     assert check.returncode == 0, check.stdout[-3000:]
     assert "closed_loop          pass" in check.stdout and check.stdout.rstrip().endswith("PASS")
+
+
+def test_a_locked_joint_of_an_mjcf_leaves_its_keyframe_and_actuator(tmp_path):
+    """In an MJCF, a locked joint's keyframe entries and actuator go with it."""
+    from placement.robot.urdf import ModelOptions
+
+    chain = "".join(
+        f'<body name="l{i}" pos="0 0 0.1"><joint name="j{i}" axis="0 {i % 2} {1 - i % 2}" '
+        f'range="-2 2"/><geom size="0.02" mass="0.1"/>'
+        for i in range(1, 8)
+    )
+    motors = "".join(f'<motor name="m{i}" joint="j{i}"/>' for i in range(1, 8))
+    xml = (
+        '<mujoco><custom><numeric name="joint_speed_limits" data="1 1 1 1 1 1"/></custom>'
+        f'<worldbody><body name="base">{chain}<site name="tcp" pos="0 0 0.05"/>'
+        + "</body>"
+        * 8
+        + f"</worldbody><actuator>{motors}</actuator><keyframe>"
+        '<key name="home" qpos="0 0.1 0.2 0.3 0.4 0.5 0.7" ctrl="1 2 3 4 5 6 7"/>'
+        "</keyframe></mujoco>"
+    )
+    (tmp_path / "a7.xml").write_text(xml)
+    robot = Robot.load(tmp_path / "a7.xml", options=ModelOptions.of(locked_joints={"j4": 0.3}))
+    assert robot.joint_names == ["j1", "j2", "j3", "j5", "j6", "j7"]
+    np.testing.assert_allclose(robot.keyframe(), [0.0, 0.1, 0.2, 0.4, 0.5, 0.7])
+    names = [mujoco.mj_id2name(robot.model, mujoco.mjtObj.mjOBJ_ACTUATOR, i) for i in range(6)]
+    assert names == ["m1", "m2", "m3", "m5", "m6", "m7"]
+    np.testing.assert_allclose(robot.model.key_ctrl[0], [1, 2, 3, 5, 6, 7])

@@ -217,6 +217,7 @@ def _lock_joints(spec: mujoco.MjSpec, path: Path, options: ModelOptions | None) 
                 f"{path}: robot.locked_joints.{name}: {value:g} lies outside the joint's range "
                 f"[{lo:g}, {hi:g}]; fix: lock it at a value inside the range"
             )
+        _drop_from_keys_and_actuators(spec, joint)
         body = joint.parent
         axis = np.asarray(joint.axis, dtype=float)
         axis = axis / np.linalg.norm(axis)
@@ -265,6 +266,28 @@ def _unbalanced_links(path: Path) -> list[str]:
     return out
 
 
+def _drop_from_keys_and_actuators(spec: mujoco.MjSpec, joint: mujoco.MjsJoint) -> None:
+    """Removes a joint about to be deleted from the keyframes (its qpos and qvel entries)
+    and deletes the actuators driving it (with their ctrl entries), so an MJCF still
+    compiles without it."""
+    driven = [a for a in spec.actuators if a.target == joint.name]
+    if not spec.keys and not driven:
+        return
+    model = spec.copy().compile()
+    jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, joint.name)
+    qadr, vadr = int(model.jnt_qposadr[jid]), int(model.jnt_dofadr[jid])
+    uids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, a.name) for a in driven]
+    for key in spec.keys:
+        if len(key.qpos) == model.nq:
+            key.qpos = np.delete(np.asarray(key.qpos), qadr)
+        if len(key.qvel) == model.nv:
+            key.qvel = np.delete(np.asarray(key.qvel), vadr)
+        if len(key.ctrl) == model.nu and uids:
+            key.ctrl = np.delete(np.asarray(key.ctrl), uids)
+    for act in driven:
+        spec.delete(act)
+
+
 def _balanced(spec: mujoco.MjSpec, path: Path) -> str | None:
     """Turns MuJoCo's ``balanceinertia`` on when the file's inertias fail its triangle
     inequality (A + B >= C), and says so in one line; None when they compile as written.
@@ -311,8 +334,8 @@ def _prepared(path: Path, options: ModelOptions | None) -> PreparedSpec:
     if urdf:
         spec.compiler.fusestatic = False
     _resolve_meshes(spec, path, options)
+    note = _balanced(spec, path) if urdf else None  # before a lock's compile of a copy
     _lock_joints(spec, path, options)
-    note = _balanced(spec, path) if urdf else None
     return PreparedSpec(spec, (note,) if note else ())
 
 
