@@ -1,7 +1,8 @@
 """The relative file paths a scene holds, rewritten when the scene is written elsewhere.
 
-A scene names its robot and cell models, its ROS package folders (``robot.packages``) and
-its pose files (``path.poses.file``, ``paths[i].poses.file``) relative to its own folder.
+A scene names its robot and cell models, its cell's mesh fixtures
+(``workcell.meshes[i].file``), its ROS package folders (``robot.packages``) and its pose
+files (``path.poses.file``, ``paths[i].poses.file``) relative to its own folder.
 When the write-back writes the scene into another folder (``output`` elsewhere),
 :func:`rewrite_paths` edits those paths in the text so that they still name the same
 files; :func:`same_files` checks the result. Paths are resolved from the folder of the file
@@ -27,6 +28,7 @@ PATH_FIELDS = (
     ("robot", "model"),
     ("robot", "packages.*"),
     ("workcell", "model"),
+    ("workcell", "meshes[*].file"),
     ("path", "poses.file"),
     ("paths", "[*].poses.file"),
 )
