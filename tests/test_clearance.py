@@ -60,7 +60,7 @@ def test_the_bound_is_below_mujocos_distances(checker):
     np.testing.assert_allclose(bound, cl.bound_numpy(pos, rot, q_mid, delta), atol=1e-9)
     m.geom_margin[checker._collides] = 1.0
     checked = 0
-    tabulated = {(t.g1, t.g2) for t in checker._tables} | {(t.g2, t.g1) for t in checker._tables}
+    tabulated = checker.tables.pairs() | {(b, a) for a, b in checker.tables.pairs()}
     try:
         for i in np.nonzero(bound > 0.0)[0]:
             checker._place(Pose(pos[i], rot[i]))
@@ -79,9 +79,10 @@ def test_the_bound_is_below_mujocos_distances(checker):
     assert checked >= 20
 
 
-def test_the_prefiltered_and_bounded_screens_give_the_plain_screens_verdicts(checker):
+def test_the_screen_gives_the_exact_checks_verdicts_on_seeded_configurations(checker):
     """On seeded configurations near the shipped placement (one-node 'motions' of a
-    candidate each, random bases around it): all three screens agree."""
+    candidate each, random bases around it): the screen (bound first) and the exact
+    check (MuJoCo at every configuration) agree, and the bound spares MuJoCo some."""
     scene = checker.scene
     rng = np.random.default_rng(2)
     n = 120
@@ -92,13 +93,16 @@ def test_the_prefiltered_and_bounded_screens_give_the_plain_screens_verdicts(che
         np.repeat(np.eye(3)[None], n, 0),
     )
     start, stop = np.arange(n), np.arange(n) + 1
-    verdicts = []
-    for prefilter, bounded in ((False, False), (True, False), (False, True)):
-        checker.prefilter, checker.bounded = prefilter, bounded
+    verdicts, checks = [], []
+    for exact in (False, True):
+        checker.exact, checker.exact_checks = exact, 0
         try:
             out = checker.screen(base, s, q, np.zeros_like(q), start, stop)
         finally:
-            checker.prefilter, checker.bounded = False, False
+            checker.exact = False
         verdicts.append([c is not None for c in out])
-    assert verdicts[0] == verdicts[1] == verdicts[2]
-    assert 5 <= sum(verdicts[0]) <= n - 5
+        checks.append(checker.exact_checks)
+    reference = [checker.first_contact(base[i], q[i : i + 1], s[:1]) is not None for i in range(n)]
+    assert verdicts[0] == verdicts[1] == reference
+    assert 5 <= sum(reference) <= n - 5
+    assert checks[0] < checks[1]
