@@ -478,3 +478,87 @@ def test_optimize_warns_once_when_collisions_are_switched_off(tmp_path, capsys):
           "--result", str(tmp_path / "o.json")])  # fmt: skip
     err = capsys.readouterr().err
     assert err.count("collisions: enabled: false, but the cell paper_cell.xml") == 1
+
+
+# ------------------------------------------------------------------ the screen at scale
+
+UR5E = ROOT / "scenes" / "ur5e_dispense.yaml"
+
+
+def test_the_screen_rejects_the_ur5e_grazes_the_ratio_bisection_missed():
+    """Five UR5e candidates of a default optimize whose elbow flange grazes the controller
+    tower between the points the old bisection (``screen_ratio`` 0.25) checked: it
+    accepted them, the full check and validate's replay instants do not."""
+    scene = load_scene(UR5E)
+    checker = CollisionChecker(scene)
+    data = np.load(ROOT / "tests" / "data" / "collision_ur5e_missed.npz")
+    stop = np.cumsum(data["n"])
+    start = stop - data["n"]
+    bases = Pose(data["pos"], data["rot"])
+    screen = checker.screen(bases, data["s"], data["q"], data["dq"], start, stop)
+    for i, (a, b) in enumerate(zip(start, stop, strict=True)):
+        full = checker.full_check(bases[i], data["s"][a:b], data["q"][a:b], data["dq"][a:b])
+        assert full is not None and screen[i] is not None
+        assert (screen[i].geom1, screen[i].geom2) == (full.geom1, full.geom2)
+        assert screen[i].geom2 == "controller_collision"
+    assert len(screen) == 5
+
+
+def _screened_candidates(scene, rows: int, seed: int):
+    """The node arrays the batched evaluator hands its collision screen for seeded
+    decision vectors of the scene's own search box (base mode, floor region, yaw)."""
+    from placement.search.base_modes import make_mode
+
+    config = scene.optimizer
+    mode = make_mode(
+        scene, config.mode, constraints=getattr(config, "constraints", None),
+        floor=getattr(config, "floor", None),
+    )  # fmt: skip
+    rng = np.random.default_rng(seed)
+    cands = mode.candidates(rng.uniform(mode.lower, mode.upper, (rows, len(mode.lower))))
+    evaluator = BatchedEvaluator(scene)
+    calls = []
+    screen = evaluator.checker.screen
+
+    def record(bases, s, q, dq, start, stop):
+        calls.append((bases, s, q, dq, np.asarray(start), np.asarray(stop)))
+        return screen(bases, s, q, dq, start, stop)
+
+    evaluator.checker.screen = record
+    for i in range(0, len(cands.owner), 400):
+        evaluator.evaluate(cands.q_start[i : i + 400], cands.base[i : i + 400])
+    return evaluator.checker, calls
+
+
+def _screen_vs_full(checker, calls) -> tuple[int, int]:
+    """Screen and full check per recorded candidate: (candidates, contacts); asserts equal
+    verdicts."""
+    del checker.__dict__["screen"]  # the recording wrapper
+    n = hits = 0
+    for bases, s, q, dq, start, stop in calls:
+        screen = checker.screen(bases, s, q, dq, start, stop)
+        for i, (a, b) in enumerate(zip(start, stop, strict=True)):
+            full = checker.full_check(bases[i], s[a:b], q[a:b], dq[a:b])
+            assert (screen[i] is None) == (full is None), (i, full, screen[i])
+            n += 1
+            hits += full is not None
+    return n, hits
+
+
+def test_the_screen_gives_the_full_checks_verdicts_on_ur5e_candidates():
+    checker, calls = _screened_candidates(load_scene(UR5E), 12, seed=3)
+    n, hits = _screen_vs_full(checker, calls)
+    assert n >= 20 and 0 < hits < n
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "name", ["ur5e_dispense.yaml", "irb2400_frame_weld.yaml", "pipe_weld_puma560.yaml",
+             "paper_puma560.yaml", "cut_contour_puma560.yaml", "cut_two_holes_puma560.yaml"],
+)  # fmt: skip
+def test_the_screen_gives_the_full_checks_verdicts_at_scale(name):
+    """Thousands of screened candidates per shipped cell (the search's own box)."""
+    scene = load_scene(ROOT / "scenes" / name)
+    checker, calls = _screened_candidates(scene, 4000, seed=4)
+    n, hits = _screen_vs_full(checker, calls)
+    assert n >= 1000 and hits < n, (n, hits)
