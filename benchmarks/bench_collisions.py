@@ -1,25 +1,26 @@
-"""Collision-aware vs collision-blind cost, measured side by side in one run.
+"""Collision-aware vs collision-blind cost per shipped scene, side by side in one run.
 
-Run by hand (not a test):  python benchmarks/bench_collisions.py [--repeats 3]
-Its output is pasted into docs/performance.md.
+Run by hand (not a test):  python benchmarks/bench_collisions.py [--rows 300] [--repeats 2]
+Its output is pasted into docs/performance.md (section "Collisions").
 
-For each shipped scene whose fitness checks collisions:
+For each shipped scene (``scenes/*.yaml``): seeded decision vectors of the scene's own
+search box (its base mode, floor region and yaw range, as ``placement optimize`` draws
+them), turned into candidates (every IK branch that starts within the joint ranges) and
+scored by :class:`placement.fitness.batched.BatchedEvaluator` in chunks of 400, three ways
+on the same candidates:
 
-- (a) evaluations per second of :class:`placement.fitness.evaluators.PopulationFitness`
-  (batched evaluator and memo, as a search uses it) on a fixed seeded population: the
-  candidate batches a seeded collision-blind GA run submits, replayed into a fresh
-  evaluator of the blind problem (``collisions=None``) and of the scene as loaded;
-- (b) a whole seeded GA run, ``placement.api.optimize(scene, method="ga", ...)``, blind
-  vs aware, with explicit budgets;
-- the screen's work: candidates screened, MuJoCo configurations per candidate;
-- (a) also per screen of :class:`placement.fitness.collision.CollisionChecker`, side by
-  side: ``mujoco`` (bisection with MuJoCo alone, the default), ``prefilter`` (the sphere
-  bound of :mod:`placement.fitness.clearance` skips MuJoCo where it clears the margin)
-  and ``bounded`` (pieces of motion certified by the bound, MuJoCo on the rest), with
-  whether their verdicts agree.
+- ``off``: collisions off (``collisions=None``);
+- ``screened``: the default, :meth:`placement.fitness.collision.CollisionChecker.screen`
+  (the sphere bound first, MuJoCo where it cannot clear);
+- ``exact``: the same screen with nothing certified (``CollisionChecker.exact``): MuJoCo
+  at every configuration of the full check.
 
-Each figure is the best of ``--repeats`` runs, blind and aware interleaved, in CPU time of
-this process (``time.process_time``: other processes on the machine barely move it).
+Each figure is the best of ``--repeats`` runs in CPU time of this process
+(``time.process_time``: other processes on the machine barely move it), the three
+interleaved. Also printed: the candidates that reach the screen, MuJoCo configurations
+per screened candidate, and whether the three verdicts agree (screened and exact must;
+off differs where a candidate collides). With ``--optimize`` also the wall and CPU time
+of the default ``placement optimize`` of each scene (one run each, seed of the scene).
 """
 
 from __future__ import annotations
@@ -37,177 +38,144 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from placement.api import optimize  # noqa: E402
-from placement.fitness import collision  # noqa: E402
-from placement.fitness.evaluators import PopulationFitness  # noqa: E402
+from placement.fitness.batched import BatchedEvaluator  # noqa: E402
+from placement.fitness.collision import CollisionChecker  # noqa: E402
 from placement.scene.scene import load_scene  # noqa: E402
+from placement.search.base_modes import make_mode  # noqa: E402
 
-# Scene, GA budget (population, generations, seed).
-RUNS = (
-    ("paper_puma560.yaml", 60, 30, 5),
-    ("paper_puma560.yaml", 200, 100, 1),
-    ("pipe_weld_puma560.yaml", 60, 60, 0),
-    ("ur5e_dispense.yaml", 60, 30, 0),
-    ("irb2400_frame_weld.yaml", 60, 30, 0),
-)
-SCREENS = {"mujoco": (False, False), "prefilter": (True, False), "bounded": (False, True)}
-"""CollisionChecker (prefilter, bounded) of each screen measured in (a)."""
+CHUNK = 400
+"""Candidates per evaluator call (a GA population's order of size)."""
 
 
-def recorded_batches(scene, population: int, generations: int, seed: int) -> list:
-    """The (q_start, base) batches a seeded blind GA run hands to its PopulationFitness."""
-    batches = []
-    original = PopulationFitness.__call__
-
-    def record(self, q_start, base=None):
-        batches.append((np.array(q_start, copy=True), base))
-        return original(self, q_start, base)
-
-    PopulationFitness.__call__ = record
-    try:
-        optimize(
-            dataclasses.replace(scene, collisions=None), method="ga", population=population,
-            generations=generations, seed=seed, stall=10**6,
-        )  # fmt: skip
-    finally:
-        PopulationFitness.__call__ = original
-    return batches
+def candidates(scene, rows: int, seed: int):
+    """(q_start (C, n), base Pose (C,)) of ``rows`` seeded points of the scene's box."""
+    config = scene.optimizer
+    mode = make_mode(
+        scene, config.mode, constraints=getattr(config, "constraints", None),
+        floor=getattr(config, "floor", None),
+    )  # fmt: skip
+    rng = np.random.default_rng(seed)
+    c = mode.candidates(rng.uniform(mode.lower, mode.upper, (rows, len(mode.lower))))
+    return c.q_start, c.base
 
 
-def replay_rate(problem, batches, screen: str = "mujoco") -> tuple[float, float, np.ndarray]:
-    """Evaluations per CPU second, CPU seconds and the fitness values of a fresh
-    PopulationFitness (its collision checker and clearance bound built beforehand) over
-    the batches, with the given screen."""
-    cls = collision.CollisionChecker
-    saved = (cls.prefilter, cls.bounded)
-    cls.prefilter, cls.bounded = SCREENS[screen]
-    try:
-        score = PopulationFitness(problem)
-        if score.checker is not None:
-            _ = score.checker.clearance
-        t = time.process_time()
-        n, out = 0, []
-        for q, base in batches:
-            out.append(np.asarray(score(q, base), dtype=float).ravel())
-            n += len(q)
-        dt = time.process_time() - t
-    finally:
-        cls.prefilter, cls.bounded = saved
-    return n / dt, dt, np.concatenate(out)
+def score(evaluator: BatchedEvaluator, q, base) -> tuple[float, np.ndarray]:
+    """CPU seconds and the feasibility of every candidate, in chunks of :data:`CHUNK`."""
+    t = time.process_time()
+    out = [
+        evaluator.evaluate(q[i : i + CHUNK], base[i : i + CHUNK]).feasible
+        for i in range(0, len(q), CHUNK)
+    ]
+    return time.process_time() - t, np.concatenate(out)
 
 
-class ScreenCount:
-    """Counts the candidates screened and the configurations MuJoCo checked."""
+class Counter:
+    """Candidates a checker screens (wraps its ``screen``)."""
 
-    def __init__(self):
-        self.candidates = self.configurations = 0
-        self._screen = collision.CollisionChecker.screen
-        self._points = collision.CollisionChecker._screen_points
+    def __init__(self, checker: CollisionChecker):
+        self.candidates = 0
+        inner = checker.screen
 
-    def __enter__(self):
-        count = self
+        def screen(bases, s, q, dq, start, stop):
+            self.candidates += len(start)
+            return inner(bases, s, q, dq, start, stop)
 
-        def screen(checker, bases, s, q, dq, start, stop):
-            count.candidates += len(start)
-            return count._screen(checker, bases, s, q, dq, start, stop)
+        checker.screen = screen
 
-        def points(checker, cand, *rest):
-            count.configurations += len(cand)
-            return count._points(checker, cand, *rest)
 
-        collision.CollisionChecker.screen = screen
-        collision.CollisionChecker._screen_points = points
-        return self
+def measure(path: Path, rows: int, repeats: int, seed: int, with_exact: bool) -> dict | None:
+    scene = load_scene(path)
+    q, base = candidates(scene, rows, seed)
+    if not scene.collision_checked:
+        print(f"{path.name}: collisions off in the scene: not measured")
+        return None
+    blind = dataclasses.replace(scene, collisions=None)
+    screened, exact = BatchedEvaluator(scene), BatchedEvaluator(scene)
+    exact.checker.exact = True
+    counts = {"screened": Counter(screened.checker), "exact": Counter(exact.checker)}
+    _ = screened.checker.clearance  # built (and the kernel compiled) before timing
+    evaluators = {"off": BatchedEvaluator(blind), "screened": screened, "exact": exact}
+    if not with_exact:
+        del evaluators["exact"]
+    best = {k: np.inf for k in evaluators}
+    verdict = {}
+    for _ in range(repeats):
+        for k, ev in evaluators.items():
+            dt, verdict[k] = score(ev, q, base)
+            best[k] = min(best[k], dt)
+    n = len(q)
+    if not with_exact:
+        best["exact"], verdict["exact"] = np.nan, verdict["screened"]
+    per = {k: counts[k].candidates // repeats for k in counts}
+    checkers = {"screened": screened.checker, "exact": exact.checker}
+    configs = {k: checkers[k].exact_checks / max(counts[k].candidates, 1) for k in counts}
+    same = np.array_equal(verdict["screened"], verdict["exact"])
+    print(
+        f"{path.name:28s} {n:6d} cands  screened {per['screened']:5d}"
+        f"  off {best['off']:7.2f} s ({n / best['off']:6.0f}/s)"
+        f"  screened {best['screened']:7.2f} s {best['screened'] / best['off']:5.2f}x"
+        f" ({configs['screened']:6.1f} MuJoCo/cand)"
+        f"  exact {best['exact']:7.2f} s {best['exact'] / best['off']:6.2f}x"
+        f" ({configs['exact']:6.0f} MuJoCo/cand)"
+        f"  verdicts screened {'==' if same else '!='} exact,"
+        f" {int(np.count_nonzero(verdict['off'] & ~verdict['screened']))} collide"
+    )
+    return {"name": path.name, **best, "same": same}
 
-    def __exit__(self, *exc):
-        collision.CollisionChecker.screen = self._screen
-        collision.CollisionChecker._screen_points = self._points
+
+def optimize_times(paths: list[Path]) -> None:
+    """Wall and CPU time of the default ``placement optimize`` of each scene."""
+    import subprocess
+    import tempfile
+
+    print("\n# default `placement optimize` (one run each, the scene's seed)")
+    with tempfile.TemporaryDirectory() as tmp:
+        for path in paths:
+            cmd = [
+                sys.executable, "-m", "placement.cli", "optimize", str(path),
+                "--output", f"{tmp}/{path.stem}.yaml", "--result", f"{tmp}/{path.stem}.json",
+            ]  # fmt: skip
+            t0, c0 = time.perf_counter(), _child_cpu()
+            subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True)
+            wall, cpu = time.perf_counter() - t0, _child_cpu() - c0
+            print(f"{path.name:28s} wall {wall:7.1f} s   CPU {cpu:7.1f} s")
+
+
+def _child_cpu() -> float:
+    import resource
+
+    use = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return use.ru_utime + use.ru_stime
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--scenes", nargs="*", help="scene file names (default: all of RUNS)")
-    parser.add_argument("--no-ga", action="store_true", help="only (a), not the GA runs (b)")
+    parser.add_argument("--rows", type=int, default=300, help="decision vectors per scene")
+    parser.add_argument("--repeats", type=int, default=2)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--scenes", nargs="*", help="scene file names (default: all)")
+    parser.add_argument("--optimize", action="store_true", help="also time `optimize`")
+    parser.add_argument("--no-exact", action="store_true", help="skip the exact column")
     args = parser.parse_args()
     print(
         f"# bench_collisions: numpy {np.__version__}, mujoco {mujoco.__version__}, "
-        f"python {platform.python_version()}, best of {args.repeats}"
+        f"python {platform.python_version()}, {args.rows} points per scene, seed "
+        f"{args.seed}, best of {args.repeats}, CPU time"
     )
-    for path in sorted((ROOT / "scenes").glob("*.yaml")):
-        if not load_scene(path).collision_checked:
-            print(f"{path.name}: collision-blind (no cell with collision geometry): not measured")
-    seen = set()
-    rows = []
-    for name, population, generations, seed in RUNS:
-        if args.scenes and name not in args.scenes:
-            continue
-        scene = load_scene(ROOT / "scenes" / name)
-        if not scene.collision_checked:
-            continue
-        blind = dataclasses.replace(scene, collisions=None)
-        opts = scene.collisions
-        print(
-            f"\n## {name}: collisions {opts.samples_per_segment} samples/segment + every "
-            f"{collision.REPLAY_STEP * 1e3:g} ms, screen ratio {opts.screen_ratio:g}"
-        )
-        if name not in seen:
-            seen.add(name)
-            batches = recorded_batches(scene, population, generations, seed)
-            total = sum(len(q) for q, _ in batches)
-            rate = {"blind": [], **{k: [] for k in SCREENS}}
-            fit = {}
-            for _ in range(args.repeats):
-                r, _, fit["blind"] = replay_rate(blind, batches)
-                rate["blind"].append(r)
-                for k in SCREENS:
-                    r, _, fit[k] = replay_rate(scene, batches, k)
-                    rate[k].append(r)
-            b = max(rate["blind"])
-            print(
-                f"(a) PopulationFitness, {len(batches)} batches / {total} candidates of a blind "
-                f"GA run ({population} x {generations}, seed {seed})"
-            )
-            print(f"    blind                {b:9.0f} evals/s")
-            for k in SCREENS:
-                a = max(rate[k])
-                same = np.array_equal(fit[k] > 0, fit["mujoco"] > 0)
-                print(
-                    f"    aware, {k:13s} {a:9.0f} evals/s   cost ratio aware/blind {b / a:5.2f}"
-                    f"   verdicts {'=' if same else '!='} mujoco's"
-                )
-        if args.no_ga:
-            continue
-        wall = {"blind": [], "aware": []}
-        best = {}
-        with ScreenCount() as count:
-            for _ in range(args.repeats):
-                for label, problem in (("blind", blind), ("aware", scene)):
-                    t = time.process_time()
-                    res = optimize(
-                        problem, method="ga", population=population, generations=generations,
-                        seed=seed,
-                    )  # fmt: skip
-                    wall[label].append(time.process_time() - t)
-                    best[label] = res
-        b, a = min(wall["blind"]), min(wall["aware"])
-        per = count.configurations / max(count.candidates, 1)
-        print(
-            f"(b) GA run {population} x {generations}, seed {seed} "
-            f"({best['aware'].evaluations} evaluations), CPU time of the whole run"
-        )
-        for label, t in (("blind", b), ("collision-aware", a)):
-            ev = best["blind" if label == "blind" else "aware"].best.evaluation
-            print(f"    {label:20s} {t:7.2f} s   best AMMVR {ev.fitness:.6f}")
-        print(f"    cost ratio aware/blind {a / b:7.2f}")
-        print(
-            f"    screened {count.candidates // args.repeats} candidates per run, "
-            f"{per:.1f} MuJoCo configurations each"
-        )
-        rows.append((name, population, generations, seed, b, a))
-    print("\n## summary: whole GA runs, collision-aware / blind")
-    for name, population, generations, seed, b, a in rows:
-        print(f"{name:24s} {population:4d} x {generations:<4d} seed {seed}: {a / b:5.2f} x")
+    paths = [
+        p
+        for p in sorted((ROOT / "scenes").glob("*.yaml"))
+        if not args.scenes or p.name in args.scenes
+    ]
+    rows = [
+        r for p in paths if (r := measure(p, args.rows, args.repeats, args.seed, not args.no_exact))
+    ]
+    print("\n# summary: collision-aware (screened) / off")
+    for r in rows:
+        ok = "<= 1.3x" if r["screened"] <= 1.3 * r["off"] else "> 1.3x"
+        print(f"{r['name']:28s} {r['screened'] / r['off']:5.2f}x  ({ok})")
+    if args.optimize:
+        optimize_times(paths)
 
 
 if __name__ == "__main__":

@@ -28,8 +28,9 @@ def test_each_geoms_spheres_contain_it(checker):
     rng = np.random.default_rng(0)
     geoms = np.nonzero(checker.robot_geom & (m.geom_type != mujoco.mjtGeom.mjGEOM_PLANE))[0]
     inside_total = 0
-    for g in geoms:
-        spheres = SphereSet.fit(m, np.array([g]))
+    for i, g in enumerate(np.repeat(geoms, 2)):
+        excess = None if i % 2 else 0.003  # the coarse and the fine set
+        spheres = SphereSet.fit(m, np.array([g]), excess)
         centre, half = m.geom_aabb[g][:3], m.geom_aabb[g][3:]
         local = centre + rng.uniform(-1, 1, (4000, 3)) * half  # the geom's frame
         inside = local[geom_distance(m, g, local) <= 0.0]
@@ -40,7 +41,7 @@ def test_each_geoms_spheres_contain_it(checker):
         body = m.geom_pos[g] + inside @ rot.reshape(3, 3).T
         gap = np.linalg.norm(body[:, None] - spheres.centre[None], axis=2) - spheres.radius
         assert (gap.min(axis=1) <= 1e-12).all(), checker.names[g]
-    assert inside_total > 1000 * len(geoms)
+    assert inside_total > 2000 * len(geoms)
 
 
 def test_the_bound_is_below_mujocos_distances(checker):

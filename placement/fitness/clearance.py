@@ -16,22 +16,22 @@ in contact; only the rest goes to MuJoCo's exact check. Three conservative steps
   sphere is inflated by D.
 - **Distances.** Robot vs robot: sphere vs sphere, over the geom pairs MuJoCo tests
   (not welded together, not parent and child, not excluded, contype/conaffinity match,
-  plus the explicit pairs). Robot vs the static cell: a signed-distance grid of the cell's
-  bounded geoms, computed once per cell from their primitives (exact for spheres,
-  capsules, boxes, cylinders; the local bounding box for anything else, which contains
-  it): the distance at p is at least grid(v) - |p - v| at the grid vertex v nearest p
-  (distance is 1-Lipschitz), and planes are exact half-spaces. Geoms fixed to the base
+  plus the explicit pairs; the coarse spheres). Robot vs the static cell: the finer
+  spheres (capsules to :data:`FINE_EXCESS`) against the signed-distance grid of the
+  cell's bounded geoms (:mod:`placement.fitness.distance_grid`, cached per cell; exact
+  primitive distances where the grid cannot clear a sphere), and planes as exact
+  half-spaces. The compiled kernel is :mod:`placement.fitness.clearance_kernel`. Geoms fixed to the base
   body (the floor under a base of a scene without a workcell) are evaluated in the base
   frame.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import mujoco
 import numpy as np
 
+from placement.fitness.clearance_kernel import bound_kernel
+from placement.fitness.distance_grid import distance_grid, geom_distance
 from placement.fitness.spheres import SphereSet
 
 _PLANE = int(mujoco.mjtGeom.mjGEOM_PLANE)
@@ -42,11 +42,9 @@ _BOX = int(mujoco.mjtGeom.mjGEOM_BOX)
 _HINGE = int(mujoco.mjtJoint.mjJNT_HINGE)
 _SLIDE = int(mujoco.mjtJoint.mjJNT_SLIDE)
 
-GRID_POINTS = 64
-"""Grid vertices along the cell's longest side (the spacing follows); where the grid's
-bound of a sphere is not positive, its exact distance to each cell geom is taken."""
-GRID_PAD = 0.25
-"""Margin of the grid around the cell's bounded geoms [m]."""
+FINE_EXCESS = 0.003
+"""How far the spheres that face the cell may reach beyond their capsule or cylinder
+[m] (:func:`placement.fitness.spheres.geom_spheres`)."""
 
 
 def _quat_mat(quat: np.ndarray) -> np.ndarray:
@@ -68,48 +66,6 @@ def _axis_rot(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
         ],
         -2,
     )
-
-
-def geom_distance(m: mujoco.MjModel, g: int, p: np.ndarray) -> np.ndarray:
-    """Signed distance [m] from points p (..., 3), in geom g's frame, to the geom: exact for
-    planes, spheres, capsules, boxes and cylinders; to the geom's local bounding box (a
-    lower bound) for any other type."""
-    kind, size = int(m.geom_type[g]), m.geom_size[g]
-    if kind == _PLANE:
-        return p[..., 2]
-    if kind == _SPHERE:
-        return np.linalg.norm(p, axis=-1) - size[0]
-    if kind == _CAPSULE:
-        z = np.clip(p[..., 2], -size[1], size[1])
-        return np.sqrt(p[..., 0] ** 2 + p[..., 1] ** 2 + (p[..., 2] - z) ** 2) - size[0]
-    if kind == _CYLINDER:
-        dr = np.hypot(p[..., 0], p[..., 1]) - size[0]
-        dz = np.abs(p[..., 2]) - size[1]
-        outside = np.hypot(np.maximum(dr, 0.0), np.maximum(dz, 0.0))
-        return outside + np.minimum(np.maximum(dr, dz), 0.0)
-    if kind == _BOX:
-        centre, half = np.zeros(3), size[:3]
-    else:
-        centre, half = m.geom_aabb[g][:3], m.geom_aabb[g][3:]
-    q = np.abs(p - centre) - half
-    outside = np.linalg.norm(np.maximum(q, 0.0), axis=-1)
-    return outside + np.minimum(q.max(axis=-1), 0.0)
-
-
-@dataclass(frozen=True)
-class _Grid:
-    """Signed distance to the union of geoms at grid vertices (world frame)."""
-
-    origin: np.ndarray
-    step: float
-    values: np.ndarray  # (nx, ny, nz)
-
-    def lower(self, p: np.ndarray) -> np.ndarray:
-        """A lower bound of the distance at points p (..., 3) [m]."""
-        shape = np.array(self.values.shape)
-        idx = np.clip(np.rint((p - self.origin) / self.step), 0, shape - 1).astype(np.intp)
-        v = self.origin + idx * self.step
-        return self.values[idx[..., 0], idx[..., 1], idx[..., 2]] - np.linalg.norm(p - v, axis=-1)
 
 
 class Clearance:
@@ -166,7 +122,11 @@ class Clearance:
             [g for g in range(m.ngeom) if collides[g] and m.geom_bodyid[g] in self.bodies],
             dtype=int,
         )
-        self.spheres = SphereSet.fit(m, moving)
+        # Coarse spheres for the robot's own pairs (their count multiplies), fine ones
+        # (FINE_EXCESS) against the cell (their count adds): one set, coarse first.
+        coarse = SphereSet.fit(m, moving)
+        self._coarse = len(coarse.radius)
+        self.spheres = SphereSet.concat(coarse, SphereSet.fit(m, moving, FINE_EXCESS))
         body_row = {b: i for i, b in enumerate(self.bodies)}
         self._sphere_body = np.array([body_row[b] for b in self.spheres.body], dtype=int)
         # Joints that move each sphere, base to tip: (sphere, chain position) masks.
@@ -229,21 +189,22 @@ class Clearance:
         self._base_centre = self._to_base(
             m, d, self._base_spheres, base_id, base_pose
         )  # (Sb, 3) in the base frame
-        sid = self.spheres.geom
+        sid = self.spheres.geom[: self._coarse]
         pairs_i, pairs_k = [], []
         for a, b in self_pairs:
             ia = np.nonzero(sid == a)[0]
             if b in set(moving):
                 ib = np.nonzero(sid == b)[0]
             else:
-                ib = len(sid) + np.nonzero(self._base_spheres.geom == b)[0]
+                ib = len(self.spheres.geom) + np.nonzero(self._base_spheres.geom == b)[0]
             pairs_i.append(np.repeat(ia, len(ib)))
             pairs_k.append(np.tile(ib, len(ia)))
         self._pi = np.concatenate(pairs_i) if pairs_i else np.zeros(0, dtype=int)
         self._pk = np.concatenate(pairs_k) if pairs_k else np.zeros(0, dtype=int)
         # The cell: which spheres face it, planes, geoms on the base body, a grid for the rest.
         facing = sorted({a for a, _ in cell_pairs})
-        self._facing = np.isin(sid, facing)
+        self._facing = np.isin(self.spheres.geom, facing)
+        self._facing[: self._coarse] = False
         targets = sorted({g for _, g in cell_pairs})
         self._planes, self._on_base, bounded = [], [], []
         for g in targets:
@@ -256,7 +217,7 @@ class Clearance:
             else:
                 bounded.append((g, pos, rot))
         self._bounded = bounded
-        self._grid = self._make_grid(m, bounded) if bounded else None
+        self._grid = distance_grid(m, bounded) if bounded else None
         self._model = m
         self._flat = self._flatten(m)
 
@@ -325,24 +286,6 @@ class Clearance:
             out[i] = brot.T @ (world - bpos)
         return out
 
-    @staticmethod
-    def _make_grid(m: mujoco.MjModel, geoms: list) -> _Grid:
-        lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
-        for g, pos, rot in geoms:
-            centre, half = m.geom_aabb[g][:3], m.geom_aabb[g][3:]
-            corners = np.array(np.meshgrid(*[[-1, 1]] * 3, indexing="ij")).reshape(3, -1).T
-            world = pos + (centre + corners * half) @ rot.T
-            lo, hi = np.minimum(lo, world.min(0)), np.maximum(hi, world.max(0))
-        lo, hi = lo - GRID_PAD, hi + GRID_PAD
-        step = float((hi - lo).max()) / (GRID_POINTS - 1)
-        counts = np.ceil((hi - lo) / step - 1e-9).astype(int) + 1
-        axes = [lo[i] + step * np.arange(counts[i]) for i in range(3)]
-        pts = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)
-        values = np.full(pts.shape[:3], np.inf)
-        for g, pos, rot in geoms:
-            values = np.minimum(values, geom_distance(m, g, (pts - pos) @ rot))
-        return _Grid(lo, step, values)
-
     def bound(
         self, pos: np.ndarray, rot: np.ndarray, q_mid: np.ndarray, delta: np.ndarray
     ) -> np.ndarray:
@@ -359,7 +302,7 @@ class Clearance:
             q_mid: Box centres (R, n) [rad].
             delta: Box half-widths (R, n) [rad] (>= 0).
         """
-        kernel = _kernel()
+        kernel = bound_kernel()
         if not kernel or not len(q_mid):
             return self.bound_numpy(pos, rot, q_mid, delta)
         return kernel(
@@ -462,210 +405,3 @@ class Clearance:
             if entry[0] == body:
                 return i
         return -1
-
-
-# --------------------------------------------------------------------------- compiled
-
-
-try:  # the compiled kernel; without numba the numpy code of Clearance.bound_numpy runs
-    import numba
-except ImportError:  # pragma: no cover - numba is installed where it is available
-    numba = None
-
-
-def _njit(**options):
-    """numba.njit cached to disk (the first run compiles once), or None without numba."""
-    if numba is None:
-        return lambda f: None
-    return numba.njit(cache=True, **options)
-
-
-@_njit(inline="always")
-def _mv(m, v, out):  # out = m @ v (3 x 3, 3)
-    for i in range(3):
-        out[i] = m[i, 0] * v[0] + m[i, 1] * v[1] + m[i, 2] * v[2]
-
-
-@_njit(inline="always")
-def _mm(a, b, out):  # out = a @ b (3 x 3)
-    for i in range(3):
-        for j in range(3):
-            out[i, j] = a[i, 0] * b[0, j] + a[i, 1] * b[1, j] + a[i, 2] * b[2, j]
-
-
-@_njit()
-def _sdf(kind, size, aabb, x, y, z):  # geom_distance for one local point
-    if kind == 0:
-        return np.sqrt(x * x + y * y + z * z) - size[0]
-    if kind == 1:
-        zc = min(max(z, -size[1]), size[1])
-        return np.sqrt(x * x + y * y + (z - zc) ** 2) - size[0]
-    if kind == 2:
-        dr = np.sqrt(x * x + y * y) - size[0]
-        dz = abs(z) - size[1]
-        return np.sqrt(max(dr, 0.0) ** 2 + max(dz, 0.0) ** 2) + min(max(dr, dz), 0.0)
-    if kind == 3:
-        qx, qy, qz = abs(x) - size[0], abs(y) - size[1], abs(z) - size[2]
-    else:
-        qx = abs(x - aabb[0]) - aabb[3]
-        qy = abs(y - aabb[1]) - aabb[4]
-        qz = abs(z - aabb[2]) - aabb[5]
-    outside = np.sqrt(max(qx, 0.0) ** 2 + max(qy, 0.0) ** 2 + max(qz, 0.0) ** 2)
-    return outside + min(max(qx, qy, qz), 0.0)
-
-
-@_njit()
-def _bound_rows(
-    pos, rot, qm, delta, parent, lpos, lrot, jstart, jkind, jarm, jaxis, janchor, jq0,
-    sbody, scentre, sradius, sfacing, smoves, bcentre, bradius, pi, pk,
-    plane_pt, plane_n, base_pt, base_n, origin, step, grid, has_grid,
-    gkind, gpos, grot, gsize, gaabb,
-):  # fmt: skip
-    rows, nb, nj, ns, nfix = len(qm), len(parent), len(jkind), len(sbody), len(bcentre)
-    out = np.empty(rows)
-    bp = np.zeros((nb, 3))
-    br = np.zeros((nb, 3, 3))
-    anc = np.zeros((nj, 3))
-    axw = np.zeros((nj, 3))
-    wid = np.zeros(nj)
-    cen = np.zeros((ns + nfix, 3))
-    rad = np.zeros(ns + nfix)
-    for s in range(nfix):
-        cen[ns + s] = bcentre[s]
-        rad[ns + s] = bradius[s]
-    eye = np.eye(3)
-    zero = np.zeros(3)
-    x = np.zeros(3)
-    m = np.zeros((3, 3))
-    m2 = np.zeros((3, 3))
-    tmp = np.zeros(3)
-    turn = np.zeros((3, 3))
-    c3 = np.zeros(3)
-    wpt = np.zeros(3)
-    shape = grid.shape
-    for r in range(rows):
-        for i in range(nb):
-            p = parent[i]
-            pp = zero if p < 0 else bp[p]
-            pr = eye if p < 0 else br[p]
-            _mv(pr, lpos[i], x)
-            for d in range(3):
-                x[d] += pp[d]
-            _mm(pr, lrot[i], m)
-            for jj in range(jstart[i], jstart[i + 1]):
-                k = jarm[jj]
-                q = jq0[jj]
-                w = 0.0
-                if k >= 0:
-                    q = qm[r, k]
-                    w = delta[r, k]
-                _mv(m, janchor[jj], tmp)
-                for d in range(3):
-                    anc[jj, d] = x[d] + tmp[d]
-                _mv(m, jaxis[jj], tmp)
-                for d in range(3):
-                    axw[jj, d] = tmp[d]
-                wid[jj] = w
-                ang = q - jq0[jj]
-                if jkind[jj] == 3:  # hinge: turn about the anchor
-                    u = jaxis[jj]
-                    c, sn = np.cos(ang), np.sin(ang)
-                    t = 1.0 - c
-                    turn[0, 0] = t * u[0] * u[0] + c
-                    turn[0, 1] = t * u[0] * u[1] - sn * u[2]
-                    turn[0, 2] = t * u[0] * u[2] + sn * u[1]
-                    turn[1, 0] = t * u[0] * u[1] + sn * u[2]
-                    turn[1, 1] = t * u[1] * u[1] + c
-                    turn[1, 2] = t * u[1] * u[2] - sn * u[0]
-                    turn[2, 0] = t * u[0] * u[2] - sn * u[1]
-                    turn[2, 1] = t * u[1] * u[2] + sn * u[0]
-                    turn[2, 2] = t * u[2] * u[2] + c
-                    _mm(m, turn, m2)
-                    m[:, :] = m2
-                    _mv(m, janchor[jj], tmp)
-                    for d in range(3):
-                        x[d] = anc[jj, d] - tmp[d]
-                else:  # slide
-                    for d in range(3):
-                        x[d] += axw[jj, d] * ang
-            bp[i] = x
-            br[i] = m
-        for s in range(ns):
-            b = sbody[s]
-            _mv(br[b], scentre[s], c3)
-            for d in range(3):
-                c3[d] += bp[b, d]
-            moved = 0.0
-            for jj in range(nj - 1, -1, -1):
-                if not smoves[s, jj]:
-                    continue
-                arm = 1.0
-                if jkind[jj] == 3:
-                    o0 = c3[0] - anc[jj, 0]
-                    o1 = c3[1] - anc[jj, 1]
-                    o2 = c3[2] - anc[jj, 2]
-                    along = o0 * axw[jj, 0] + o1 * axw[jj, 1] + o2 * axw[jj, 2]
-                    arm = np.sqrt(max(o0 * o0 + o1 * o1 + o2 * o2 - along * along, 0.0))
-                    arm += moved
-                moved += arm * wid[jj]
-            cen[s] = c3
-            rad[s] = sradius[s] + moved
-        best = np.inf
-        for e in range(len(pi)):
-            i1, i2 = pi[e], pk[e]
-            dx = cen[i1, 0] - cen[i2, 0]
-            dy = cen[i1, 1] - cen[i2, 1]
-            dz = cen[i1, 2] - cen[i2, 2]
-            g = np.sqrt(dx * dx + dy * dy + dz * dz) - rad[i1] - rad[i2]
-            if g < best:
-                best = g
-        for s in range(ns):
-            if not sfacing[s]:
-                continue
-            for e in range(len(base_pt)):
-                g = -rad[s]
-                for d in range(3):
-                    g += (cen[s, d] - base_pt[e, d]) * base_n[e, d]
-                if g < best:
-                    best = g
-            _mv(rot[r], cen[s], wpt)
-            for d in range(3):
-                wpt[d] += pos[r, d]
-            for e in range(len(plane_pt)):
-                g = -rad[s]
-                for d in range(3):
-                    g += (wpt[d] - plane_pt[e, d]) * plane_n[e, d]
-                if g < best:
-                    best = g
-            if has_grid:
-                ix = min(max(int(np.rint((wpt[0] - origin[0]) / step)), 0), shape[0] - 1)
-                iy = min(max(int(np.rint((wpt[1] - origin[1]) / step)), 0), shape[1] - 1)
-                iz = min(max(int(np.rint((wpt[2] - origin[2]) / step)), 0), shape[2] - 1)
-                vx = wpt[0] - (origin[0] + ix * step)
-                vy = wpt[1] - (origin[1] + iy * step)
-                vz = wpt[2] - (origin[2] + iz * step)
-                g = grid[ix, iy, iz] - np.sqrt(vx * vx + vy * vy + vz * vz) - rad[s]
-                if g <= 0.0:  # near the cell: the exact distance to each geom
-                    g = np.inf
-                    for e in range(len(gkind)):
-                        for d in range(3):
-                            tmp[d] = wpt[d] - gpos[e, d]
-                        lx = (
-                            tmp[0] * grot[e, 0, 0] + tmp[1] * grot[e, 1, 0] + tmp[2] * grot[e, 2, 0]
-                        )
-                        ly = (
-                            tmp[0] * grot[e, 0, 1] + tmp[1] * grot[e, 1, 1] + tmp[2] * grot[e, 2, 1]
-                        )
-                        lz = (
-                            tmp[0] * grot[e, 0, 2] + tmp[1] * grot[e, 1, 2] + tmp[2] * grot[e, 2, 2]
-                        )
-                        g = min(g, _sdf(gkind[e], gsize[e], gaabb[e], lx, ly, lz))
-                    g -= rad[s]
-                if g < best:
-                    best = g
-        out[r] = best
-    return out
-
-
-def _kernel():
-    return _bound_rows if numba is not None else None

@@ -9,7 +9,8 @@ geom's primitive (the body frame pose is applied per configuration):
 - a sphere is its own set;
 - a capsule of radius r and half-length h: k + 1 spheres of radius sqrt(r^2 + (h/k)^2)
   centred on its axis 2h/k apart from end to end, k = ceil(h / r) (two neighbours cover
-  the slab of the cylinder between them; the end caps lie within the end spheres);
+  the slab of the cylinder between them; the end caps lie within the end spheres); with an
+  ``excess`` e, k = ceil(h / sqrt(e (2 r + e))), so no sphere reaches beyond r + e);
 - a cylinder of radius r and half-length h: k spheres of that radius at the middles of
   k slabs of thickness 2h/k;
 - any other geom (box, ellipsoid, mesh, ...) is contained in its local bounding box
@@ -69,15 +70,27 @@ def geom_support(m: mujoco.MjModel, d: mujoco.MjData, g: int, u: np.ndarray) -> 
     return float(c @ u + m.geom_rbound[g])
 
 
-def geom_spheres(m: mujoco.MjModel, g: int) -> tuple[np.ndarray, np.ndarray]:
+def geom_spheres(
+    m: mujoco.MjModel, g: int, excess: float | None = None
+) -> tuple[np.ndarray, np.ndarray]:
     """Spheres whose union contains geom g: centres (k, 3) [m] in the geom's frame and
-    radii (k,) [m] (see the module docstring)."""
+    radii (k,) [m] (see the module docstring).
+
+    Args:
+        m: The model.
+        g: Geom id.
+        excess: For a capsule or cylinder, the most its spheres may reach beyond its
+            radius [m] (more, smaller slabs: k = ceil(h / sqrt(e (2 r + e)))); None: the
+            coarse set (k = ceil(h / r)).
+    """
     size, kind = m.geom_size[g], int(m.geom_type[g])
     if kind == _SPHERE:
         return np.zeros((1, 3)), np.array([size[0]])
     if kind in (_CAPSULE, _CYLINDER):
         r, h = float(size[0]), float(size[1])
-        k = max(1, math.ceil(h / r - 1e-9))
+        fine = excess is not None and kind == _CAPSULE  # a cylinder's flat ends: coarse
+        half = math.sqrt(excess * (2.0 * r + excess)) if fine else r
+        k = max(1, math.ceil(h / half - 1e-9))
         if kind == _CAPSULE:
             z = np.linspace(-h, h, k + 1)
         else:
@@ -111,13 +124,14 @@ class SphereSet:
     radius: np.ndarray
 
     @classmethod
-    def fit(cls, m: mujoco.MjModel, geoms: np.ndarray) -> SphereSet:
-        """The spheres of ``geoms`` (ids, no plane), in their bodies' frames."""
+    def fit(cls, m: mujoco.MjModel, geoms: np.ndarray, excess: float | None = None) -> SphereSet:
+        """The spheres of ``geoms`` (ids, no plane), in their bodies' frames (``excess``:
+        see :func:`geom_spheres`)."""
         out_g, out_c, out_r = [], [], []
         for g in np.asarray(geoms, dtype=int):
             if int(m.geom_type[g]) == _PLANE:
                 raise ValueError(f"geom {g}: a plane has no bounded sphere set")
-            centres, radii = geom_spheres(m, int(g))
+            centres, radii = geom_spheres(m, int(g), excess)
             rot = np.zeros(9)
             mujoco.mju_quat2Mat(rot, m.geom_quat[g])
             out_c.append(m.geom_pos[g] + centres @ rot.reshape(3, 3).T)
@@ -127,3 +141,11 @@ class SphereSet:
             return cls(np.zeros(0, int), np.zeros(0, int), np.zeros((0, 3)), np.zeros(0))
         geom = np.concatenate(out_g)
         return cls(geom, m.geom_bodyid[geom].astype(int), np.vstack(out_c), np.concatenate(out_r))
+
+    @classmethod
+    def concat(cls, *sets: SphereSet) -> SphereSet:
+        """The spheres of several sets, in order."""
+        return cls(
+            np.concatenate([s.geom for s in sets]), np.concatenate([s.body for s in sets]),
+            np.vstack([s.centre for s in sets]), np.concatenate([s.radius for s in sets]),
+        )  # fmt: skip
