@@ -278,8 +278,7 @@ class CollisionScreen:
         filtered = self._filter
         kin, col = mujoco.mj_kinematics, mujoco.mj_collision
         live = alive.tolist()
-        self.exact_checks += int(np.count_nonzero(alive[cand]))
-        current = -1
+        current, checked = -1, 0
         for i, c in enumerate(cand.tolist()):
             if not live[c]:
                 continue
@@ -288,6 +287,7 @@ class CollisionScreen:
                 m.body_pos[base_id] = pos[c]
                 m.body_quat[base_id] = quat[c]
             d.qpos[qs] = qx[i]
+            checked += 1
             kin(m, d)
             col(m, d)
             if not d.ncon:
@@ -298,6 +298,7 @@ class CollisionScreen:
                 if contact is not None:
                     out[c] = contact
                     alive[c] = live[c] = False
+        self.exact_checks += checked
 
     def _filtered_clearance(self) -> float:
         """Smallest distance of a counted pair among the contacts of ``self.data`` [m]
