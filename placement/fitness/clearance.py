@@ -20,9 +20,9 @@ in contact; only the rest goes to MuJoCo's exact check. Three conservative steps
   spheres (capsules to :data:`FINE_EXCESS`) against the signed-distance grid of the
   cell's bounded geoms (:mod:`placement.fitness.distance_grid`, cached per cell; exact
   primitive distances where the grid cannot clear a sphere), and planes as exact
-  half-spaces. The compiled kernel is :mod:`placement.fitness.clearance_kernel`. Geoms fixed to the base
-  body (the floor under a base of a scene without a workcell) are evaluated in the base
-  frame.
+  half-spaces. Geoms fixed to the base body (the floor under a base of a scene without
+  a workcell) are evaluated in the base frame. The compiled kernel is
+  :mod:`placement.fitness.clearance_kernel`.
 """
 
 from __future__ import annotations
