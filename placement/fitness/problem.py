@@ -66,7 +66,8 @@ class CollisionOptions:
     The verdict is that of the full check of :mod:`placement.fitness.collision`: the
     nodes, ``samples_per_segment - 1`` spline points between each pair, and the spline at
     every instant the validation replays collisions (every 5 ms); the fitness reaches it
-    by a screen that visits a few of those configurations (see ``screen_ratio``).
+    by a screen that clears a configuration only by a lower bound of its clearance and
+    sends every other to MuJoCo (:mod:`placement.fitness.collision_screen`).
 
     Attributes:
         enabled: Reject placements whose motion touches the cell, the floor or the robot
@@ -74,16 +75,11 @@ class CollisionOptions:
         samples_per_segment: Spline points per segment in the full check (nodes
             included), besides the replay instants.
         margin: Penetration depth tolerated [m] (0: any touching contact counts).
-        screen_ratio: The screen skips the configurations between two it has checked
-            (two nodes, or two points of a segment) when both are farther from a contact
-            than this fraction of the arc length between them (distance [m] per m of
-            path).
     """
 
     enabled: bool = True
     samples_per_segment: int = 8
     margin: float = 0.0
-    screen_ratio: float = 0.25
 
 
 @dataclass(frozen=True)

@@ -126,7 +126,6 @@ def _collisions(file: Path, data: Any) -> CollisionOptions:
             "samples_per_segment", default.samples_per_segment, maximum=1000
         ),
         margin=kf.number("margin", default.margin, minimum=0.0, scale={"_mm": 1e-3}),
-        screen_ratio=default.screen_ratio,
     )
 
 
