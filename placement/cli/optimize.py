@@ -231,16 +231,21 @@ def overrides(args: argparse.Namespace) -> dict[str, Any]:
 
 
 def robust_flag(text: str | None) -> Any:
-    """``--robust``: 'none', 'auto' or 'MM,DEG' (position [mm], yaw [deg]); None: unset."""
+    """``--robust``: 'none', 'auto' or 'MM,DEG[,PART_MM]' (position [mm], yaw [deg], the
+    part's offset on its fixture [mm]); None: unset."""
     if text is None or text in ("none", "auto"):
         return text
     try:
-        mm, deg = (float(v) for v in text.split(","))
+        values = [float(v) for v in text.split(",")]
+        if len(values) not in (2, 3):
+            raise ValueError
     except ValueError:
         raise UsageError(
-            f"--robust: {text!r} is not none, auto or MM,DEG; fix: e.g. --robust 5,0.5"
+            f"--robust: {text!r} is not none, auto or MM,DEG[,PART_MM]; fix: e.g. --robust "
+            "5,0.5 or --robust 5,0.5,1"
         ) from None
-    return {"position_mm": mm, "yaw_deg": deg}
+    keys = ("position_mm", "yaw_deg", "path_tolerance_mm")
+    return dict(zip(keys, values, strict=False))
 
 
 def usage_error(exc: OptionError) -> UsageError:
@@ -439,8 +444,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument(
         "--robust",
-        help="installation tolerance the search survives: MM,DEG (e.g. 5,0.5), none (the "
-        "nominal search) or auto (the default: 5,0.5 in floor mode, none in free mode)",
+        help="installation tolerance the search survives: MM,DEG[,PART_MM] (e.g. 5,0.5, or "
+        "5,0.5,1 with 1 mm of part offset on its fixture), none (the nominal search) or auto "
+        "(the default: 5,0.5 in floor mode, none in free mode)",
     )
     p.add_argument(
         "--init",

@@ -71,7 +71,8 @@ def parse_constraints(file: Path, data: Any) -> FreeConstraints:
 def parse_robust(file: Path, data: Any) -> RobustTolerance | str | None:
     """Reads ``optimizer.robust``: ``auto`` (the default: 5 mm / 0.5 deg in floor mode,
     none in free mode), ``none`` (or null, false: the nominal search) or
-    ``{position_mm: 5, yaw_deg: 0.5}`` (keys left out: 0, not searched over)."""
+    ``{position_mm: 5, yaw_deg: 0.5, path_tolerance_mm: 1}`` (keys left out: 0, not searched
+    over; ``path_tolerance_mm``: the part's offset on its fixture)."""
     if data is None or data is False or (isinstance(data, str) and data.lower() == "none"):
         return None
     if data == "auto":
@@ -81,12 +82,20 @@ def parse_robust(file: Path, data: Any) -> RobustTolerance | str | None:
             f"{file}: optimizer.robust: must be auto, none or a mapping, got {show(data)}; "
             "fix: write robust: {position_mm: 5, yaw_deg: 0.5}, robust: auto or robust: none"
         )
-    sec = section(file, "optimizer.robust", data, {"position_mm", "yaw_deg"})
+    keys = {"position_mm", "yaw_deg", "path_tolerance_mm"}
+    sec = section(file, "optimizer.robust", data, keys)
     pos = sec.number("position_mm", 0.0, minimum=0.0, fix="give a base error >= 0 [mm], e.g. 5")
     yaw = sec.number("yaw_deg", 0.0, minimum=0.0, fix="give an angle error >= 0 [deg], e.g. 0.5")
-    if pos == 0.0 and yaw == 0.0:
-        sec.fail("position_mm", "and yaw_deg are both 0", "give one > 0, or write robust: none")
-    return RobustTolerance(pos, yaw)
+    part = sec.number(
+        "path_tolerance_mm", 0.0, minimum=0.0, fix="give a part offset >= 0 [mm], e.g. 1"
+    )
+    if pos == 0.0 and yaw == 0.0 and part == 0.0:
+        sec.fail(
+            "position_mm",
+            "yaw_deg and path_tolerance_mm are all 0",
+            "give one > 0, or write robust: none",
+        )
+    return RobustTolerance(pos, yaw, part)
 
 
 def parse_floor(file: Path, data: Any) -> FloorSpec:

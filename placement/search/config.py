@@ -182,8 +182,8 @@ def option_problem(name: str, v: Any) -> tuple[str, str] | None:
 
 def robust_option(v: Any) -> RobustTolerance | str | None:
     """The ``robust`` keyword option: 'auto', False or 'none' (the nominal search), a
-    :class:`~placement.search.tolerance.RobustTolerance`, or {position_mm, yaw_deg} (a key
-    left out: 0).
+    :class:`~placement.search.tolerance.RobustTolerance`, or {position_mm, yaw_deg,
+    path_tolerance_mm} (a key left out: 0).
 
     Raises:
         OptionError: Any other value, or a negative or all-zero tolerance.
@@ -192,20 +192,21 @@ def robust_option(v: Any) -> RobustTolerance | str | None:
         return None
     if v == "auto":
         return v
-    if isinstance(v, dict) and set(v) <= {"position_mm", "yaw_deg"}:
+    if isinstance(v, dict) and set(v) <= {"position_mm", "yaw_deg", "path_tolerance_mm"}:
         try:
             # a key left out is 0 (not searched over), as in the scene section
             v = RobustTolerance(**{"position_mm": 0.0, "yaw_deg": 0.0, **v})
-            v = RobustTolerance(float(v.position_mm), float(v.yaw_deg))
+            v = RobustTolerance(float(v.position_mm), float(v.yaw_deg), float(v.path_tolerance_mm))
         except (TypeError, ValueError):
             v = None
     if isinstance(v, RobustTolerance):
-        p, a = v.position_mm, v.yaw_deg
-        if np.isfinite(p) and np.isfinite(a) and min(p, a) >= 0 and max(p, a) > 0:
+        t = (v.position_mm, v.yaw_deg, v.path_tolerance_mm)
+        if all(np.isfinite(t)) and min(t) >= 0 and max(t) > 0:
             return v
     raise OptionError(
         "robust",
-        f"must be 'auto', 'none' or {{position_mm, yaw_deg}} >= 0 (not both 0), got {v!r}",
+        f"must be 'auto', 'none' or {{position_mm, yaw_deg, path_tolerance_mm}} >= 0 (not all "
+        f"0), got {v!r}",
         "use robust={'position_mm': 5, 'yaw_deg': 0.5} or robust='none'",
     )
 

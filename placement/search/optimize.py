@@ -58,7 +58,7 @@ from placement.search.result import (
 )
 from placement.search.robust import RobustFitness, nominal_polish, verified_candidate
 from placement.search.tolerance import DEFAULT as DEFAULT_ROBUST
-from placement.search.tolerance import Robustness, ShiftScorer, assess, kind_of
+from placement.search.tolerance import Robustness, ShiftScorer, assess, kind_of, margins
 
 __all__ = [
     "AGREEMENT",
@@ -267,6 +267,16 @@ def _distinct(
     return tuple(picked)
 
 
+def _shift_scorer(
+    problem: Problem, robust: RobustFitness | None, score: PopulationFitness
+) -> ShiftScorer:
+    """The robust search's scorer, or one for the default tolerance (the batched fitness
+    where the run's is serial: about 10^3 shifted candidates per assessment)."""
+    if robust is not None:
+        return robust.scorer
+    return ShiftScorer(problem, score if score.kind == "batched" else None)
+
+
 def _robustness(
     problem: Problem,
     cfg: OptimizerConfig,
@@ -277,10 +287,7 @@ def _robustness(
     """The tolerance the best placement survives (issue 22): over the robust search's
     tolerance, or the default one for a nominal search."""
     ev = best.evaluation
-    if robust is not None:
-        scorer = robust.scorer
-    else:  # the batched fitness where the run's is serial: about 10^3 shifted candidates
-        scorer = ShiftScorer(problem, score if score.kind == "batched" else None)
+    scorer = _shift_scorer(problem, robust, score)
     return assess(
         scorer.problem, Pose.from_quat(ev.base_pos, ev.base_quat), ev.q_start,
         kind_of(cfg.mode), cfg.robust_tolerance or DEFAULT_ROBUST, scorer=scorer, seed=cfg.seed,
@@ -360,6 +367,12 @@ def optimize(
                 )
         initial = _reference(base_mode, res.initial_best_x, dense=True)
         basins = _distinct(base_mode, pool, best, max(cfg.top, 1 + RUNNER_UPS), cfg.min_distance)
+        if robustness is not None:  # the margins of the 3 runner-ups the summary lists
+            others = margins(
+                _shift_scorer(problem, robust, score), basins[1:4],
+                robustness.kind, robustness.tolerance, cfg.seed,
+            )  # fmt: skip
+            robustness = dataclasses.replace(robustness, runner_ups=others)
     except KeyboardInterrupt:
         so_far = None
         if tracked.x is not None:

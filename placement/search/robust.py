@@ -41,7 +41,6 @@ from placement.search.tolerance import (
     ShiftScorer,
     ball_points,
     kind_of,
-    shift_poses,
     worst_within,
 )
 
@@ -65,9 +64,11 @@ VERIFY_TRIES = 6
 """Answers tried, best robust value first, until one passes the adversarial check."""
 
 
-def robust_points(k: int, seed: int) -> np.ndarray:
-    """The search's fixed normalized ball samples (S, k): the axis extremes first."""
-    return INFLATE * ball_points(k, SURFACE.get(k, 2 * k), INTERIOR, seed)
+def robust_points(k: int, seed: int, path_dims: int = 0) -> np.ndarray:
+    """The search's fixed normalized ball samples (S, k): the axis extremes first (with a
+    part tolerance, the last ``path_dims`` coordinates are the path offset's)."""
+    surface = SURFACE.get(k - path_dims, 2 * k) + 4 * path_dims
+    return INFLATE * ball_points(k, surface, INTERIOR, seed, path_dims)
 
 
 class RobustFitness:
@@ -88,11 +89,14 @@ class RobustFitness:
         self.mode = mode
         self.kind = kind_of(mode.name)
         self.scales = tolerance.scales(self.kind)
-        self.points = robust_points(len(self.scales), seed)
+        dims = tolerance.path_dims
+        self.points = robust_points(len(self.scales), seed, dims)
         self.axes = 2 * len(self.scales)
-        self.scorer = ShiftScorer(mode.scene, mode.score)
+        self.scorer = ShiftScorer(mode.scene, mode.score, dims)
         # The collision-blind fitness is never below the real one: a cheap bound first.
-        self.blind = ShiftScorer(_blind(mode.scene)) if mode.scene.collision_checked else None
+        self.blind = None
+        if mode.scene.collision_checked:
+            self.blind = ShiftScorer(_blind(mode.scene), path_dims=dims)
         self.best = 0.0
         self.nominal_best: tuple[float, np.ndarray | None] = (0.0, None)
         self.ball_candidates = 0
@@ -132,8 +136,7 @@ class RobustFitness:
 
     def _ball(self, scorer: ShiftScorer, base: Pose, q: np.ndarray, d: np.ndarray) -> np.ndarray:
         """Worst fitness (M,) over shifts d (S, k) of M candidates."""
-        f = scorer(shift_poses(base, d, self.scales), np.repeat(q, len(d), axis=0))
-        return f.reshape(len(q), len(d)).min(axis=1)
+        return scorer.ball(base, q, d, self.scales).min(axis=1)
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
         """Eq. (25) taken at the worst sampled installation, per row of x (P, d)."""

@@ -24,7 +24,15 @@ The errors are taken in the base's own frame, T = T_base Delta (right-multiplied
 
 A ball is the unit ball of normalized coordinates d (||d|| <= 1); a shift is
 d * (position [m], ..., angle [rad]) per coordinate, so a tolerance of 5 mm and 0.5 deg
-is an ellipsoid whose position and angle semi-axes are 5 mm and 0.5 deg. The start
+is an ellipsoid whose position and angle semi-axes are 5 mm and 0.5 deg.
+
+With a part tolerance (``path_tolerance_mm``: the part moves on its fixture, not the
+base), three more coordinates offset every path by (dx, dy, dz) in the world frame, the
+base and the cell staying put: the kinematic checks see the path moved, the collision
+check the robot where it stands in the unmoved cell (so it is not a base shift of the
+opposite sign, which would carry the cell along, and a floor base has no dz). The two
+errors are independent, so the ball is the product of the base ellipsoid and the path
+ball, each block's normalized coordinates of norm <= 1 (:func:`project`). The start
 configuration at a shifted base is the IK at X_d(0) on the placement's branch (the
 installed robot runs the program it was given); paths 2.. of a multi-path scene take
 their best branch from the shifted base, as the search scores them. The region of the
@@ -41,10 +49,13 @@ from typing import Any
 import numpy as np
 
 from placement.errors import ArgumentError
+from placement.fitness.batched import BatchedEvaluator
 from placement.fitness.evaluators import PopulationFitness
 from placement.fitness.problem import Placement, Problem
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import rot_z, so3_exp
+from placement.path.curves import Curve
+from placement.path.path import ToolPath
 from placement.robot.ik import solve_newton_batch, wrap_into
 from placement.robot.kinematics import ChainKinematics
 from placement.search.base_modes import start_candidates
@@ -73,18 +84,33 @@ class RobustTolerance:
         position_mm: Largest base position error [mm] (in the mount plane for a floor base).
         yaw_deg: Largest base angle error [deg] (about the mount normal for a floor base,
             about any axis for a free base).
+        path_tolerance_mm: Largest offset of the part, hence of every path, on its
+            fixture [mm] (world frame, any direction; the base and the cell stay put);
+            0: the part sits exactly where the path says.
     """
 
     position_mm: float = 5.0
     yaw_deg: float = 0.5
+    path_tolerance_mm: float = 0.0
+
+    @property
+    def path_dims(self) -> int:
+        """Coordinates of the path offset in the ball: 3 with a part tolerance, else 0."""
+        return 3 if self.path_tolerance_mm > 0.0 else 0
 
     def scales(self, kind: str) -> np.ndarray:
-        """Per-coordinate semi-axes of the ball: [m] for positions, [rad] for angles."""
+        """Per-coordinate semi-axes of the ball: [m] for positions, [rad] for angles; the
+        base's coordinates first, then the path offset's (with a part tolerance)."""
         p, a = self.position_mm * 1e-3, np.radians(self.yaw_deg)
-        return np.array([p, p, a]) if kind == "planar" else np.array([p, p, p, a, a, a])
+        out = np.array([p, p, a]) if kind == "planar" else np.array([p, p, p, a, a, a])
+        return np.concatenate([out, np.full(self.path_dims, self.path_tolerance_mm * 1e-3)])
 
     def to_dict(self) -> dict[str, float]:
-        return {"position_mm": self.position_mm, "yaw_deg": self.yaw_deg}
+        return {
+            "position_mm": self.position_mm,
+            "yaw_deg": self.yaw_deg,
+            "path_tolerance_mm": self.path_tolerance_mm,
+        }
 
 
 DEFAULT = RobustTolerance()
@@ -116,37 +142,149 @@ def shift_poses(base: Pose, d: np.ndarray, scales: np.ndarray) -> Pose:
     return Pose(p.reshape(-1, 3), r.reshape(-1, 3, 3))
 
 
-def ball_points(k: int, surface: int, interior: int, seed: int) -> np.ndarray:
+def _blocks(k: int, path_dims: int) -> list[slice]:
+    """The independent blocks of the ball's coordinates: the base's, then the path's."""
+    return [slice(0, k)] if not path_dims else [slice(0, k - path_dims), slice(k - path_dims, k)]
+
+
+def project(d: np.ndarray, path_dims: int = 0) -> np.ndarray:
+    """Normalized shifts (S, k) scaled into the ball: each block to norm <= 1."""
+    d = np.array(d, dtype=float)
+    for b in _blocks(d.shape[1], path_dims):
+        d[:, b] /= np.maximum(1.0, np.linalg.norm(d[:, b], axis=1, keepdims=True))
+    return d
+
+
+def ball_points(k: int, surface: int, interior: int, seed: int, path_dims: int = 0) -> np.ndarray:
     """Normalized shifts in the unit ball: the 2k axis extremes, ``surface`` seeded
-    directions on the sphere and ``interior`` seeded points inside (uniform in volume)."""
+    directions on the sphere and ``interior`` seeded points inside (uniform in volume).
+
+    With ``path_dims`` (a part tolerance) the ball is the product of the base block and the
+    path block: a surface point has both blocks on their unit spheres, an inner point both
+    inside."""
     rng = np.random.default_rng([seed, 0x70B])
     axes = np.vstack([np.eye(k), -np.eye(k)])
     s = rng.standard_normal((surface, k))
-    s /= np.linalg.norm(s, axis=1, keepdims=True)
     v = rng.standard_normal((interior, k))
-    v *= (rng.uniform(size=(interior, 1)) ** (1.0 / k)) / np.linalg.norm(v, axis=1, keepdims=True)
+    for b in _blocks(k, path_dims):
+        n = b.stop - b.start
+        s[:, b] /= np.linalg.norm(s[:, b], axis=1, keepdims=True)
+        radius = rng.uniform(size=(interior, 1)) ** (1.0 / n)
+        v[:, b] *= radius / np.linalg.norm(v[:, b], axis=1, keepdims=True)
     return np.vstack([axes, s, v])
 
 
+class ShiftedCurve(Curve):
+    """A position curve moved by a constant world offset (the part off its nominal place).
+
+    Args:
+        inner: The nominal curve.
+        offset: The offset [m] (3,).
+    """
+
+    def __init__(self, inner: Curve, offset: np.ndarray) -> None:
+        self.inner = inner
+        self.offset = np.asarray(offset, dtype=float).reshape(3)
+
+    @property
+    def length(self) -> float:
+        return self.inner.length
+
+    def position(self, s):
+        return self.inner.position(s) + self.offset
+
+    def tangent(self, s):
+        return self.inner.tangent(s)
+
+    def curvature_vector(self, s):
+        return self.inner.curvature_vector(s)
+
+    def breakpoints(self) -> np.ndarray:
+        return self.inner.breakpoints()
+
+
+def offset_problem(problem: Problem, offset: np.ndarray) -> Problem:
+    """The problem with every path moved by ``offset`` [m] (world frame); the base, the cell
+    and every other setting unchanged. The orientation laws depend on the curve's tangent
+    and curvature only, so the tool's orientation along the path is the nominal one."""
+
+    def moved(p: ToolPath) -> ToolPath:
+        return ToolPath(ShiftedCurve(p.curve, offset), p.orientation, p.speed_law)
+
+    others = tuple(dataclasses.replace(o, path=moved(o.path)) for o in problem.other_paths)
+    return dataclasses.replace(problem, path=moved(problem.path), other_paths=others)
+
+
+class _MovedPart:
+    """A collision checker that checks the robot where it stands while the part moved.
+
+    A path offset v is scored at the base T(-v) T_base (the same path in the base frame,
+    so the same joint motion: IK, limits, MVR, deviations); the collision check alone must
+    see the robot at T_base in the unmoved cell, so this proxy moves each base it is
+    given back by its v (looked up by the exact pose, registered by the scorer before the
+    call). Every other attribute is the wrapped checker's.
+    """
+
+    def __init__(self, checker: Any, moves: dict[bytes, np.ndarray]) -> None:
+        self._checker = checker
+        self._moves = moves
+
+    def _back(self, bases: Pose) -> Pose:
+        pos = np.array(bases.pos, dtype=float)
+        rot = np.asarray(bases.rot)
+        flat, rots = pos.reshape(-1, 3), rot.reshape(-1, 3, 3)
+        for i in range(len(flat)):
+            flat[i] += self._moves.get(_key(flat[i], rots[i]), 0.0)
+        return Pose(flat.reshape(pos.shape), rot)
+
+    def screen(self, bases: Pose, *args: Any, **kwargs: Any) -> Any:
+        return self._checker.screen(self._back(bases), *args, **kwargs)
+
+    def check_nodes(self, base: Pose, nodes: Any) -> Any:
+        return self._checker.check_nodes(self._back(base), nodes)
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._checker, name)
+
+
+def _key(pos: np.ndarray, rot: np.ndarray) -> bytes:
+    """The exact pose as a dictionary key."""
+    return (
+        np.ascontiguousarray(pos, dtype=float).tobytes()
+        + np.ascontiguousarray(rot, dtype=float).tobytes()
+    )
+
+
 class ShiftScorer:
-    """The fitness (Eq. 25) of a placement's branch at given base poses.
+    """The fitness (Eq. 25) of a placement's branch at given base poses (and path offsets).
 
     Path 1 starts at the IK of X_d(0) on the branch of its reference start configuration
     (closed form), or by damped Newton from it (``ik: newton``: the branch by continuity);
     paths 2.. of a multi-path scene take their best branch. One scorer per run: it
     reuses the run's :class:`PopulationFitness` (its memo and collision checker).
 
+    A path offset v (a part tolerance; world frame) is scored at the base T(-v) T_base,
+    which gives the path the same pose in the base frame (the same joint motion), by
+    evaluators without a memo whose collision check (:class:`_MovedPart`) puts the robot
+    back at T_base in the unmoved cell: the part moved, not the base or the cell.
+    :func:`offset_problem` is the reference definition (tests hold the two equal).
+
     Args:
         problem: The problem.
         score: The run's population fitness of the problem (default: a batched one).
+        path_dims: Coordinates of the path offset at the end of the shifts this scorer is
+            given (:attr:`RobustTolerance.path_dims`: 3 with a part tolerance, else 0).
 
     Attributes:
         evaluations: Shifted candidates scored.
     """
 
-    def __init__(self, problem: Problem, score: PopulationFitness | None = None) -> None:
+    def __init__(
+        self, problem: Problem, score: PopulationFitness | None = None, path_dims: int = 0
+    ) -> None:
         self.problem = problem
         self.score = score if score is not None else PopulationFitness(problem)
+        self.path_dims = path_dims
         self.chain = ChainKinematics(problem.robot)
         # The other paths on any branch, as the search scores them (base_modes.BaseMode).
         self.others = tuple(
@@ -156,11 +294,61 @@ class ShiftScorer:
         pos, quat = problem.path.pose(0.0)
         self.start = Pose.from_quat(pos, quat)
         self.evaluations = 0
+        self._moves: dict[bytes, np.ndarray] = {}
+        self._moved: tuple[Any, list[Any]] | None = None
 
-    def __call__(self, base: Pose, q_ref: np.ndarray) -> np.ndarray:
-        """Fitness (M,) at base poses (M,), path 1 on the branch of q_ref (M, n) [rad]."""
-        robot, ik = self.problem.robot, self.problem.closed_form
+    def __call__(
+        self, base: Pose, q_ref: np.ndarray, offsets: np.ndarray | None = None
+    ) -> np.ndarray:
+        """Fitness (M,) at base poses (M,), path 1 on the branch of q_ref (M, n) [rad],
+        every path moved by ``offsets`` (M, 3) [m] (world frame; None: not moved)."""
         q_ref = np.atleast_2d(q_ref)
+        if offsets is None or not np.any(offsets):
+            return self._here(base, q_ref, self.score, self.follow)
+        out = np.zeros(len(q_ref))
+        moved = np.flatnonzero(np.any(offsets != 0.0, axis=1))
+        still = np.setdiff1d(np.arange(len(q_ref)), moved)
+        if still.size:
+            out[still] = self._here(base[still], q_ref[still], self.score, self.follow)
+        pos = np.asarray(base.pos)[moved] - offsets[moved]
+        rot = np.asarray(base.rot)[moved]
+        score, follow = self._moved_evaluators()
+        todo = np.arange(moved.size)
+        while todo.size:  # one call per set of distinct shifted poses (in practice one)
+            self._moves.clear()
+            now = []
+            for i in todo:
+                k = _key(pos[i], rot[i])
+                if k not in self._moves:
+                    self._moves[k] = offsets[moved[i]]
+                    now.append(i)
+            now = np.array(now, dtype=int)
+            out[moved[now]] = self._here(Pose(pos[now], rot[now]), q_ref[moved[now]], score, follow)
+            todo = np.setdiff1d(todo, now)
+        self._moves.clear()
+        return out
+
+    def _moved_evaluators(self) -> tuple[Any, list[Any]]:
+        """Fitness callables of path 1 and paths 2.. for moved parts (built once)."""
+        if self._moved is None:
+            if not self.problem.collision_checked:  # no cell to tell apart: the memo is right
+                self._moved = (self.score, self.follow)
+            else:
+
+                def moved(problem: Problem, score: PopulationFitness) -> Any:
+                    ev = BatchedEvaluator(problem, _MovedPart(score.checker, self._moves))
+                    return lambda q, b: ev.evaluate(q, b).fitness
+
+                self._moved = (
+                    moved(self.problem.paths[0], self.score),
+                    [moved(p, f) for p, f in zip(self.others, self.follow, strict=True)],
+                )
+        return self._moved
+
+    def _here(self, base: Pose, q_ref: np.ndarray, score: Any, follow: list[Any]) -> np.ndarray:
+        """Fitness (M,) at base poses (M,) on the branch of q_ref (M, n), path 1 scored by
+        ``score`` and paths 2.. by ``follow``."""
+        robot, ik = self.problem.robot, self.problem.closed_form
         m = len(q_ref)
         out = np.zeros(m)
         if m == 0:
@@ -174,10 +362,10 @@ class ShiftScorer:
             q = wrap_into(q, q_ref, robot.lower, robot.upper)
         rows = np.flatnonzero(ok & robot.within_limits(q))
         if rows.size:
-            out[rows] = self.score(q[rows], base[rows])
+            out[rows] = score(q[rows], base[rows])
             self.evaluations += rows.size
         rows = rows[out[rows] > 0.0]
-        for problem, score in zip(self.others, self.follow, strict=True):
+        for problem, score in zip(self.others, follow, strict=True):
             if not rows.size:
                 break
             c = start_candidates(problem, base[rows], np.arange(rows.size), self.chain)
@@ -189,10 +377,24 @@ class ShiftScorer:
             rows = rows[best > 0.0]
         return out
 
+    def ball(self, base: Pose, q_ref: np.ndarray, d: np.ndarray, scales: np.ndarray) -> np.ndarray:
+        """Fitness (M, S) of M placements (base (M,), q_ref (M, n)) at normalized shifts
+        d (S, k), the path offset in the last :attr:`path_dims` coordinates."""
+        d = np.atleast_2d(d)
+        nb = d.shape[1] - self.path_dims
+        q_ref = np.atleast_2d(q_ref)
+        m = len(q_ref)
+        single = np.asarray(base.pos).ndim == 1
+        poses = shift_poses(base, d[:, :nb], scales[:nb])
+        offsets = None
+        if self.path_dims:
+            offsets = np.tile(d[:, nb:] * scales[nb:], (m, 1))
+        f = self(poses, np.repeat(q_ref, len(d), axis=0), offsets)
+        return f.reshape(1 if single else m, len(d))
+
     def shifted(self, base: Pose, q_ref: np.ndarray, d: np.ndarray, scales: np.ndarray):
         """Fitness (S,) of one placement (base, q_ref (n,)) at normalized shifts d (S, k)."""
-        poses = shift_poses(base, d, scales)
-        return self(poses, np.broadcast_to(q_ref, (len(d), len(q_ref))))
+        return self.ball(base, np.asarray(q_ref)[None], d, scales)[0]
 
 
 def worst_within(
@@ -213,7 +415,8 @@ def worst_within(
     Adversarial: the axis extremes, ``surface`` seeded directions and ``interior`` seeded
     inner points, then ``rounds`` rounds of a local random search from the ``keep`` worst
     (``proposals`` Gaussian steps each, shrinking by 0.6 a round, projected into the
-    ball). Stops at the first shift that fails a check.
+    ball, each block on its own with a part tolerance). Stops at the first shift that
+    fails a check.
 
     Args:
         scorer: The run's scorer.
@@ -227,7 +430,7 @@ def worst_within(
     """
     k = len(scales)
     rng = np.random.default_rng([seed, 0xAD5])
-    d = ball_points(k, surface, interior, seed)
+    d = ball_points(k, surface, interior, seed, scorer.path_dims)
     f = scorer.shifted(base, q_ref, d, scales)
     step = 0.5
     for _ in range(rounds):
@@ -236,7 +439,7 @@ def worst_within(
         worst = d[np.argsort(f)[:keep]]
         trial = np.repeat(worst, proposals, axis=0)
         trial = trial + step * rng.standard_normal(trial.shape)
-        trial /= np.maximum(1.0, np.linalg.norm(trial, axis=1, keepdims=True))
+        trial = project(trial, scorer.path_dims)
         ft = scorer.shifted(base, q_ref, trial, scales)
         d, f = np.vstack([d, trial]), np.concatenate([f, ft])
         step *= 0.6
@@ -252,6 +455,8 @@ def survivable_scale(
     *,
     seed: int = 0,
     at_one: float | None = None,
+    bisections: int = BISECTIONS,
+    budget: dict[str, int] | None = None,
 ) -> float:
     """The largest multiple s of the ball (up to :data:`MAX_SCALE`) within which every
     check passes: doubling from 1 (or halving, down to :data:`MIN_SCALE`, when the unit
@@ -264,15 +469,19 @@ def survivable_scale(
         scales: Semi-axes of the unit ball (k,) [m, rad].
         seed: Seed of the adversarial searches.
         at_one: The worst fitness within the unit ball when known (saves a search).
+        bisections: Bisection steps (each halves the bracket).
+        budget: The adversary of every radius but the unit one (default
+            :data:`BISECTION_BUDGET`).
 
     Returns:
         s >= 0; 0 when the nominal placement itself fails.
     """
     if scorer.shifted(base, q_ref, np.zeros((1, len(scales))), scales)[0] <= 0.0:
         return 0.0
+    light = BISECTION_BUDGET if budget is None else budget
 
     def holds(s: float) -> bool:  # a lighter adversary than at the tolerance itself
-        worst = worst_within(scorer, base, q_ref, s * scales, seed=seed, **BISECTION_BUDGET)
+        worst = worst_within(scorer, base, q_ref, s * scales, seed=seed, **light)
         return worst[0] > 0.0
 
     one = at_one if at_one is not None else worst_within(scorer, base, q_ref, scales, seed=seed)[0]
@@ -292,7 +501,7 @@ def survivable_scale(
             lo = s
         else:
             hi = s
-    for _ in range(BISECTIONS):
+    for _ in range(bisections):
         mid = 0.5 * (lo + hi)
         if holds(mid):
             lo = mid
@@ -311,11 +520,14 @@ class Robustness:
         scale: The survivable multiple of that tolerance (up to :data:`MAX_SCALE`).
         worst_ammvr_within: Worst fitness (Eq. 25) within the tolerance; 0 when some
             installation inside it fails a check.
-        worst_shift: That worst error, [dx, dy(, dz)] [mm] and angles [deg].
+        worst_shift: That worst error, [dx, dy(, dz)] [mm] and angles [deg] (then the
+            path offset [dx, dy, dz] [mm], with a part tolerance).
         nominal_ammvr: The placement's own AMMVR.
         robust_search: Whether the search maximized the worst value (``optimizer.robust``).
         nominal_optimum: The best nominal AMMVR the search found (robust search only).
         evaluations: Shifted candidates scored for this assessment.
+        runner_ups: The margins of the search's runner-ups (:func:`margins`), best first,
+            so the user can trade AMMVR for margin.
     """
 
     kind: str
@@ -327,6 +539,12 @@ class Robustness:
     robust_search: bool = False
     nominal_optimum: float | None = None
     evaluations: int = 0
+    runner_ups: tuple[Margin, ...] = ()
+
+    @property
+    def path_mm(self) -> float:
+        """Survivable part (path offset) error [mm]; 0 without a part tolerance."""
+        return self.scale * self.tolerance.path_tolerance_mm
 
     @property
     def position_mm(self) -> float:
@@ -367,6 +585,8 @@ class Robustness:
             "nominal_optimum": self.nominal_optimum,
             "price_pct": self.price_pct,
             "evaluations": self.evaluations,
+            "path_mm": self.path_mm,
+            "runner_ups": [m.to_dict() for m in self.runner_ups],
         }
 
     def summary(self) -> str:
@@ -377,9 +597,14 @@ class Robustness:
         if self.scale == 0.0:  # below the resolution
             cap, pos, yaw = "< ", MIN_SCALE * t.position_mm, MIN_SCALE * t.yaw_deg
         angle = "yaw" if self.kind == "planar" else "angle"
+        part, within = "", f"{t.position_mm:g} mm / {t.yaw_deg:g} deg"
+        if t.path_tolerance_mm > 0.0:
+            path = MIN_SCALE * t.path_tolerance_mm if self.scale == 0.0 else self.path_mm
+            part = f" and {cap}{path:.2f} mm of part offset"
+            within += f" / {t.path_tolerance_mm:g} mm part"
         return (
             f"survives {cap}{pos:.2f} mm / {cap}{yaw:.3f} deg {angle} "
-            f"of base error; worst AMMVR within {t.position_mm:g} mm / {t.yaw_deg:g} deg: "
+            f"of base error{part}; worst AMMVR within {within}: "
             f"{self.worst_ammvr_within:.4f}"
             + ("" if self.survives else " (some installation inside fails a check)")
         )
@@ -394,7 +619,85 @@ class Robustness:
                 f"nominal optimum {self.nominal_optimum:.6f}: {self.price_pct:.2f} % for "
                 "robustness (optimizer.robust: none for the nominal search)"
             )
+        if self.runner_ups:
+            lines.append("margins     of the other basins (AMMVR, survivable error, worst within):")
+            lines.extend(f"            {m.summary()}" for m in self.runner_ups)
         return lines
+
+
+@dataclass(frozen=True)
+class Margin:
+    """The installation margin of one placement, by a lighter adversary (:func:`margins`).
+
+    Attributes:
+        pos: Base position [m].
+        nominal_ammvr: Its AMMVR.
+        scale: Survivable multiple of the tolerance.
+        worst_ammvr_within: Worst fitness within the tolerance (0: some shift fails).
+        tolerance: The tolerance.
+    """
+
+    pos: np.ndarray
+    nominal_ammvr: float
+    scale: float
+    worst_ammvr_within: float
+    tolerance: RobustTolerance
+
+    def to_dict(self) -> dict[str, Any]:
+        t = self.tolerance
+        return {
+            "pos": np.asarray(self.pos).tolist(),
+            "nominal_ammvr": self.nominal_ammvr,
+            "scale": self.scale,
+            "position_mm": self.scale * t.position_mm,
+            "yaw_deg": self.scale * t.yaw_deg,
+            "path_mm": self.scale * t.path_tolerance_mm,
+            "worst_ammvr_within": self.worst_ammvr_within,
+        }
+
+    def summary(self) -> str:
+        p = ", ".join(f"{v:.4f}" for v in self.pos)
+        cap = ">= " if self.scale >= MAX_SCALE else ("< " if self.scale == 0.0 else "")
+        mm = (MIN_SCALE if self.scale == 0.0 else self.scale) * self.tolerance.position_mm
+        return (
+            f"AMMVR {self.nominal_ammvr:.6f}  survives {cap}{mm:.2f} mm  "
+            f"worst {self.worst_ammvr_within:.4f}  base pos [{p}] m"
+        )
+
+
+def margin_of(
+    scorer: ShiftScorer,
+    base: Pose,
+    q_start: np.ndarray,
+    kind: str,
+    tolerance: RobustTolerance,
+    seed: int = 0,
+) -> Margin:
+    """The margin of one placement by the lighter adversary of the bisection
+    (:data:`BISECTION_BUDGET`, also at the tolerance itself) and 2 bisection steps (the
+    survivable error to 1/4 of its bracket): a runner-up's figure, about 5x cheaper than
+    :func:`assess`."""
+    scales = tolerance.scales(kind)
+    q = np.asarray(q_start, dtype=float)
+    nominal = float(scorer.shifted(base, q, np.zeros((1, len(scales))), scales)[0])
+    worst = worst_within(scorer, base, q, scales, seed=seed, **BISECTION_BUDGET)[0]
+    worst = min(worst, nominal)
+    scale = survivable_scale(scorer, base, q, scales, seed=seed, at_one=worst, bisections=2)
+    return Margin(np.asarray(base.pos, dtype=float), nominal, scale, worst, tolerance)
+
+
+def margins(
+    scorer: ShiftScorer, candidates: Any, kind: str, tolerance: RobustTolerance, seed: int = 0
+) -> tuple[Margin, ...]:
+    """:func:`margin_of` for each feasible search candidate (a
+    :class:`~placement.search.result.Candidate`: its evaluation's base and start)."""
+    out = []
+    for c in candidates:
+        ev = c.evaluation
+        if ev.feasible:
+            base = Pose.from_quat(ev.base_pos, ev.base_quat)
+            out.append(margin_of(scorer, base, ev.q_start, kind, tolerance, seed))
+    return tuple(out)
 
 
 def kind_of(mode: str) -> str:
@@ -428,7 +731,13 @@ def assess(
     """
     if kind not in KINDS:
         raise ArgumentError(f"kind: unknown {kind!r}; fix: use one of {KINDS}")
-    scorer = scorer if scorer is not None else ShiftScorer(problem)
+    if scorer is None:
+        scorer = ShiftScorer(problem, path_dims=tolerance.path_dims)
+    if scorer.path_dims != tolerance.path_dims:
+        raise ArgumentError(
+            f"scorer: takes {scorer.path_dims} path coordinates, the tolerance "
+            f"{tolerance.path_dims}; fix: build it with path_dims=tolerance.path_dims"
+        )
     start = scorer.evaluations
     scales = tolerance.scales(kind)
     q = np.asarray(q_start, dtype=float)
@@ -436,8 +745,10 @@ def assess(
     worst, d = worst_within(scorer, base, q, scales, seed=seed)
     scale = survivable_scale(scorer, base, q, scales, seed=seed, at_one=worst)
     shift = d * scales
-    npos = 2 if kind == "planar" else 3
-    shown = np.concatenate([shift[:npos] * 1e3, np.degrees(shift[npos:])])
+    npos, nb = (2, 3) if kind == "planar" else (3, 6)
+    shown = np.concatenate(
+        [shift[:npos] * 1e3, np.degrees(shift[npos:nb]), shift[nb:] * 1e3]
+    )  # the path offset [mm] last, with a part tolerance
     return Robustness(
         kind, tolerance, scale, worst, shown, nominal, evaluations=scorer.evaluations - start
     )
@@ -452,5 +763,5 @@ def worst_ammvr_within(
     if not evaluation.feasible:
         return 0.0
     base = Pose.from_quat(evaluation.base_pos, evaluation.base_quat)
-    scorer = ShiftScorer(problem)
+    scorer = ShiftScorer(problem, path_dims=tolerance.path_dims)
     return worst_within(scorer, base, evaluation.q_start, tolerance.scales(kind), seed=seed)[0]
