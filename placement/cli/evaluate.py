@@ -142,10 +142,14 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 def robustness_of(scene: Scene, ev: Evaluation) -> Robustness:
     """The installation error the placement survives (:func:`placement.search.tolerance.assess`),
     over the scene's ``optimizer.robust`` tolerance (the default one when none)."""
+    return robustness_at(scene, Pose.from_quat(ev.base_pos, ev.base_quat), ev.q_start)
+
+
+def robustness_at(scene: Scene, base: Pose, q_start: np.ndarray) -> Robustness:
+    """:func:`robustness_of` for a base pose and start configuration [rad] (validate)."""
     cfg = scene.optimizer
-    base = Pose.from_quat(ev.base_pos, ev.base_quat)
     tol = cfg.robust_tolerance or DEFAULT_ROBUST
-    return assess(scene, base, ev.q_start, kind_of(cfg.mode), tol, seed=cfg.seed)
+    return assess(scene, base, q_start, kind_of(cfg.mode), tol, seed=cfg.seed)
 
 
 def register(sub: argparse._SubParsersAction) -> None:

@@ -4,12 +4,15 @@
 
     placement map SCENE.yaml [-o renders/NAME_map.png] [--grid map.json] [--grid map.npz]
                   [--cells N | --cells NX NY] [--yaw-samples 24] [--region X0 X1 Y0 Y1]
-                  [--quiet]
+                  [--value ammvr|robust|margin] [--quiet]
 
 Scores a grid of base positions over the scene's ``optimizer.floor`` region (every yaw
 sample and IK branch of each cell, :func:`placement.runs.placement_map.placement_map`),
 draws the heat map with the reasons of the infeasible cells, and writes the grid as JSON
-and NPZ (by default next to the PNG, same stem). Prints the best cell. Exit code 0, 1 when
+and NPZ (by default next to the PNG, same stem). Prints the best cell. ``--value robust``
+draws the worst AMMVR within the scene's installation tolerance of each cell's best
+candidate, ``--value margin`` its survivable base error [mm]
+(:mod:`placement.runs.map_robust`); both print the most robust cell too. Exit code 0, 1 when
 no cell is feasible (the files are written anyway), 2 on a usage mistake. See docs/map.md.
 """
 
@@ -80,7 +83,7 @@ def cmd_map(args: argparse.Namespace) -> int:
             bar.total = total
             bar.update(done, f"{done / max(time.perf_counter() - t0, 1e-9):.0f} cells/s")
 
-        pmap = placement_map(scene, progress=progress, **options)
+        pmap = placement_map(scene, progress=progress, value=args.value, **options)
     write_map_png(scene, pmap, png)
     for g in grids:
         pmap.save(g)
@@ -98,6 +101,17 @@ def cmd_map(args: argparse.Namespace) -> int:
             f"best        AMMVR {best['ammvr']:.6f} at x {best['x']:.4f} m, y {best['y']:.4f} m, "
             f"yaw {math.degrees(best['yaw']):.1f} deg, branch {best['branch']}"
         )
+    rb = pmap.best_robust()
+    if rb is not None:
+        t = pmap.tolerance
+        margin = "" if rb["margin_mm"] is None else f", survives {rb['margin_mm']:.2f} mm"
+        print(
+            f"most robust worst AMMVR {rb['robust']:.6f} within {t['position_mm']:g} mm / "
+            f"{t['yaw_deg']:g} deg{margin} (AMMVR {rb['ammvr']:.6f}) at x {rb['x']:.4f} m, "
+            f"y {rb['y']:.4f} m, yaw {math.degrees(rb['yaw']):.1f} deg"
+        )
+    elif pmap.robust is not None:
+        print("most robust no cell's best candidate survives the whole tolerance")
     print(f"wrote       {', '.join(str(p) for p in [png, *grids])}")
     if best is None:
         print("no feasible cell: every base of the grid fails (see the reasons)")
@@ -135,6 +149,14 @@ def register(sub: argparse._SubParsersAction) -> None:
         nargs=4,
         metavar=("X0", "X1", "Y0", "Y1"),
         help="map a sub-box of the scene's region [m]",
+    )
+    p.add_argument(
+        "--value",
+        choices=("ammvr", "robust", "margin"),
+        default="ammvr",
+        help="what to draw: the best AMMVR (default), the worst AMMVR within the scene's "
+        "optimizer.robust tolerance of each cell's best candidate (robust), or its "
+        "survivable base error in mm (margin)",
     )
     p.add_argument("--quiet", action="store_true", help="no progress bar on stderr")
     p.set_defaults(func=cmd_map)

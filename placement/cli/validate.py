@@ -105,6 +105,11 @@ def cmd_validate(args: argparse.Namespace) -> int:
 
     _check_options(args)
     scene, placements, note = _load(args.source, args.force)
+    robust = None  # the installation tolerance the placement survives (issue 22)
+    if placements is not None and getattr(args, "robustness", True):
+        from placement.cli.evaluate import robustness_at
+
+        robust = robustness_at(scene, placements[0].base, np.asarray(placements[0].q_start))
     if placements is None:
         if args.json:
             print(json.dumps({"source": args.source, "passed": False, "error": note}, indent=2))
@@ -143,6 +148,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
                 "base": {"pos": placed.base.pos.tolist(), "quat": placed.base.quat.tolist()},
                 "node_count": len(placed.nodes),
             }
+        out["robustness"] = robust.to_dict() if robust is not None else None
         print(json.dumps({**out, **report.to_dict()}, indent=2, allow_nan=False))
     else:
         cts = [r.cycle_time for r in getattr(report, "reports", (report,))]
@@ -153,6 +159,8 @@ def cmd_validate(args: argparse.Namespace) -> int:
                 + " + ".join(f"{c.time_optimal_time:.3f}" for c in cts)
                 + f" s; replayed under {law}"
             )
+        if robust is not None:  # before the report, which ends with its verdict
+            print(f"robustness {robust.summary()}")
         print(format_cell_report(report) if scene.other_paths else format_report(report))
         if note:
             print(f"note: {note}")
@@ -172,6 +180,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("source", metavar="SCENE|RESULT", help="scene YAML or result JSON")
     p.add_argument("--json", action="store_true", help="machine-readable report (SI units)")
+    p.add_argument(
+        "--no-robustness",
+        dest="robustness",
+        action="store_false",
+        help="skip the installation tolerance the placement survives (a few seconds to "
+        "minutes: an adversarial search over the optimizer.robust tolerance)",
+    )
     p.add_argument(
         "--dt", type=float, default=0.001, help="replay time step [s] (default 0.001, max 0.01)"
     )

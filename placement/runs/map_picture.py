@@ -76,6 +76,18 @@ def write_map_png(
         paths.append((label, _plane(spec, p.path.pose(s)[0])))
     floor_mount = spec.mount_name == "floor"
     what = "AMMVR" if len(paths) == 1 else f"(smallest of {len(paths)} paths) AMMVR"
+    label = "AMMVR [-]"
+    if pmap.value != "ammvr":  # the best candidate's robustness (map_robust)
+        t = pmap.tolerance or {}
+        within = f"{t.get('position_mm', 0):g} mm / {t.get('yaw_deg', 0):g} deg"
+        if t.get("path_tolerance_mm"):
+            within += f" / {t['path_tolerance_mm']:g} mm part"
+        if pmap.value == "robust":
+            what = f"{what}'s worst within {within}"
+            label = f"worst AMMVR within {within} [-]"
+        else:
+            what = f"{what}'s survivable error (of {within})"
+            label = "survivable base error [mm]"
     outline = (
         np.asarray(spec.polygon, float)
         if spec.polygon is not None
@@ -85,8 +97,9 @@ def write_map_png(
         out,
         x=pmap.x,
         y=pmap.y,
-        ammvr=pmap.ammvr,
+        ammvr=pmap.drawn,
         reason=pmap.reason,
+        value_label=label,
         reason_names=REASONS,
         outline=outline,
         paths=paths,

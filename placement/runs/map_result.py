@@ -53,6 +53,14 @@ class PlacementMap:
         paths: The paths' labels (one for a single-path scene).
         failed_path: Index of the path a cell's reason concerns (into ``paths``); -1 where
             feasible or outside the region.
+        value: What the picture draws: 'ammvr', 'robust' or 'margin'
+            (:mod:`placement.runs.map_robust`).
+        robust: Worst AMMVR within the tolerance of each cell's best candidate (0: some
+            installation fails; NaN where nothing is feasible), or None (not computed).
+        margin_mm: The survivable base position error of each cell's best candidate [mm]
+            (the yaw error the same multiple of the tolerance's), or None.
+        tolerance: The installation tolerance of ``robust`` and ``margin_mm``
+            (:meth:`RobustTolerance.to_dict`), or None.
     """
 
     scene: str
@@ -74,6 +82,36 @@ class PlacementMap:
     base_pos: np.ndarray
     paths: tuple[str, ...] = ()
     failed_path: np.ndarray | None = None
+    value: str = "ammvr"
+    robust: np.ndarray | None = None
+    margin_mm: np.ndarray | None = None
+    tolerance: dict[str, float] | None = None
+
+    @property
+    def drawn(self) -> np.ndarray:
+        """The per-cell values the picture draws (``value``)."""
+        return {"ammvr": self.ammvr, "robust": self.robust, "margin": self.margin_mm}[self.value]
+
+    def best_robust(self) -> dict[str, Any] | None:
+        """The cell whose best candidate has the largest robust value (then margin): its
+        indices, centre [m], yaw [rad], AMMVR, robust value and margin [mm]; None when no
+        robust value was computed or every cell's is 0."""
+        if self.robust is None:
+            return None
+        r = np.where(self.feasible, np.nan_to_num(self.robust), -1.0)
+        m = np.zeros(self.shape) if self.margin_mm is None else np.nan_to_num(self.margin_mm)
+        if r.max() <= 0.0:
+            return None
+        iy, ix = np.unravel_index(int(np.lexsort((-m.ravel(), -r.ravel()))[0]), self.shape)
+        return {
+            "cell": [int(ix), int(iy)],
+            "x": float(self.x[ix]),
+            "y": float(self.y[iy]),
+            "yaw": float(self.best_yaw[iy, ix]),
+            "ammvr": float(self.ammvr[iy, ix]),
+            "robust": float(self.robust[iy, ix]),
+            "margin_mm": None if self.margin_mm is None else float(self.margin_mm[iy, ix]),
+        }
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -145,6 +183,11 @@ class PlacementMap:
             "candidates": self.candidates,
             "screened": self.screened,
             "seconds": self.seconds,
+            "value": self.value,
+            "robust": self.robust,
+            "margin_mm": self.margin_mm,
+            "tolerance": self.tolerance,
+            "best_robust": self.best_robust(),
         })  # fmt: skip
 
     def save(self, path: str | Path) -> Path:
@@ -189,4 +232,7 @@ class PlacementMap:
             "scene": np.array(self.scene),
             "paths": np.array(self.paths, dtype=str),
             "failed_path": self.failed_path if self.failed_path is not None else np.zeros(0),
+            "value": np.array(self.value),
+            "robust": self.robust if self.robust is not None else np.zeros(0),
+            "margin_mm": self.margin_mm if self.margin_mm is not None else np.zeros(0),
         }

@@ -32,8 +32,9 @@ reason codes are the indices of :data:`REASONS` (those of
 The map is split by noun: the grid and its options (:mod:`placement.runs.map_grid`), the
 lazy collision screen (:mod:`placement.runs.map_screen`), the result and its file
 (:mod:`placement.runs.map_result`: :meth:`PlacementMap.save` writes JSON or NPZ) and the
-picture (:mod:`placement.runs.map_picture`: :func:`write_map_png`). This module holds the
-run, :func:`placement_map`.
+picture (:mod:`placement.runs.map_picture`: :func:`write_map_png`); the robust value and
+the margin per cell (``value='robust'`` or ``'margin'``) are :mod:`placement.runs.map_robust`'s.
+This module holds the run, :func:`placement_map`.
 """
 
 from __future__ import annotations
@@ -43,7 +44,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from placement.errors import ArgumentError
+from placement.errors import ArgumentError, OptionError
 from placement.fitness.problem import Problem
 from placement.robot.kinematics import ChainKinematics
 from placement.runs.map_grid import (
@@ -55,8 +56,10 @@ from placement.runs.map_grid import (
     yaw_grid,
 )
 from placement.runs.map_result import FEASIBLE, OUTSIDE, PlacementMap
+from placement.runs.map_robust import VALUES, cell_robustness
 from placement.runs.map_screen import PathScorer, score_batch
 from placement.search.base_modes import FloorBase, FloorSpec
+from placement.search.tolerance import DEFAULT, RobustTolerance
 
 __all__ = ["placement_map"]
 
@@ -72,6 +75,8 @@ def placement_map(
     region: Sequence[float] | None = None,
     floor: FloorSpec | None = None,
     progress: Callable[[int, int], None] | None = None,
+    value: str = "ammvr",
+    tolerance: RobustTolerance | None = None,
 ) -> PlacementMap:
     """The best AMMVR (or the reason nothing is feasible) over a grid of floor positions.
 
@@ -84,6 +89,11 @@ def placement_map(
             bounding box), in plane coordinates.
         floor: The plane and region (default: the scene's ``optimizer.floor``).
         progress: Called as ``progress(cells_done, cells_total)`` after each batch.
+        value: What the map's picture draws: 'ammvr' (the best AMMVR), 'robust' (also the
+            worst AMMVR within the installation tolerance of each cell's best candidate)
+            or 'margin' (also its survivable error), :mod:`placement.runs.map_robust`.
+        tolerance: The installation tolerance of 'robust' and 'margin' (default: the
+            scene's ``optimizer.robust``, or 5 mm / 0.5 deg where that is none).
 
     Returns:
         The :class:`PlacementMap`.
@@ -105,6 +115,8 @@ def placement_map(
         raise ArgumentError(
             "progress", "must be callable or None", "give a function of (done, total)"
         )
+    if value not in VALUES:
+        raise OptionError("value", f"unknown {value!r}", f"use one of {', '.join(VALUES)}")
     spec = floor_spec(scene, floor)
     (nx, ny), nyaw, box = check_map_options(
         spec, cells=cells, yaw_samples=yaw_samples, region=region
@@ -143,6 +155,24 @@ def placement_map(
             progress(min(start + per_batch, len(inside)), len(inside))
     pos, _ = mode.poses(np.column_stack([centres, np.zeros(ncell)]))
     shape = (ny, nx)
+    robust = margin = tol = None
+    if value != "ammvr":  # the installation tolerance of each cell's best candidate
+        cfg = getattr(scene, "optimizer", None)
+        tol = tolerance or (cfg.robust_tolerance if cfg is not None else None) or DEFAULT
+        good = np.flatnonzero(reason == FEASIBLE)
+        x = np.column_stack([centres[good], best_yaw[good]])
+        seed = cfg.seed if cfg is not None else 0
+        r, m, shifted = cell_robustness(
+            scene, mode, x, best_branch[good], tol, margin=value == "margin", seed=seed
+        )
+        total += shifted
+        robust = np.full(ncell, np.nan)
+        robust[good] = r
+        robust = robust.reshape(shape)
+        if m is not None:
+            margin = np.full(ncell, np.nan)
+            margin[good] = m * tol.position_mm
+            margin = margin.reshape(shape)
     return PlacementMap(
         scene=scene.name,
         scene_file=str(scene.file),
@@ -163,4 +193,8 @@ def placement_map(
         base_pos=pos.reshape(ny, nx, 3),
         paths=tuple(p.label for p in scene.paths),
         failed_path=failed_path.reshape(shape),
+        value=value,
+        robust=robust,
+        margin_mm=margin,
+        tolerance=None if tol is None else tol.to_dict(),
     )

@@ -91,6 +91,7 @@ def plot_placement_map(
     markers: Sequence[Marker] = (),
     title: str = "",
     axis_labels: tuple[str, str] = ("x [m]", "y [m]"),
+    value_label: str = "AMMVR [-]",
     size: tuple[float, float] = (7.0, 6.4),
     dpi: int = DPI,
 ) -> Path:
@@ -100,7 +101,8 @@ def plot_placement_map(
         out: The PNG file.
         x: Cell centres along the horizontal axis (nx,) [m], equally spaced.
         y: Cell centres along the vertical axis (ny,) [m], equally spaced.
-        ammvr: Best AMMVR per cell (ny, nx) [-], NaN where infeasible.
+        ammvr: The value drawn per cell (ny, nx) (the best AMMVR [-] by default), NaN
+            where infeasible.
         reason: Reason code per cell (ny, nx), 0 where feasible.
         reason_names: Name of each code.
         outline: The region's outline (K, 2) [m] (closed for the drawing).
@@ -108,6 +110,8 @@ def plot_placement_map(
         markers: Bases to mark.
         title: The title.
         axis_labels: Labels of the two axes (with units).
+        value_label: The colour bar's label: what ``ammvr`` holds (the best AMMVR, or a
+            cell's robust value or margin, :mod:`placement.runs.map_robust`).
         size: Figure size [in].
         dpi: Resolution [dots per inch].
 
@@ -136,7 +140,7 @@ def plot_placement_map(
             lo, hi = lo - 0.5 * max(abs(lo), 1e-3), hi + 0.5 * max(abs(hi), 1e-3)
         mesh = ax.pcolormesh(xe, ye, values, cmap="viridis", vmin=lo, vmax=hi, shading="flat")
         bar = fig.colorbar(mesh, ax=ax, shrink=0.9, pad=0.02)
-        bar.set_label("AMMVR [-]")
+        bar.set_label(value_label)
     for code in sorted(set(np.unique(reason).tolist()) - {0}):
         name = reason_names[code]
         face, hatch = REASON_STYLE.get(name, ("#eeeeee", "oo"))
