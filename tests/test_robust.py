@@ -31,6 +31,9 @@ from placement.search.tolerance import (
     assess,
     ball_points,
     kind_of,
+    margins,
+    offset_problem,
+    project,
     shift_poses,
     worst_within,
 )
@@ -50,28 +53,35 @@ def floor_scenes() -> list[Path]:
     return out
 
 
-def check_shifts(k: int, count: int, seed: int = CHECK_SEED) -> np.ndarray:
-    """``count`` normalized errors: half inside the unit ball, half on its surface."""
+def check_shifts(k: int, count: int, seed: int = CHECK_SEED, path_dims: int = 0) -> np.ndarray:
+    """``count`` normalized errors: half inside the unit ball, half on its surface (each
+    block, base and path offset, on its own sphere or inside its own ball)."""
     rng = np.random.default_rng(seed)
     d = rng.standard_normal((count, k))
-    d /= np.linalg.norm(d, axis=1, keepdims=True)
     inner = count // 2
-    d[:inner] *= rng.uniform(0.0, 1.0, (inner, 1)) ** (1.0 / k)
+    blocks = [(0, k)] if not path_dims else [(0, k - path_dims), (k - path_dims, k)]
+    for lo, hi in blocks:
+        d[:, lo:hi] /= np.linalg.norm(d[:, lo:hi], axis=1, keepdims=True)
+        d[:inner, lo:hi] *= rng.uniform(0.0, 1.0, (inner, 1)) ** (1.0 / (hi - lo))
     return d
 
 
 def independent_check(scene, ev, branch, mode, tolerance, count):
-    """The serial reference at ``count`` shifts of the placement: (feasible count, worst)."""
+    """The serial reference (``evaluate_with_base``, hence ``evaluate_at`` on the written
+    branch) at ``count`` shifts of the placement: (feasible count, worst, count); a part
+    tolerance moves the paths (``offset_problem``: a new path, the cell unmoved)."""
     base = Pose.from_quat(ev.base_pos, ev.base_quat)
     scales = tolerance.scales(kind_of(mode))
-    poses = shift_poses(base, check_shifts(len(scales), count), scales)
+    nb = len(scales) - tolerance.path_dims
+    d = check_shifts(len(scales), count, path_dims=tolerance.path_dims)
+    poses = shift_poses(base, d[:, :nb], scales[:nb])
     # paths 2.. on their best branch from the shifted base, as the search scores them
     free = tuple(dataclasses.replace(p, placement=type(p.placement)()) for p in scene.other_paths)
     scene = dataclasses.replace(scene, other_paths=free)
-    values = [
-        evaluate_with_base(scene, poses[i], branch=branch, dense=False).fitness
-        for i in range(count)
-    ]
+    values = []
+    for i in range(count):
+        moved = offset_problem(scene, d[i, nb:] * scales[nb:]) if nb < len(scales) else scene
+        values.append(evaluate_with_base(moved, poses[i], branch=branch, dense=False).fitness)
     return int(np.count_nonzero(np.array(values) > 0)), float(min(values)), len(values)
 
 
@@ -137,9 +147,14 @@ def test_the_robust_section(tmp_path):
     got = optimizer_from_dict({"robust": {"position_mm": 2, "yaw_deg": 0.2}}, f).robust
     assert got == RobustTolerance(2.0, 0.2)
     assert optimizer_from_dict({"robust": {"position_mm": 3}}, f).robust == RobustTolerance(3, 0)
+    part = optimizer_from_dict({"robust": {"path_tolerance_mm": 1}}, f).robust
+    assert part == RobustTolerance(0, 0, 1.0) and part.path_dims == 3
+    np.testing.assert_allclose(part.scales("planar"), [0, 0, 0, 1e-3, 1e-3, 1e-3])
+    assert RobustTolerance(5, 0.5).path_dims == 0 and len(DEFAULT.scales("full")) == 6
     for bad, field in [
         ({"position_mm": -1}, r"optimizer\.robust\.position_mm"),
         ({"position_mm": 0}, r"optimizer\.robust\.position_mm"),
+        ({"path_tolerance_mm": -1}, r"optimizer\.robust\.path_tolerance_mm"),
         ({"path_mm": 1}, r"optimizer\.robust.*path_mm"),
         ("5 mm", r"optimizer\.robust: must be auto, none or a mapping"),
     ]:
@@ -152,9 +167,17 @@ def test_the_robust_option():
     assert with_options(cfg, robust="none").robust is None
     assert with_options(cfg, robust=False).robust is None
     assert with_options(cfg, robust={"position_mm": 1}).robust == RobustTolerance(1.0, 0.0)
+    got = with_options(cfg, robust={"position_mm": 1, "path_tolerance_mm": 2}).robust
+    assert got == RobustTolerance(1.0, 0.0, 2.0)
     assert with_options(cfg, robust=None).robust == "auto"  # None keeps the value
     assert with_options(cfg, robust="auto").robust == "auto"
-    for bad in ({"position_mm": -1}, {"mm": 1}, 5, {"position_mm": 0, "yaw_deg": 0}):
+    for bad in (
+        {"position_mm": -1},
+        {"mm": 1},
+        5,
+        {"position_mm": 0, "yaw_deg": 0},
+        {"path_tolerance_mm": -1},
+    ):
         with pytest.raises(OptionError, match="robust"):
             with_options(cfg, robust=bad)
 
@@ -185,6 +208,7 @@ def test_the_shipped_pipe_placement_is_fragile_and_the_adversary_shows_where(pip
     assert d["position_mm"] == r.position_mm and d["tolerance"] == {
         "position_mm": 5.0,
         "yaw_deg": 0.5,
+        "path_tolerance_mm": 0.0,
     }
     assert "survives" in r.summary() and "fails a check" in r.summary()
 
@@ -226,6 +250,16 @@ def test_a_small_robust_search_survives_an_independent_check(pipe):
     assert d["robust_search"] and d["survives_tolerance"] and d["price_pct"] == r.price_pct
     text = format_summary(res, [])
     assert "robustness  survives" in text and "for robustness" in text
+    # the margins of the runner-ups (up to 3), in the summary and in the result file
+    others = [c for c in res.runner_ups[:3] if c.evaluation.feasible]
+    assert len(r.runner_ups) == len(others)
+    for m, c in zip(r.runner_ups, others, strict=True):
+        assert m.nominal_ammvr == pytest.approx(c.evaluation.ammvr, rel=1e-9)
+        assert 0.0 <= m.worst_ammvr_within <= m.nominal_ammvr and 0.0 <= m.scale <= 2.0
+        assert (m.worst_ammvr_within > 0.0) == (m.scale >= 1.0) or m.worst_ammvr_within == 0.0
+    assert len(d["runner_ups"]) == len(others)
+    if others:
+        assert "margins     of the other basins" in text
 
 
 def test_robust_none_is_the_nominal_search(pipe):
@@ -279,7 +313,12 @@ def test_the_robust_flag(capsys):
 
     assert robust_flag(None) is None and robust_flag("none") == "none"
     assert robust_flag("2,0.2") == {"position_mm": 2.0, "yaw_deg": 0.2}
-    for bad, says in [("5mm", "is not none, auto or MM,DEG"), ("-1,0", "must be 'auto', 'none'")]:
+    assert robust_flag("2,0.2,1") == {"position_mm": 2.0, "yaw_deg": 0.2, "path_tolerance_mm": 1}
+    for bad, says in [
+        ("5mm", "is not none, auto or MM,DEG"),
+        ("1,2,3,4", "is not none, auto or MM,DEG"),
+        ("-1,0", "must be 'auto', 'none'"),
+    ]:
         code = main(["optimize", str(PIPE), f"--robust={bad}", "--output", "/dev/null"])
         err = capsys.readouterr().err
         assert code == 2 and "--robust" in err and says in err, err
@@ -307,3 +346,163 @@ def test_optimize_in_place_writes_the_robust_answer_over_a_fragile_stored_one(tm
     assert d["robustness"]["robust_search"] and d["robustness"]["survives_tolerance"]
     assert load_scene(scene).placement.pos.tolist() == d["base"]["pos"]
     assert code in (0, 1) and ("FAIL" in out + err) == (code == 1)
+
+
+# --- the part tolerance (path_tolerance_mm) ---------------------------------------------
+
+
+def test_a_part_offset_is_the_path_moved_with_the_cell_put(pipe):
+    """The scorer's path offsets (scored at T(-v) T_base with the collision check moved
+    back) equal the reference: a problem whose path is moved (offset_problem), scored
+    serially at the unshifted base. The collision check tells them from a base shift of
+    the opposite sign, which would carry the cell along."""
+    ev = evaluate(pipe, dense=False)
+    base = Pose.from_quat(ev.base_pos, ev.base_quat)
+    tol = RobustTolerance(3.0, 0.3, 3.0)
+    scales = tol.scales("planar")
+    scorer = ShiftScorer(pipe, path_dims=3)
+    d = np.random.default_rng(1).uniform(-0.6, 0.6, (12, 6))
+    got = scorer.shifted(base, ev.q_start, d, scales)
+    ref = []
+    for row in d:
+        b = shift_poses(base, row[None, :3], scales[:3])[0]
+        moved = offset_problem(pipe, row[3:] * scales[3:])
+        ref.append(evaluate_with_base(moved, b, branch=ev.branch, dense=False).fitness)
+    np.testing.assert_allclose(got, ref, rtol=1e-9, atol=1e-12)
+    assert 0 < np.count_nonzero(got) < len(d)  # both verdicts occur
+    # the kinematics are those of the base moved the other way (collision-blind)
+    blind = dataclasses.replace(pipe, collisions=None)
+    v = d[0, 3:] * scales[3:]
+    a = evaluate_with_base(offset_problem(blind, v), base, branch=ev.branch, dense=False)
+    b = evaluate_with_base(blind, Pose(base.pos - v, base.rot), branch=ev.branch, dense=False)
+    assert a.fitness == pytest.approx(b.fitness, rel=1e-9)
+
+
+def test_the_product_ball_keeps_each_block_within_its_own_ball():
+    d = ball_points(6, 20, 10, seed=2, path_dims=3)
+    base, path = np.linalg.norm(d[:, :3], axis=1), np.linalg.norm(d[:, 3:], axis=1)
+    assert np.all(base <= 1 + 1e-12) and np.all(path <= 1 + 1e-12)
+    np.testing.assert_allclose(base[12:32], 1.0)  # surface: both blocks on their spheres
+    np.testing.assert_allclose(path[12:32], 1.0)
+    p = project(np.array([[3.0, 0, 0, 0, 4.0, 0], [0.1, 0, 0, 0, 0, 0.2]]), 3)
+    np.testing.assert_allclose(p, [[1, 0, 0, 0, 1, 0], [0.1, 0, 0, 0, 0, 0.2]])
+
+
+def test_assess_with_a_part_tolerance_reports_the_part_error(pipe):
+    """The pipe placement is fragile: with 1 mm of part offset besides 1 mm / 0.1 deg it
+    fails inside the tolerance, the worst shift found fails by the reference too, and the
+    summary names the part error."""
+    ev = evaluate(pipe, dense=False)
+    base = Pose.from_quat(ev.base_pos, ev.base_quat)
+    tol = RobustTolerance(1.0, 0.1, 1.0)
+    r = assess(pipe, base, ev.q_start, "planar", tol)
+    assert not r.survives and r.path_mm == pytest.approx(r.position_mm)
+    assert len(r.worst_shift) == 6 and "mm of part offset" in r.summary()
+    assert r.to_dict()["tolerance"]["path_tolerance_mm"] == 1.0
+    w = r.worst_shift
+    b = shift_poses(base, np.array([[w[0] * 1e-3, w[1] * 1e-3, np.radians(w[2])]]), np.ones(3))[0]
+    moved = offset_problem(pipe, w[3:] * 1e-3)
+    assert not evaluate_with_base(moved, b, branch=ev.branch, dense=False).feasible
+
+
+@pytest.mark.slow
+def test_a_robust_search_with_a_part_tolerance_survives_an_independent_check(pipe):
+    """A small robust search over 3 mm / 0.3 deg of base error and 1 mm of part offset:
+    its answer passes 64 independent installations (base shifts and part offsets), each
+    scored by the serial reference on a moved path."""
+    tol = RobustTolerance(3.0, 0.3, 1.0)
+    cfg = with_options(pipe.optimizer, samples=300, starts=2, local_iterations=6, robust=tol)
+    res = optimize(pipe, cfg)
+    r = res.robustness
+    assert res.feasible and r.robust_search and r.survives and r.path_mm >= 1.0
+    ok, low, n = independent_check(
+        pipe, res.best.evaluation, res.best.stored.branch, "floor", tol, 64
+    )
+    assert (ok, n) == (64, 64) and low > 0.0
+
+
+# --- the reports --------------------------------------------------------------------------
+
+
+def test_validate_prints_and_writes_the_robustness(capsys):
+    """validate reports the survivable tolerance (item 1: optimize, evaluate and
+    validate); --no-robustness leaves it out."""
+    import json
+
+    from placement.cli.main import main
+
+    code = main(["validate", str(PIPE), "--json", "--dt", "0.005"])
+    d = json.loads(capsys.readouterr().out)
+    assert code == 0 and d["robustness"]["kind"] == "planar"
+    assert d["robustness"]["position_mm"] < 5.0 and not d["robustness"]["survives_tolerance"]
+    main(["validate", str(PIPE), "--dt", "0.005", "--no-robustness"])
+    assert "robustness" not in capsys.readouterr().out
+
+
+def test_the_margins_of_placements_follow_their_assessment(pipe):
+    """margins (the runner-ups' figure, a lighter adversary) agrees with assess on the
+    fragile stored placement: it fails inside the tolerance; an infeasible candidate is
+    left out."""
+    ev = evaluate(pipe, dense=False)
+    cand = type("C", (), {"evaluation": ev})
+    infeasible = type("C", (), {"evaluation": dataclasses.replace(ev, feasible=False)})
+    got = margins(ShiftScorer(pipe), [cand, infeasible], "planar", DEFAULT)
+    assert len(got) == 1
+    m = got[0]
+    assert m.worst_ammvr_within == 0.0 and m.scale < 1.0
+    assert m.nominal_ammvr == pytest.approx(ev.ammvr, rel=1e-9)
+    assert m.to_dict()["position_mm"] == pytest.approx(m.scale * 5.0)
+    assert "survives" in m.summary()
+
+
+# --- scenes not in the repository -------------------------------------------------------
+
+
+def moved_task(path: Path, tmp_path: Path, seed: int) -> Path:
+    """A scene that is not in the repository: the shipped cut contour's hole moved and
+    resized (seeded), the floor region and travel angle following, no stored base."""
+    rng = np.random.default_rng([seed, 0xC0DE])
+    raw = yaml.safe_load(path.read_text())
+    raw["robot"]["model"] = str((path.parent / raw["robot"]["model"]).resolve())
+    dx, dy = rng.uniform(-0.15, 0.15, 2)
+    height = float(rng.uniform(0.3, 0.5))
+    radius = float(rng.uniform(0.06, 0.12))
+    c = raw["path"]["curve"]
+    c["center"] = [float(dx), float(dy), height]
+    c["start"] = [float(dx) + radius, float(dy), height]
+    c["angle_deg"] = float(rng.uniform(200, 320))
+    raw["path"]["orientation"]["travel_deg"] = float(rng.uniform(0, 10))
+    box = raw["optimizer"]["floor"]["region"]["box"]
+    box["x"] = [float(dx) - 1.0, float(dx) - 0.25]
+    box["y"] = [float(dy) - 0.6, float(dy) + 0.6]
+    raw.pop("base", None)
+    raw["name"] = f"moved_cut_{seed}"
+    out = tmp_path / f"moved_cut_{seed}.yaml"
+    out.write_text(yaml.safe_dump(raw))
+    return out
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_robust_answers_hold_on_scenes_not_in_the_repository(seed, tmp_path):
+    """Seeded variants of a cutting task (hole position, size, height, arc, travel angle):
+    the default robust search's answer (a reduced budget) passes 64 independent
+    5 mm / 0.5 deg installations by the serial reference."""
+    scene = load_scene(moved_task(ROOT / "scenes" / "cut_contour_puma560.yaml", tmp_path, seed))
+    cfg = with_options(scene.optimizer, samples=400, starts=3, local_iterations=8)
+    res = optimize(scene, cfg)
+    assert res.feasible, f"variant {seed}: no feasible placement in the region"
+    r = res.robustness
+    assert r.robust_search and r.survives and r.position_mm >= 5.0
+    ok, low, n = independent_check(
+        scene, res.best.evaluation, res.best.stored.branch, "floor", DEFAULT, 64
+    )
+    assert (ok, n) == (64, 64) and low > 0.0
+
+
+def test_a_moved_task_is_a_new_scene(tmp_path):
+    """The generator of the scenes above: seeded, each a valid scene with its own path."""
+    a = load_scene(moved_task(ROOT / "scenes" / "cut_contour_puma560.yaml", tmp_path, 1))
+    b = load_scene(moved_task(ROOT / "scenes" / "cut_contour_puma560.yaml", tmp_path, 2))
+    assert a.optimizer.mode == "floor" and not a.placement.given
+    assert not np.allclose(a.path.position(0.0), b.path.position(0.0))

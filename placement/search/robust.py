@@ -13,11 +13,14 @@ sampled installation. :class:`RobustFitness` spends the ball only where it can m
 2. candidates are taken in decreasing nominal order, in chunks; a chunk whose nominal
    values cannot beat the best robust value found so far ends the batch (those
    candidates keep their nominal value, an upper bound below the best);
-3. with a collision check, the whole ball is first scored collision-blind (never below the
+3. with a collision check, the ball is first scored collision-blind (never below the
    real fitness, and much cheaper where the motion is collision-free: the check is most of
    the cost of a feasible candidate); only candidates whose blind worst still beats the
-   best are checked for collisions, at the axis extremes first and then, if their worst
-   there still beats the best, on the rest of the ball.
+   best are checked for collisions;
+4. in each of those stages the ball's samples go :data:`GROUP` at a time, those that most
+   often dropped a candidate below the best so far first (near an optimum one side of the
+   ball binds: its samples decide most candidates alone), and a candidate leaves at the
+   first group that drops it.
 
 The answer is then checked by the adversarial search of
 :func:`placement.search.tolerance.worst_within` (:func:`verified_candidate`), and the next
@@ -46,6 +49,9 @@ from placement.search.tolerance import (
 
 CHUNK = 32
 """Candidates whose ball is scored in one call."""
+GROUP = 3
+"""Ball samples per call of a stage: a candidate that one group drops below the best robust
+value so far is not scored on the others."""
 SURFACE = {3: 8, 6: 12}
 """Seeded surface directions of the search's ball beside the axis extremes, by dimension
 (3: a floor base; 6: a free one)."""
@@ -91,12 +97,13 @@ class RobustFitness:
         self.scales = tolerance.scales(self.kind)
         dims = tolerance.path_dims
         self.points = robust_points(len(self.scales), seed, dims)
-        self.axes = 2 * len(self.scales)
         self.scorer = ShiftScorer(mode.scene, mode.score, dims)
         # The collision-blind fitness is never below the real one: a cheap bound first.
         self.blind = None
         if mode.scene.collision_checked:
             self.blind = ShiftScorer(_blind(mode.scene), path_dims=dims)
+        self.kills = np.zeros(len(self.points))
+        self.blind_kills = np.zeros(len(self.points))
         self.best = 0.0
         self.nominal_best: tuple[float, np.ndarray | None] = (0.0, None)
         self.ball_candidates = 0
@@ -118,25 +125,45 @@ class RobustFitness:
             if not rows.size:
                 break  # sorted: no later candidate can beat the best either
             self.ball_candidates += rows.size
-            stages = [
-                (self.scorer, self.points[: self.axes]),
-                (self.scorer, self.points[self.axes :]),
-            ]
+            stages = [(self.scorer, self.kills)]
             if self.blind is not None:
-                stages.insert(0, (self.blind, self.points))
-            for scorer, part in stages:
-                worst = self._ball(scorer, c.base[rows], c.q_start[rows], part)
-                value[rows] = np.minimum(value[rows], worst)
-                rows = rows[value[rows] > self.best]
+                stages.insert(0, (self.blind, self.blind_kills))
+            for scorer, kills in stages:
+                rows = self._stage(scorer, kills, c.base, c.q_start, rows, value)
                 if not rows.size:
                     break
             if rows.size:
                 self.best = max(self.best, float(value[rows].max()))
         return value, c.owner, c.q_start
 
-    def _ball(self, scorer: ShiftScorer, base: Pose, q: np.ndarray, d: np.ndarray) -> np.ndarray:
-        """Worst fitness (M,) over shifts d (S, k) of M candidates."""
-        return scorer.ball(base, q, d, self.scales).min(axis=1)
+    def _stage(
+        self,
+        scorer: ShiftScorer,
+        kills: np.ndarray,
+        base: Pose,
+        q: np.ndarray,
+        rows: np.ndarray,
+        value: np.ndarray,
+    ) -> np.ndarray:
+        """Lowers ``value[rows]`` to the worst over the ball by ``scorer``, :data:`GROUP`
+        samples at a time, the samples that most often dropped a candidate to the best so
+        far first (``kills``, counted per sample over the run; the axis extremes first at
+        the start); a candidate stops at the first group that drops it there.
+
+        Returns:
+            The rows still above the best.
+        """
+        order = np.argsort(-kills, kind="stable")
+        for at in range(0, len(order), GROUP):
+            part = order[at : at + GROUP]
+            f = scorer.ball(base[rows], q[rows], self.points[part], self.scales)
+            value[rows] = np.minimum(value[rows], f.min(axis=1))
+            dropped = value[rows] <= self.best
+            np.add.at(kills, part[np.argmin(f[dropped], axis=1)], 1)
+            rows = rows[~dropped]
+            if not rows.size:
+                break
+        return rows
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
         """Eq. (25) taken at the worst sampled installation, per row of x (P, d)."""
