@@ -364,3 +364,77 @@ def test_library_options_are_checked_up_front(scene):
     with pytest.raises(SceneError) as exc:
         placement_map(load_scene(ROOT / "scenes" / "paper_puma560.yaml"))
     assert isinstance(exc.value, PlacementError) and "\n" not in str(exc.value)
+
+
+# --- the robust value and the margin per cell (issue 22, item 3) --------------------------
+
+
+@pytest.fixture(scope="module")
+def margin_map(scene):
+    return placement_map(scene, value="margin", **GRID)
+
+
+def test_the_margin_map_holds_the_robust_value_and_the_ladder(margin_map, coarse):
+    """Each feasible cell's robust value is at most its AMMVR, > 0 exactly where its
+    margin reaches the tolerance, and the margin is a step of the ladder [mm]; the
+    AMMVR map under it is the plain one."""
+    from placement.runs.map_robust import LADDER
+
+    m = margin_map
+    ok = m.feasible
+    assert ok.sum() >= 2 and np.array_equal(m.ammvr, coarse.ammvr, equal_nan=True)
+    assert np.all(np.isnan(m.robust[~ok])) and np.all(np.isnan(m.margin_mm[~ok]))
+    assert np.all(m.robust[ok] <= m.ammvr[ok] + 1e-12) and np.all(m.robust[ok] >= 0.0)
+    steps = {0.0, *(5.0 * s for s in LADDER)}
+    assert set(np.round(m.margin_mm[ok], 9).tolist()) <= steps
+    np.testing.assert_array_equal(m.robust[ok] > 0.0, m.margin_mm[ok] >= 5.0)
+    assert m.tolerance == {"position_mm": 5.0, "yaw_deg": 0.5, "path_tolerance_mm": 0.0}
+    assert np.array_equal(m.drawn, m.margin_mm, equal_nan=True)
+
+
+def test_the_most_robust_cell_survives_independent_shifts(scene, margin_map):
+    """The most robust cell's best candidate, scored by the serial reference (its branch)
+    at 4 seeded installations within 5 mm / 0.5 deg (2 on the surface, 2 inside, a seed
+    unlike the map's samples): all feasible, and none far above the cell's AMMVR."""
+    from placement.fitness.evaluation import evaluate_with_base
+    from placement.search.tolerance import DEFAULT, shift_poses
+
+    rb = margin_map.best_robust()
+    assert rb is not None and rb["robust"] > 0.0 and rb["margin_mm"] >= 5.0
+    mode = FloorBase(scene, scene.optimizer.floor)
+    base = mode.row_bases(np.array([[rb["x"], rb["y"], rb["yaw"]]]))[0]
+    iy, ix = rb["cell"][1], rb["cell"][0]
+    branch = scene.branches[int(margin_map.best_branch[iy, ix])]
+    rng = np.random.default_rng(0x5EED)
+    d = rng.standard_normal((4, 3))
+    d /= np.linalg.norm(d, axis=1, keepdims=True)
+    d[:2] *= rng.uniform(0.0, 1.0, (2, 1)) ** (1 / 3)
+    poses = shift_poses(base, d, DEFAULT.scales("planar"))
+    values = [
+        evaluate_with_base(scene, poses[i], branch=branch, dense=False).fitness for i in range(4)
+    ]
+    assert len(values) == 4 and min(values) > 0.0
+    assert max(values) <= rb["ammvr"] * 1.05
+
+
+def test_the_robust_map_files_and_picture(scene, margin_map, tmp_path):
+    png = write_map_png(scene, margin_map, tmp_path / "m.png")
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    d = json.loads(margin_map.save(tmp_path / "m.json").read_text())
+    assert d["value"] == "margin" and d["best_robust"]["robust"] > 0.0
+    got = np.array(d["margin_mm"], dtype=float)
+    assert np.array_equal(got, margin_map.margin_mm, equal_nan=True)
+    with np.load(margin_map.save(tmp_path / "m.npz")) as z:
+        assert str(z["value"]) == "margin" and z["robust"].shape == (6, 6)
+    with pytest.raises(OptionError, match=r"^value: .*; fix: use one of ammvr, robust, margin"):
+        placement_map(scene, value="worst", **GRID)
+
+
+def test_the_command_draws_the_robust_value(tmp_path, capsys):
+    out = tmp_path / "r.png"
+    rc = main(["map", str(CUT), "-o", str(out), "--cells", "3", "--yaw-samples", "2",
+               "--value", "robust", "--quiet"])  # fmt: skip
+    printed = capsys.readouterr().out
+    assert rc == 0 and "most robust" in printed
+    d = json.loads(out.with_suffix(".json").read_text())
+    assert d["value"] == "robust" and d["margin_mm"] is None and d["robust"] is not None

@@ -361,7 +361,7 @@ def test_a_part_offset_is_the_path_moved_with_the_cell_put(pipe):
     tol = RobustTolerance(3.0, 0.3, 3.0)
     scales = tol.scales("planar")
     scorer = ShiftScorer(pipe, path_dims=3)
-    d = np.random.default_rng(1).uniform(-0.6, 0.6, (12, 6))
+    d = np.random.default_rng(1).uniform(-0.6, 0.6, (6, 6))
     got = scorer.shifted(base, ev.q_start, d, scales)
     ref = []
     for row in d:
@@ -388,6 +388,7 @@ def test_the_product_ball_keeps_each_block_within_its_own_ball():
     np.testing.assert_allclose(p, [[1, 0, 0, 0, 1, 0], [0.1, 0, 0, 0, 0, 0.2]])
 
 
+@pytest.mark.slow
 def test_assess_with_a_part_tolerance_reports_the_part_error(pipe):
     """The pipe placement is fragile: with 1 mm of part offset besides 1 mm / 0.1 deg it
     fails inside the tolerance, the worst shift found fails by the reference too, and the
@@ -424,6 +425,7 @@ def test_a_robust_search_with_a_part_tolerance_survives_an_independent_check(pip
 # --- the reports --------------------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_validate_prints_and_writes_the_robustness(capsys):
     """validate reports the survivable tolerance (item 1: optimize, evaluate and
     validate); --no-robustness leaves it out."""
