@@ -165,6 +165,14 @@ class RobustFitness:
                 break
         return rows
 
+    def learn(self, d: np.ndarray) -> None:
+        """Adds a normalized error d (k,) to the ball samples (one the adversary found
+        failing), at the samples' inflated radius, first in the order of the stages."""
+        self.points = np.vstack([self.points, INFLATE * np.asarray(d, dtype=float)])
+        top = max(self.kills.max(initial=0.0), self.blind_kills.max(initial=0.0)) + 1.0
+        self.kills = np.append(self.kills, top)
+        self.blind_kills = np.append(self.blind_kills, top)
+
     def __call__(self, x: np.ndarray) -> np.ndarray:
         """Eq. (25) taken at the worst sampled installation, per row of x (P, d)."""
         x = np.atleast_2d(np.asarray(x, dtype=float))
@@ -213,6 +221,11 @@ def verified_candidate(
     """The first of ``xs`` (best robust value first) whose reference evaluation is
     feasible and whose adversarial worst within the tolerance is > 0.
 
+    When the adversary finds an installation that fails a tried answer, that error joins
+    the fitness's ball samples (:meth:`RobustFitness.learn`) and the answers not tried yet
+    are ranked again by their robust value over the enlarged ball (the search's values
+    missed that direction, so their order may be wrong too).
+
     Returns:
         (the candidate, evaluated dense; its worst fitness within the tolerance; how many
         were tried). When none passes: the first feasible one tried (worst 0), or when
@@ -221,19 +234,28 @@ def verified_candidate(
     first: tuple[Candidate, float] | None = None
     tried = 0
     unique = [x for i, x in enumerate(xs) if not any(np.array_equal(x, y) for y in xs[:i])]
-    for x in unique[:VERIFY_TRIES]:
+    todo = unique[:VERIFY_TRIES]
+    while todo:
+        x = todo.pop(0)
         tried += 1
         c = robust_candidate(fitness, x, dense=True)
         if not c.evaluation.feasible:
             continue
         base = Pose.from_quat(c.evaluation.base_pos, c.evaluation.base_quat)
-        worst, _ = worst_within(
+        worst, d = worst_within(
             fitness.scorer, base, c.evaluation.q_start, fitness.scales, seed=seed
         )
         if first is None:
             first = (c, worst)
         if worst > 0.0:
             return c, worst, tried
+        if todo:  # a direction the samples missed: rank the rest over the enlarged ball
+            fitness.learn(d)
+            saved = fitness.best
+            fitness.best = 0.0  # exact values, not bounds
+            values = fitness(np.array(todo))
+            fitness.best = saved
+            todo = [todo[i] for i in np.argsort(-values, kind="stable")]
     if first is None and fitness.nominal_best[1] is not None:
         # nothing tried is feasible even nominally: the best nominal placement scored
         return robust_candidate(fitness, fitness.nominal_best[1], dense=True), 0.0, tried
