@@ -673,14 +673,16 @@ def margin_of(
     tolerance: RobustTolerance,
     seed: int = 0,
 ) -> Margin:
-    """The margin of one placement by the lighter adversary of the bisection
-    (:data:`BISECTION_BUDGET`, also at the tolerance itself) and 2 bisection steps (the
-    survivable error to 1/4 of its bracket): a runner-up's figure, about 5x cheaper than
+    """The margin of one placement: the worst fitness within the tolerance by the same
+    adversary as the answer's (:func:`worst_within`'s defaults: a runner-up that only a
+    strong adversary breaks is not shown as surviving), then the survivable error by the
+    lighter adversary of the bisection (:data:`BISECTION_BUDGET`) in 2 bisection steps
+    (to 1/4 of its bracket instead of 1/16): a runner-up's figure, about half the cost of
     :func:`assess`."""
     scales = tolerance.scales(kind)
     q = np.asarray(q_start, dtype=float)
     nominal = float(scorer.shifted(base, q, np.zeros((1, len(scales))), scales)[0])
-    worst = worst_within(scorer, base, q, scales, seed=seed, **BISECTION_BUDGET)[0]
+    worst = worst_within(scorer, base, q, scales, seed=seed)[0]
     worst = min(worst, nominal)
     scale = survivable_scale(scorer, base, q, scales, seed=seed, at_one=worst, bisections=2)
     return Margin(np.asarray(base.pos, dtype=float), nominal, scale, worst, tolerance)
