@@ -367,7 +367,7 @@ def optimize(
                 )
         initial = _reference(base_mode, res.initial_best_x, dense=True)
         basins = _distinct(base_mode, pool, best, max(cfg.top, 1 + RUNNER_UPS), cfg.min_distance)
-        if robustness is not None:  # the margins of the 3 runner-ups the summary lists
+        if robustness is not None and robust is not None:  # the 3 runner-ups' margins
             others = margins(
                 _shift_scorer(problem, robust, score), basins[1:4],
                 robustness.kind, robustness.tolerance, cfg.seed,
