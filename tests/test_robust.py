@@ -256,7 +256,7 @@ def test_a_small_robust_search_survives_an_independent_check(pipe):
     for m, c in zip(r.runner_ups, others, strict=True):
         assert m.nominal_ammvr == pytest.approx(c.evaluation.ammvr, rel=1e-9)
         assert 0.0 <= m.worst_ammvr_within <= m.nominal_ammvr and 0.0 <= m.scale <= 2.0
-        assert (m.worst_ammvr_within > 0.0) == (m.scale >= 1.0) or m.worst_ammvr_within == 0.0
+        assert (m.worst_ammvr_within > 0.0) == (m.scale >= 1.0)
     assert len(d["runner_ups"]) == len(others)
     if others:
         assert "margins     of the other basins" in text
