@@ -13,11 +13,14 @@ sampled installation. :class:`RobustFitness` spends the ball only where it can m
 2. candidates are taken in decreasing nominal order, in chunks; a chunk whose nominal
    values cannot beat the best robust value found so far ends the batch (those
    candidates keep their nominal value, an upper bound below the best);
-3. with a collision check, the whole ball is first scored collision-blind (never below the
+3. with a collision check, the ball is first scored collision-blind (never below the
    real fitness, and much cheaper where the motion is collision-free: the check is most of
    the cost of a feasible candidate); only candidates whose blind worst still beats the
-   best are checked for collisions, at the axis extremes first and then, if their worst
-   there still beats the best, on the rest of the ball.
+   best are checked for collisions;
+4. in each of those stages the ball's samples go :data:`GROUP` at a time, those that most
+   often dropped a candidate below the best so far first (near an optimum one side of the
+   ball binds: its samples decide most candidates alone), and a candidate leaves at the
+   first group that drops it.
 
 The answer is then checked by the adversarial search of
 :func:`placement.search.tolerance.worst_within` (:func:`verified_candidate`), and the next
@@ -41,12 +44,14 @@ from placement.search.tolerance import (
     ShiftScorer,
     ball_points,
     kind_of,
-    shift_poses,
     worst_within,
 )
 
 CHUNK = 32
 """Candidates whose ball is scored in one call."""
+GROUP = 3
+"""Ball samples per call of a stage: a candidate that one group drops below the best robust
+value so far is not scored on the others."""
 SURFACE = {3: 8, 6: 12}
 """Seeded surface directions of the search's ball beside the axis extremes, by dimension
 (3: a floor base; 6: a free one)."""
@@ -65,9 +70,11 @@ VERIFY_TRIES = 6
 """Answers tried, best robust value first, until one passes the adversarial check."""
 
 
-def robust_points(k: int, seed: int) -> np.ndarray:
-    """The search's fixed normalized ball samples (S, k): the axis extremes first."""
-    return INFLATE * ball_points(k, SURFACE.get(k, 2 * k), INTERIOR, seed)
+def robust_points(k: int, seed: int, path_dims: int = 0) -> np.ndarray:
+    """The search's fixed normalized ball samples (S, k): the axis extremes first (with a
+    part tolerance, the last ``path_dims`` coordinates are the path offset's)."""
+    surface = SURFACE.get(k - path_dims, 2 * k) + 4 * path_dims
+    return INFLATE * ball_points(k, surface, INTERIOR, seed, path_dims)
 
 
 class RobustFitness:
@@ -88,11 +95,15 @@ class RobustFitness:
         self.mode = mode
         self.kind = kind_of(mode.name)
         self.scales = tolerance.scales(self.kind)
-        self.points = robust_points(len(self.scales), seed)
-        self.axes = 2 * len(self.scales)
-        self.scorer = ShiftScorer(mode.scene, mode.score)
+        dims = tolerance.path_dims
+        self.points = robust_points(len(self.scales), seed, dims)
+        self.scorer = ShiftScorer(mode.scene, mode.score, dims)
         # The collision-blind fitness is never below the real one: a cheap bound first.
-        self.blind = ShiftScorer(_blind(mode.scene)) if mode.scene.collision_checked else None
+        self.blind = None
+        if mode.scene.collision_checked:
+            self.blind = ShiftScorer(_blind(mode.scene), path_dims=dims)
+        self.kills = np.zeros(len(self.points))
+        self.blind_kills = np.zeros(len(self.points))
         self.best = 0.0
         self.nominal_best: tuple[float, np.ndarray | None] = (0.0, None)
         self.ball_candidates = 0
@@ -114,26 +125,53 @@ class RobustFitness:
             if not rows.size:
                 break  # sorted: no later candidate can beat the best either
             self.ball_candidates += rows.size
-            stages = [
-                (self.scorer, self.points[: self.axes]),
-                (self.scorer, self.points[self.axes :]),
-            ]
+            stages = [(self.scorer, self.kills)]
             if self.blind is not None:
-                stages.insert(0, (self.blind, self.points))
-            for scorer, part in stages:
-                worst = self._ball(scorer, c.base[rows], c.q_start[rows], part)
-                value[rows] = np.minimum(value[rows], worst)
-                rows = rows[value[rows] > self.best]
+                stages.insert(0, (self.blind, self.blind_kills))
+            for scorer, kills in stages:
+                rows = self._stage(scorer, kills, c.base, c.q_start, rows, value)
                 if not rows.size:
                     break
             if rows.size:
                 self.best = max(self.best, float(value[rows].max()))
         return value, c.owner, c.q_start
 
-    def _ball(self, scorer: ShiftScorer, base: Pose, q: np.ndarray, d: np.ndarray) -> np.ndarray:
-        """Worst fitness (M,) over shifts d (S, k) of M candidates."""
-        f = scorer(shift_poses(base, d, self.scales), np.repeat(q, len(d), axis=0))
-        return f.reshape(len(q), len(d)).min(axis=1)
+    def _stage(
+        self,
+        scorer: ShiftScorer,
+        kills: np.ndarray,
+        base: Pose,
+        q: np.ndarray,
+        rows: np.ndarray,
+        value: np.ndarray,
+    ) -> np.ndarray:
+        """Lowers ``value[rows]`` to the worst over the ball by ``scorer``, :data:`GROUP`
+        samples at a time, the samples that most often dropped a candidate to the best so
+        far first (``kills``, counted per sample over the run; the axis extremes first at
+        the start); a candidate stops at the first group that drops it there.
+
+        Returns:
+            The rows still above the best.
+        """
+        order = np.argsort(-kills, kind="stable")
+        for at in range(0, len(order), GROUP):
+            part = order[at : at + GROUP]
+            f = scorer.ball(base[rows], q[rows], self.points[part], self.scales)
+            value[rows] = np.minimum(value[rows], f.min(axis=1))
+            dropped = value[rows] <= self.best
+            np.add.at(kills, part[np.argmin(f[dropped], axis=1)], 1)
+            rows = rows[~dropped]
+            if not rows.size:
+                break
+        return rows
+
+    def learn(self, d: np.ndarray) -> None:
+        """Adds a normalized error d (k,) to the ball samples (one the adversary found
+        failing), at the samples' inflated radius, first in the order of the stages."""
+        self.points = np.vstack([self.points, INFLATE * np.asarray(d, dtype=float)])
+        top = max(self.kills.max(initial=0.0), self.blind_kills.max(initial=0.0)) + 1.0
+        self.kills = np.append(self.kills, top)
+        self.blind_kills = np.append(self.blind_kills, top)
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
         """Eq. (25) taken at the worst sampled installation, per row of x (P, d)."""
@@ -183,6 +221,11 @@ def verified_candidate(
     """The first of ``xs`` (best robust value first) whose reference evaluation is
     feasible and whose adversarial worst within the tolerance is > 0.
 
+    When the adversary finds an installation that fails a tried answer, that error joins
+    the fitness's ball samples (:meth:`RobustFitness.learn`) and the answers not tried yet
+    are ranked again by their robust value over the enlarged ball (the search's values
+    missed that direction, so their order may be wrong too).
+
     Returns:
         (the candidate, evaluated dense; its worst fitness within the tolerance; how many
         were tried). When none passes: the first feasible one tried (worst 0), or when
@@ -191,19 +234,28 @@ def verified_candidate(
     first: tuple[Candidate, float] | None = None
     tried = 0
     unique = [x for i, x in enumerate(xs) if not any(np.array_equal(x, y) for y in xs[:i])]
-    for x in unique[:VERIFY_TRIES]:
+    todo = unique[:VERIFY_TRIES]
+    while todo:
+        x = todo.pop(0)
         tried += 1
         c = robust_candidate(fitness, x, dense=True)
         if not c.evaluation.feasible:
             continue
         base = Pose.from_quat(c.evaluation.base_pos, c.evaluation.base_quat)
-        worst, _ = worst_within(
+        worst, d = worst_within(
             fitness.scorer, base, c.evaluation.q_start, fitness.scales, seed=seed
         )
         if first is None:
             first = (c, worst)
         if worst > 0.0:
             return c, worst, tried
+        if todo:  # a direction the samples missed: rank the rest over the enlarged ball
+            fitness.learn(d)
+            saved = fitness.best
+            fitness.best = 0.0  # exact values, not bounds
+            values = fitness(np.array(todo))
+            fitness.best = saved
+            todo = [todo[i] for i in np.argsort(-values, kind="stable")]
     if first is None and fitness.nominal_best[1] is not None:
         # nothing tried is feasible even nominally: the best nominal placement scored
         return robust_candidate(fitness, fitness.nominal_best[1], dense=True), 0.0, tried
