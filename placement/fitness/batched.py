@@ -18,6 +18,12 @@ run by :func:`placement.fitness.evaluation.evaluate_at`), reorganized for throug
 
 Problems with ``ik: newton`` use :class:`placement.robot.ik.NewtonIK`, the serial damped
 Newton batched over candidates (the same iteration row by row).
+
+The per-row work (kinematics, the node checks, the deviation tests, the MVR, the inverse
+dynamics) runs in compiled kernels (:mod:`placement.fitness.kernels`,
+:mod:`placement.robot.chain_kernels`) where numba is available, else in numpy, the
+reference (``compiled=False`` or ``PLACEMENT_NUMBA=0`` forces it; tests/test_compiled.py
+holds the two equal to 1e-9).
 """
 
 from __future__ import annotations
@@ -27,6 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from placement.errors import ArgumentError
+from placement.fitness import kernels
 from placement.fitness.approximation import CHECKS, MIN_SEGMENT, hermite_segments, march_schedule
 from placement.fitness.collision import CollisionChecker
 from placement.fitness.dynamics import (
@@ -42,6 +49,7 @@ from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import mat_angle, quat_to_mat
 from placement.robot.ik import NewtonIK
+from placement.robot.jit import use_compiled
 from placement.robot.kinematics import ChainKinematics
 
 
@@ -134,6 +142,14 @@ def _inv_or_nan(jac: np.ndarray) -> np.ndarray:
         return np.full(jac.shape, np.nan)
 
 
+def _rows(base: Pose) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A batch of base poses (M,) as the kernels take them: row indices and contiguous
+    pos (M, 3), rot (M, 3, 3)."""
+    pos = np.ascontiguousarray(base.pos, dtype=float)
+    rot = np.ascontiguousarray(base.rot, dtype=float)
+    return np.arange(len(pos)), pos, rot
+
+
 def _take(seg: dict[str, np.ndarray], mask: np.ndarray) -> dict[str, np.ndarray]:
     """The segments (a dict of per-segment arrays) where mask holds."""
     return {k: v[mask] for k, v in seg.items()}
@@ -146,13 +162,22 @@ class BatchedEvaluator:
         scene: The problem (closed-form or Newton IK); its path cache grows with use.
         checker: The collision checker to use when the problem checks collisions (default:
             one is built on first use and kept).
+        compiled: Run the compiled kernels (True), the numpy reference (False), or choose
+            by :func:`placement.robot.jit.use_compiled` (None: compiled unless
+            ``PLACEMENT_NUMBA=0`` or numba is missing). Arms of other than 6 joints run
+            numpy.
     """
 
-    def __init__(self, scene: Problem, checker: CollisionChecker | None = None):
+    def __init__(
+        self, scene: Problem, checker: CollisionChecker | None = None, compiled: bool | None = None
+    ):
         self.scene = scene
         self._checker = checker
         self.robot = scene.robot
-        self.kin = ChainKinematics(scene.robot)
+        self.compiled = use_compiled(compiled) and scene.robot.n == 6
+        self.kin = ChainKinematics(scene.robot, compiled=self.compiled)
+        w = scene.weights
+        self._sx, self._sq = np.sqrt(np.asarray(w.wx, float)), np.sqrt(np.asarray(w.wq, float))
         # Arms with no closed form: damped Newton, batched over candidates.
         self.ik = scene.closed_form or NewtonIK(self.kin)
         self.opt = scene.options
@@ -167,7 +192,7 @@ class BatchedEvaluator:
     def dynamics(self) -> InverseDynamics:
         """The vectorized inverse dynamics of the arm (built on first use)."""
         if self._dynamics is None:
-            self._dynamics = InverseDynamics(self.robot)
+            self._dynamics = InverseDynamics(self.robot, compiled=self.compiled)
         return self._dynamics
 
     @property
@@ -208,8 +233,14 @@ class BatchedEvaluator:
     def _within(self, q: np.ndarray, s: np.ndarray, base: Pose) -> np.ndarray:
         """dP and dO within the tolerances times the margin (Eq. 20-21), per row."""
         tol, margin = self.opt.tolerance, self.opt.deviation_margin
-        actual = self.kin.forward(q, base)
         pos, rot, _, _ = self.cache.lookup(s)
+        if self.compiled:
+            bidx, bpos, brot = _rows(base)
+            return kernels.within_rows(
+                np.ascontiguousarray(q), bidx, bpos, brot, pos, rot,
+                tol.position * margin, tol.orientation * margin, self.kin.ops,
+            )  # fmt: skip
+        actual = self.kin.forward(q, base)
         dp = np.linalg.norm(actual.pos - pos, axis=1)
         return (dp <= tol.position * margin) & (
             mat_angle(rot, actual.rot) <= tol.orientation * margin
@@ -219,16 +250,50 @@ class BatchedEvaluator:
         """Per segment: accepted, yet the MVR at the middle check point falls more than
         ``mvr_tolerance`` below its end nodes' (see ApproximationOptions)."""
         rows = np.nonzero(accepted)[0]
-        _, jac = self.kin.forward_jacobian(q_mid[rows], base[rows])
-        inner = mvr(jac, np.einsum("kij,kj->ki", jac, dq_mid[rows]), self.scene.weights)
+        inner = self._mvr_at(q_mid[rows], dq_mid[rows], base[rows])
         ends = (1.0 - self.opt.mvr_tolerance) * np.minimum(seg["ra"], seg["rb"])[rows]
         dips = np.zeros(len(accepted), dtype=bool)
         dips[rows] = inner < ends
         return dips
 
+    def _mvr_at(self, q: np.ndarray, dq: np.ndarray, base: Pose) -> np.ndarray:
+        """MVR (Eq. 22) at configurations q (M, n) moving as dq/ds (M, n), base (M,)."""
+        if self.compiled:
+            bidx, bpos, brot = _rows(base)
+            return kernels.mvr_rows(
+                np.ascontiguousarray(q), bidx, bpos, brot, np.ascontiguousarray(dq),
+                self._sx, self._sq, self.kin.ops,
+            )  # fmt: skip
+        _, jac = self.kin.forward_jacobian(q, base)
+        return mvr(jac, np.einsum("kij,kj->ki", jac, dq), self.scene.weights)
+
+    def _node_checks_compiled(self, q, s, base: Pose):
+        """:meth:`_node_checks` by :func:`placement.fitness.kernels.node_rows`."""
+        r = self.robot
+        _, _, dx, speed = self.cache.lookup(s)
+        bidx, bpos, brot = _rows(base)
+        q = np.ascontiguousarray(q)
+        args = (r.lower, r.upper, r.speed_limits, self.opt.sigma_min, self._sx, self._sq)
+        force = np.zeros(len(q), dtype=np.int64)
+        code, rv, dq = kernels.node_rows(q, bidx, bpos, brot, dx, speed, *args, force, self.kin.ops)
+        unsure = np.nonzero(code < 0)[0]
+        if len(unsure):  # the bounds cannot decide: the SVD, then the rest of the checks
+            _, jac = self.kin.forward_jacobian(q[unsure], base[unsure])
+            good = np.linalg.svd(jac, compute_uv=False)[:, -1] > self.opt.sigma_min
+            force = np.where(good, 1, 2).astype(np.int64)
+            c2, r2, d2 = kernels.node_rows(
+                q[unsure], bidx[unsure], bpos, brot, dx[unsure], speed[unsure], *args, force,
+                self.kin.ops,
+            )  # fmt: skip
+            code[unsure], rv[unsure], dq[unsure] = c2, r2, d2
+        codes = np.array([0, _CODE["joint_limit"], _CODE["singular"], _CODE["joint_speed"]])
+        return code == 0, rv, dq, codes[code]
+
     def _node_checks(self, q, s, base: Pose):
         """Eq. (14)-(16) for nodes (M,): ok (M,), MVR (M,) (0 where not ok), dq/ds and
         the failure code (M,) (0 where ok)."""
+        if self.compiled:
+            return self._node_checks_compiled(q, s, base)
         r = self.robot
         ok = np.all((q >= r.lower) & (q <= r.upper), axis=1)
         code = np.where(ok, 0, _CODE["joint_limit"])
@@ -444,8 +509,7 @@ class BatchedEvaluator:
         )  # fmt: skip
         m, n = len(self.t_check), q.shape[-1]
         rows = np.repeat(c, m)
-        _, jac = self.kin.forward_jacobian(q.reshape(-1, n), base[rows])
-        r = mvr(jac, np.einsum("kij,kj->ki", jac, dq.reshape(-1, n)), self.scene.weights)
+        r = self._mvr_at(q.reshape(-1, n), dq.reshape(-1, n), base[rows])
         np.minimum.at(ammvr, rows, r)
 
     def _reject_collisions(self, verdict: _Verdicts, base: Pose, kept: list) -> None:

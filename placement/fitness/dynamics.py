@@ -44,10 +44,12 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from placement.fitness import kernels
 from placement.fitness.approximation import CHECKS, Infeasibility, hermite_coefficients
 from placement.fitness.cycle_time import joint_accel_limits, quadratic_roots
 from placement.geometry.rotations import quat_to_mat
 from placement.path.speed_law import SpeedLaw
+from placement.robot.jit import use_compiled
 from placement.robot.model import Robot
 
 _CODE = {name: i for i, name in enumerate(CHECKS)}
@@ -474,13 +476,18 @@ class InverseDynamics:
     inertias, joint armature, damping and stiffness, gravity given per row. Supports models
     whose bodies hold at most one joint, a hinge of the arm (every shipped arm); for any
     other :attr:`supported` is False and :meth:`torques` falls back to ``mj_inverse``.
+    Compiled (:func:`placement.fitness.kernels.rne_rows`, the same pass row by row) where
+    :func:`placement.robot.jit.use_compiled` says so.
 
     Args:
         robot: The arm.
+        compiled: True/False to choose the compiled kernel or the numpy pass; None:
+            :func:`placement.robot.jit.use_compiled`.
     """
 
-    def __init__(self, robot: Robot):
+    def __init__(self, robot: Robot, compiled: bool | None = None):
         self.robot = robot
+        self.compiled = use_compiled(compiled)
         m = robot.model
         jindex = {int(j): i for i, j in enumerate(robot.joint_ids)}
         self.supported = bool(not np.any(m.body_gravcomp)) and m.nv == robot.n
@@ -511,6 +518,29 @@ class InverseDynamics:
         self._damping = m.dof_damping[dof].copy()
         self._stiffness = m.jnt_stiffness[robot.joint_ids].copy()
         self._springref = m.qpos_spring[robot.qpos_adr].copy()
+        self._arrays = self._kernel_arrays() if self.supported else None
+
+    def _kernel_arrays(self) -> tuple[np.ndarray, ...]:
+        """The bodies as :func:`placement.fitness.kernels.rne_rows` takes them."""
+        rows, vecs, mats, scal = [], [], [], []
+        zero = np.zeros(3)
+        for b, p, off, roff, i, jpos, jaxis, q0, mass, ipos, irot, inertia in self._bodies:
+            jpos = zero if jpos is None else jpos
+            jaxis = zero if jaxis is None else jaxis
+            k = np.array([[0, -jaxis[2], jaxis[1]], [jaxis[2], 0, -jaxis[0]],
+                          [-jaxis[1], jaxis[0], 0]], dtype=float)  # fmt: skip
+            rows.append((b, p, i))
+            vecs.append((off, jpos, jaxis, ipos, inertia))
+            mats.append((roff, irot, k))
+            scal.append((q0, mass))
+        terms = np.stack([self._armature, self._damping, self._stiffness, self._springref])
+        return (
+            np.array(rows, dtype=np.int64).reshape(-1, 3),
+            np.array(vecs, dtype=float).reshape(-1, 5, 3),
+            np.array(mats, dtype=float).reshape(-1, 3, 3, 3),
+            np.array(scal, dtype=float).reshape(-1, 2),
+            np.ascontiguousarray(terms, dtype=float),
+        )
 
     def torques(
         self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, gravity: np.ndarray
@@ -519,6 +549,13 @@ class InverseDynamics:
         gravity (M, 3) [m/s^2] in the base frame."""
         if not self.supported:
             return mj_inverse_torques(self.robot, q, qd, qdd, gravity)
+        if self.compiled:
+            rows = len(q)
+            return kernels.rne_rows(
+                *(np.ascontiguousarray(x, dtype=float) for x in (q, qd, qdd)),
+                np.ascontiguousarray(np.broadcast_to(gravity, (rows, 3)), dtype=float),
+                *self._arrays,
+            )
         nrow = len(q)
         q, qd, qdd = q.T, qd.T, qdd.T  # (n, M): a joint's values contiguous
         zero = np.zeros((3, nrow))

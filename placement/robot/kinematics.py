@@ -6,7 +6,9 @@ Two implementations with one interface:
   ``mj_jacSite`` on one ``MjData``, one configuration at a time.
 - :class:`ChainKinematics` evaluates the same kinematic chain, read from the compiled
   ``MjModel`` (body offsets, joint anchors and axes, the site offset), vectorized over a
-  batch in numpy. Tests hold it to the reference at 1e-12.
+  batch in numpy, or by the compiled kernel of :mod:`placement.robot.chain_kernels`
+  (numba, where available; :func:`placement.robot.jit.use_compiled`). Tests hold it to the
+  reference at 1e-12, and the kernel to the numpy path at 1e-9.
 
 Both return poses of the TCP site and Jacobians J = [J_v; J_w] (6 x n) such that the
 twist [v; omega] = J q_dot (v of the site point, omega angular, both in the world frame
@@ -22,6 +24,8 @@ import numpy as np
 
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import quat_to_mat
+from placement.robot import chain_kernels
+from placement.robot.jit import use_compiled
 from placement.robot.model import Robot
 
 
@@ -44,6 +48,15 @@ def _to_world(pose: Pose, jac: np.ndarray | None, base: Pose | None):
         r = base.rot if base.rot.ndim == 3 else base.rot[None]
         jac = np.concatenate([r @ jac[:, :3], r @ jac[:, 3:]], axis=1)
     return world, jac
+
+
+def _base_rows(base: Pose | None, nrow: int) -> tuple[np.ndarray, np.ndarray]:
+    """Base positions (N, 3) and rotations (N, 3, 3), contiguous (identity for None)."""
+    if base is None:
+        return np.zeros((nrow, 3)), np.broadcast_to(np.eye(3), (nrow, 3, 3)).copy()
+    pos = np.ascontiguousarray(np.broadcast_to(base.pos, (nrow, 3)), dtype=float)
+    rot = np.ascontiguousarray(np.broadcast_to(base.rot, (nrow, 3, 3)), dtype=float)
+    return pos, rot
 
 
 class _Batched:
@@ -118,10 +131,13 @@ class ChainKinematics(_Batched):
         robot: The arm; its chain of bodies from the base to the TCP site is read once
             from ``robot.model`` (body_pos, body_quat, jnt_pos, jnt_axis, site_pos,
             site_quat), so any edit of the model must be followed by a new instance.
+        compiled: Run the compiled kernel (True), the numpy code (False), or choose by
+            :func:`placement.robot.jit.use_compiled` (None).
     """
 
-    def __init__(self, robot: Robot):
+    def __init__(self, robot: Robot, compiled: bool | None = None):
         self.robot = robot
+        self.compiled = use_compiled(compiled)
         m = robot.model
         site_body = m.site_bodyid[robot.site_id]
         chain = []
@@ -150,6 +166,47 @@ class ChainKinematics(_Batched):
                 self._axis_index[i], self._axis_sign[i] = k, float(np.sign(axes[i][k]))
         self._site_pos = m.site_pos[robot.site_id].copy()
         self._site_rot = quat_to_mat(m.site_quat[robot.site_id].copy())
+        self.ops = self._chain_ops()
+
+    def _chain_ops(self) -> chain_kernels.ChainOps:
+        """The chain as the compiled kernel's ops (the same steps as :meth:`_run`)."""
+        kind, vec, mat, axis, joint, kk, sign = [], [], [], [], [], [], []
+        for off_pos, off_rot, joints in self._steps:
+            kind.append(chain_kernels.FIXED)
+            vec.append(off_pos), mat.append(off_rot), axis.append(np.zeros(3))
+            joint.append(-1), kk.append(0), sign.append(0.0)
+            for i, anchor, ax in joints:
+                k = int(self._axis_index[i])
+                fast = k >= 0 and not np.any(anchor)
+                kind.append(chain_kernels.FAST if fast else chain_kernels.GENERAL)
+                cross = np.array(
+                    [[0.0, -ax[2], ax[1]], [ax[2], 0.0, -ax[0]], [-ax[1], ax[0], 0.0]]
+                )
+                vec.append(anchor), mat.append(cross), axis.append(ax)
+                joint.append(i), kk.append(max(k, 0)), sign.append(float(self._axis_sign[i]))
+        return chain_kernels.ChainOps(
+            np.array(kind, dtype=np.int64),
+            np.array(vec, dtype=float).reshape(-1, 3),
+            np.array(mat, dtype=float).reshape(-1, 3, 3),
+            np.array(axis, dtype=float).reshape(-1, 3),
+            np.array(joint, dtype=np.int64),
+            np.array(kk, dtype=np.int64),
+            np.array(sign, dtype=float),
+            np.ascontiguousarray(self._site_pos, dtype=float),
+            np.ascontiguousarray(self._site_rot, dtype=float),
+        )
+
+    def _batch(self, q: np.ndarray, base: Pose | None, with_jac: bool):
+        if not self.compiled:
+            return super()._batch(q, base, with_jac)
+        q = np.asarray(q, dtype=float)
+        single = q.ndim == 1
+        qq = np.ascontiguousarray(q[None] if single else q)
+        bpos, brot = _base_rows(base, len(qq))
+        pos, rot, jac = chain_kernels.fk_batch(qq, bpos, brot, self.ops, with_jac)
+        if single:
+            return Pose(pos[0], rot[0]), (jac[0] if with_jac else None)
+        return Pose(pos, rot), (jac if with_jac else None)
 
     def _run(self, q: np.ndarray, with_jac: bool):
         nb = q.shape[0]

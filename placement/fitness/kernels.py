@@ -1,0 +1,401 @@
+"""Compiled row kernels of the batched evaluator (numba; the numpy code is the reference).
+
+Each kernel does, one row at a time and without temporaries, what a piece of
+:class:`placement.fitness.batched.BatchedEvaluator` does in numpy over the whole batch:
+
+- :func:`within_rows`: forward kinematics and the deviation test of a check point
+  (Eq. 20-21) against its already formed target pose;
+- :func:`node_rows`: the node checks of Step 2 (Eq. 14-16) and the node MVR (Eq. 22):
+  joint ranges, the singularity bound by |J^-1|_F (an SVD left to the caller where the
+  bound cannot decide), joint speeds, dq/ds = J^-1 dX_d/ds;
+- :func:`mvr_rows`: the MVR at spline points (Eq. 6, 22) for the check-point AMMVR and
+  the ``mvr_tolerance`` split;
+- :func:`rne_rows`: the recursive Newton-Euler torques of
+  :class:`placement.fitness.dynamics.InverseDynamics`.
+
+They run where :func:`placement.robot.jit.use_compiled` says so; tests/test_compiled.py holds
+them to the numpy path at 1e-9.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from placement.robot.chain_kernels import fk_row, scratch
+from placement.robot.jit import njit
+
+
+@njit()
+def _inverse(a, out, work):
+    """out = a^-1 (n x n) by Gauss-Jordan with partial pivoting; NaN where a pivot is 0
+    (numpy's inv raises there, and the evaluator's fallback writes NaN)."""
+    n = a.shape[0]
+    m = work
+    m[:, :n] = a
+    for i in range(n):
+        for j in range(n):
+            m[i, n + j] = 1.0 if i == j else 0.0
+    for col in range(n):
+        piv, best = col, abs(m[col, col])
+        for r in range(col + 1, n):
+            v = abs(m[r, col])
+            if v > best:
+                piv, best = r, v
+        if best == 0.0 or not np.isfinite(best):
+            out[:, :] = np.nan
+            return False
+        if piv != col:
+            for j in range(2 * n):
+                m[col, j], m[piv, j] = m[piv, j], m[col, j]
+        inv_p = 1.0 / m[col, col]
+        for j in range(2 * n):
+            m[col, j] *= inv_p
+        for r in range(n):
+            if r != col:
+                f = m[r, col]
+                if f != 0.0:
+                    for j in range(2 * n):
+                        m[r, j] -= f * m[col, j]
+    out[:, :] = m[:, n:]
+    return True
+
+
+@njit()
+def _solve(a, b, out, work):
+    """out = a^-1 b (n x n, n) by Gaussian elimination with partial pivoting; False where a
+    pivot is 0."""
+    n = a.shape[0]
+    m = work
+    m[:, :n] = a
+    m[:, n] = b
+    for col in range(n):
+        piv, best = col, abs(m[col, col])
+        for r in range(col + 1, n):
+            v = abs(m[r, col])
+            if v > best:
+                piv, best = r, v
+        if best == 0.0 or not np.isfinite(best):
+            return False
+        if piv != col:
+            for j in range(n + 1):
+                m[col, j], m[piv, j] = m[piv, j], m[col, j]
+        for r in range(col + 1, n):
+            f = m[r, col] / m[col, col]
+            if f != 0.0:
+                for j in range(col, n + 1):
+                    m[r, j] -= f * m[col, j]
+    for i in range(n - 1, -1, -1):
+        acc = m[i, n]
+        for j in range(i + 1, n):
+            acc -= m[i, j] * out[j]
+        out[i] = acc / m[i, i]
+    return True
+
+
+@njit()
+def within_rows(q, bidx, bpos, brot, tpos, trot, tol_pos, tol_rot, ops):
+    """dP <= tol_pos and dO <= tol_rot (Eq. 20-21) per row.
+
+    Args:
+        q: Configurations (M, n) [rad].
+        bidx: Row of each configuration's base pose in bpos, brot (M,).
+        bpos, brot: Base poses (B, 3), (B, 3, 3).
+        tpos, trot: Target TCP poses in the world (M, 3), (M, 3, 3).
+        tol_pos, tol_rot: The bounds [m], [rad] (tolerance times the margin).
+        ops: The chain (:class:`placement.robot.chain_kernels.ChainOps`).
+    """
+    nrow, n = q.shape
+    out = np.empty(nrow, dtype=np.bool_)
+    pos, rot, jac, work = np.empty(3), np.empty((3, 3)), np.empty((6, n)), scratch(n)
+    r = np.empty((3, 3))
+    for i in range(nrow):
+        b = bidx[i]
+        fk_row(q[i], bpos[b], brot[b], ops, pos, rot, jac, False, work)
+        d0, d1, d2 = pos[0] - tpos[i, 0], pos[1] - tpos[i, 1], pos[2] - tpos[i, 2]
+        if not np.sqrt(d0 * d0 + d1 * d1 + d2 * d2) <= tol_pos:
+            out[i] = False
+            continue
+        # mat_angle(target, actual): R = target^T actual, atan2(|vee(R - R^T)|, tr R - 1).
+        ta = trot[i]
+        for a in range(3):
+            for c in range(3):
+                r[a, c] = ta[0, a] * rot[0, c] + ta[1, a] * rot[1, c] + ta[2, a] * rot[2, c]
+        v0, v1, v2 = r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]
+        angle = np.arctan2(np.sqrt(v0 * v0 + v1 * v1 + v2 * v2), r[0, 0] + r[1, 1] + r[2, 2] - 1.0)
+        out[i] = angle <= tol_rot
+    return out
+
+
+@njit()
+def node_rows(q, bidx, bpos, brot, dx, speed, lower, upper, vmax, sigma, sx, sq, force, ops):
+    """The node checks of Step 2 (Eq. 14-16) and the node MVR (Eq. 22) per row.
+
+    Args:
+        q: Node configurations (M, n) [rad].
+        bidx, bpos, brot: As :func:`within_rows`.
+        dx: dX_d/ds of the path at each node (M, 6), world frame.
+        speed: s_dot at each node (M,) [m/s].
+        lower, upper, vmax: Joint ranges [rad] and speed limits [rad/s] (n,).
+        sigma: The singularity threshold on sigma_min(J) (Eq. 14).
+        sx, sq: sqrt of the MVR weights W_x (6,) and W_q (n,).
+        force: Per row: 0 decide the singularity by the bounds, 1 not singular, 2 singular
+            (the caller's SVD for rows returned unsure).
+
+    Returns:
+        code (M,): 0 ok, 1 joint range, 2 singular, 3 joint speed, -1 unsure (the bounds
+        1/|J^-1|_F <= sigma_min <= sqrt(n)/|J^-1|_F do not decide: the caller runs the SVD
+        and calls again with ``force``); MVR (M,) (0 where not ok); dq/ds (M, n) (0 where
+        not ok).
+    """
+    nrow, n = q.shape
+    code = np.zeros(nrow, dtype=np.int64)
+    rv = np.zeros(nrow)
+    dq = np.zeros((nrow, n))
+    pos, rot, jac, work = np.empty(3), np.empty((3, 3)), np.zeros((6, n)), scratch(n)
+    jinv, gj = np.empty((n, 6)), np.empty((6, 12))
+    y = np.empty(n)
+    root_n = np.sqrt(float(n))
+    for i in range(nrow):
+        inside = True
+        for j in range(n):
+            if not (q[i, j] >= lower[j] and q[i, j] <= upper[j]):
+                inside = False
+        if not inside:
+            code[i] = 1
+            continue
+        b = bidx[i]
+        fk_row(q[i], bpos[b], brot[b], ops, pos, rot, jac, True, work)
+        _inverse(jac, jinv, gj)
+        frob = 0.0
+        for a in range(n):
+            for c in range(6):
+                frob += jinv[a, c] * jinv[a, c]
+        frob = np.sqrt(frob)
+        f = force[i]
+        if f == 0:
+            if 1.0 / frob > sigma:
+                f = 1
+            elif root_n / frob <= sigma:
+                f = 2
+            else:
+                code[i] = -1
+                continue
+        if f == 2:
+            code[i] = 2
+            continue
+        fast = True
+        for a in range(n):
+            acc = 0.0
+            for c in range(6):
+                acc += jinv[a, c] * dx[i, c]
+            y[a] = acc
+            if not abs(acc * speed[i]) <= vmax[a]:
+                fast = False
+        if not fast:
+            code[i] = 3
+            continue
+        dq[i] = y
+        # r = 1 / |W_q^1/2 J^-1 W_x^-1/2 u|, u = unit(W_x^1/2 dX_d/ds).
+        norm_u = 0.0
+        for c in range(6):
+            norm_u += (sx[c] * dx[i, c]) ** 2
+        norm_u = np.sqrt(norm_u)
+        ny = 0.0
+        for a in range(n):
+            acc = 0.0
+            for c in range(6):
+                acc += jinv[a, c] * ((sx[c] * dx[i, c] / norm_u) / sx[c])
+            ny += (sq[a] * acc) ** 2
+        rv[i] = 1.0 / np.sqrt(ny)
+    return code, rv, dq
+
+
+@njit()
+def mvr_rows(q, bidx, bpos, brot, dq, sx, sq, ops):
+    """MVR (Eq. 6, 22) at configurations q (M, n) moving as dq/ds (M, n) (the twist
+    J dq/ds): 1 / |J_v^-1 u| with J_v = W_x^1/2 J W_q^-1/2, u = unit(W_x^1/2 J dq/ds);
+    0 where J is singular (as :func:`placement.fitness.mvr.mvr`)."""
+    nrow, n = q.shape
+    out = np.empty(nrow)
+    pos, rot, jac, work = np.empty(3), np.empty((3, 3)), np.zeros((6, n)), scratch(n)
+    jv, gj = np.empty((6, n)), np.empty((6, 7))
+    u, y = np.empty(6), np.empty(6)
+    for i in range(nrow):
+        b = bidx[i]
+        fk_row(q[i], bpos[b], brot[b], ops, pos, rot, jac, True, work)
+        nu = 0.0
+        for a in range(6):
+            acc = 0.0
+            for c in range(n):
+                acc += jac[a, c] * dq[i, c]
+                jv[a, c] = sx[a] * jac[a, c] / sq[c]
+            u[a] = sx[a] * acc
+            nu += u[a] * u[a]
+        nu = np.sqrt(nu)
+        for a in range(6):
+            u[a] /= nu
+        if not _solve(jv, u, y, gj):
+            out[i] = 0.0
+            continue
+        ny = 0.0
+        for a in range(6):
+            ny += y[a] * y[a]
+        out[i] = 1.0 / np.sqrt(ny)
+    return out
+
+
+@njit(inline="always")
+def _cross3(a, b, out):
+    out[0] = a[1] * b[2] - a[2] * b[1]
+    out[1] = a[2] * b[0] - a[0] * b[2]
+    out[2] = a[0] * b[1] - a[1] * b[0]
+
+
+@njit(inline="always")
+def _rigid3(acc, dw, w, d, out, t1, t2):
+    """out = acc + dw x d + w x (w x d)."""
+    _cross3(dw, d, t1)
+    _cross3(w, d, t2)
+    out[0], out[1], out[2] = acc[0] + t1[0], acc[1] + t1[1], acc[2] + t1[2]
+    _cross3(w, t2, t1)
+    out[0] += t1[0]
+    out[1] += t1[1]
+    out[2] += t1[2]
+
+
+@njit(inline="always")
+def _mv3(m, v, out):
+    for i in range(3):
+        out[i] = m[i, 0] * v[0] + m[i, 1] * v[1] + m[i, 2] * v[2]
+
+
+@njit(inline="always")
+def _mtv3(m, v, out):
+    for i in range(3):
+        out[i] = m[0, i] * v[0] + m[1, i] * v[1] + m[2, i] * v[2]
+
+
+@njit(inline="always")
+def _mm3(a, b, out):
+    for i in range(3):
+        for j in range(3):
+            out[i, j] = a[i, 0] * b[0, j] + a[i, 1] * b[1, j] + a[i, 2] * b[2, j]
+
+
+@njit()
+def rne_rows(q, qd, qdd, gravity, bodies, vecs, mats, scal, joint_terms):
+    """Joint torques (M, n) [N m] by recursive Newton-Euler, as the numpy
+    :meth:`placement.fitness.dynamics.InverseDynamics.torques` (its docstring).
+
+    Args:
+        q, qd, qdd: Configurations, speeds, accelerations (M, n).
+        gravity: Gravity in each base frame (M, 3) [m/s^2].
+        bodies: Per body 1..nbody-1: (body id, parent id, joint index or -1) (B, 3).
+        vecs: Per body: offset, joint anchor, joint axis, CoM offset, principal inertia
+            (B, 5, 3).
+        mats: Per body: offset rotation, inertia frame rotation, joint cross matrix K
+            (B, 3, 3, 3).
+        scal: Per body: q0 (the joint's reference angle), mass (B, 2).
+        joint_terms: armature, damping, stiffness, spring reference (4, n).
+    """
+    nrow, n = q.shape
+    nb = bodies.shape[0]
+    size = nb + 1
+    tau = np.zeros((nrow, n))
+    pos, w, dw = np.empty((size, 3)), np.empty((size, 3)), np.empty((size, 3))
+    acc = np.empty((size, 3))
+    rot = np.empty((size, 3, 3))
+    force, moment = np.empty((size, 3)), np.empty((size, 3))
+    anchor, axis = np.empty((size, 3)), np.empty((size, 3))
+    v = np.empty((9, 3))
+    d, r, ab, wb, dwb, t1, t2, t3, t4 = v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]
+    rr, tm, tk = np.empty((3, 3)), np.empty((3, 3)), np.empty((3, 3))
+    for row in range(nrow):
+        for k in range(3):
+            pos[0, k] = 0.0
+            w[0, k] = 0.0
+            dw[0, k] = 0.0
+            acc[0, k] = -gravity[row, k]
+            for j in range(3):
+                rot[0, k, j] = 1.0 if k == j else 0.0
+        for e in range(nb):
+            b, p, i = bodies[e, 0], bodies[e, 1], bodies[e, 2]
+            _mv3(rot[p], vecs[e, 0], d)
+            for k in range(3):
+                r[k] = pos[p, k] + d[k]
+                wb[k] = w[p, k]
+                dwb[k] = dw[p, k]
+            _mm3(rot[p], mats[e, 0], rr)
+            _rigid3(acc[p], dw[p], w[p], d, ab, t1, t2)
+            if i >= 0:
+                _mv3(rr, vecs[e, 1], d)
+                for k in range(3):
+                    anchor[b, k] = r[k] + d[k]
+                _mv3(rr, vecs[e, 2], t3)
+                for k in range(3):
+                    axis[b, k] = t3[k]
+                _rigid3(ab, dwb, wb, d, t4, t1, t2)  # the anchor's acceleration
+                angle = q[row, i] - scal[e, 0]
+                sn, cs = np.sin(angle), np.cos(angle)
+                km = mats[e, 2]
+                _mm3(rr, km, tm)
+                _mm3(tm, km, tk)
+                for a in range(3):
+                    for c in range(3):
+                        rr[a, c] = rr[a, c] + sn * tm[a, c] + (1.0 - cs) * tk[a, c]
+                _mv3(rr, vecs[e, 1], d)
+                for k in range(3):
+                    d[k] = -d[k]
+                    r[k] = anchor[b, k] + d[k]
+                    t3[k] = axis[b, k] * qd[row, i]  # spin
+                _cross3(wb, t3, t1)
+                for k in range(3):
+                    dwb[k] = dwb[k] + axis[b, k] * qdd[row, i] + t1[k]
+                    wb[k] = wb[k] + t3[k]
+                _rigid3(t4, dwb, wb, d, ab, t1, t2)
+            for k in range(3):
+                pos[b, k], w[b, k], dw[b, k], acc[b, k] = r[k], wb[k], dwb[k], ab[k]
+            rot[b] = rr
+            _mv3(rr, vecs[e, 3], d)
+            _rigid3(ab, dwb, wb, d, t4, t1, t2)
+            mass = scal[e, 1]
+            for k in range(3):
+                force[b, k] = mass * t4[k]
+                t4[k] = r[k] + d[k]  # the CoM
+            _mm3(rr, mats[e, 1], tm)  # principal axes of inertia
+            inertia = vecs[e, 4]
+            _mtv3(tm, dwb, t1)
+            for k in range(3):
+                t1[k] *= inertia[k]
+            _mv3(tm, t1, t2)  # I dw
+            _mtv3(tm, wb, t1)
+            for k in range(3):
+                t1[k] *= inertia[k]
+            _mv3(tm, t1, t3)  # I w
+            _cross3(wb, t3, t1)
+            _cross3(t4, force[b], t3)
+            for k in range(3):
+                moment[b, k] = t2[k] + t1[k] + t3[k]
+        for e in range(nb - 1, -1, -1):
+            b, p = bodies[e, 0], bodies[e, 1]
+            if p > 0:
+                for k in range(3):
+                    force[p, k] += force[b, k]
+                    moment[p, k] += moment[b, k]
+        for e in range(nb):
+            b, i = bodies[e, 0], bodies[e, 2]
+            if i < 0:
+                continue
+            _cross3(anchor[b], force[b], t1)
+            acc_t = 0.0
+            for k in range(3):
+                acc_t += axis[b, k] * (moment[b, k] - t1[k])
+            tau[row, i] = acc_t
+        for j in range(n):
+            tau[row, j] = (
+                tau[row, j]
+                + joint_terms[0, j] * qdd[row, j]
+                + joint_terms[1, j] * qd[row, j]
+                + joint_terms[2, j] * (q[row, j] - joint_terms[3, j])
+            )
+    return tau

@@ -1,0 +1,52 @@
+"""The optional compiled path: numba's ``njit`` cached to disk, and the switch that picks it.
+
+The compiled kernels (:mod:`placement.robot.chain_kernels`,
+:mod:`placement.fitness.kernels`) reproduce the numpy code they replace (the reference,
+held to it at 1e-9 by tests/test_compiled.py). They run when numba imports and the
+environment variable ``PLACEMENT_NUMBA`` is not ``0``; otherwise the numpy path runs, and
+where numba is missing one warning says so. ``cache=True`` writes each build next to its
+module (``__pycache__``), so a fresh install compiles once.
+"""
+
+from __future__ import annotations
+
+import os
+import warnings
+
+try:
+    import numba
+except ImportError:  # pragma: no cover - numba has wheels for the supported platforms
+    numba = None
+
+_warned = False
+
+
+def njit(**options):
+    """``numba.njit(cache=True, **options)``, or a decorator returning None without numba."""
+    if numba is None:
+        return lambda f: None
+    return numba.njit(cache=True, nogil=True, **options)
+
+
+def use_compiled(requested: bool | None = None) -> bool:
+    """Whether to run the compiled kernels.
+
+    Args:
+        requested: True/False to choose; None: compiled unless ``PLACEMENT_NUMBA=0``.
+
+    Returns:
+        False where numba is missing (with a one-time warning when it was asked for).
+    """
+    global _warned
+    if requested is None:
+        requested = os.environ.get("PLACEMENT_NUMBA", "1").strip() not in ("0", "false", "no")
+    if requested and numba is None:
+        if not _warned:
+            warnings.warn(
+                "numba is not installed: the numpy evaluator runs (slower); "
+                "fix: pip install numba",
+                stacklevel=2,
+            )
+            _warned = True
+        return False
+    return bool(requested)
