@@ -207,6 +207,12 @@ class BatchedEvaluator:
         pos, rot, _, _ = self.cache.lookup(s)
         return inv @ Pose(pos, rot)
 
+    def _solve(self, targets: Pose, branch: np.ndarray, q_ref: np.ndarray):
+        """IK of the new nodes (the closed form compiled where the evaluator is)."""
+        if isinstance(self.ik, NewtonIK):
+            return self.ik.solve(targets, branch, q_ref)
+        return self.ik.solve(targets, branch, q_ref, compiled=self.compiled)
+
     def _above_singularity(self, jac: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """sigma_min(J) > threshold (Eq. 14), an SVD only where bounds cannot decide.
 
@@ -351,7 +357,7 @@ class BatchedEvaluator:
         if isinstance(self.ik, NewtonIK):  # loose between the nodes, as the serial march
             qm, ok = self.ik.march(targets, branch, q_start, exact=self.is_node[1:])
         else:
-            qm, ok = self.ik.march(targets, branch, q_start)
+            qm, ok = self.ik.march(targets, branch, q_start, compiled=self.compiled)
         march_ok = ok
         node_q = [q_start] + [qm[:, i] for i in range(k)]
         idx = np.nonzero(self.is_node)[0]
@@ -431,7 +437,7 @@ class BatchedEvaluator:
             q_pred = hermite_segments(
                 h, seg["qa"], seg["qb"], seg["da"], seg["db"], np.array([0.5])
             )
-            qm, ok = self.ik.solve(self._targets(inv[c], sm), branch[c], q_pred[0][:, 0])
+            qm, ok = self._solve(self._targets(inv[c], sm), branch[c], q_pred[0][:, 0])
             okn, rvm, dm, code = self._node_checks(qm, sm, base[c])
             code = np.where(ok, code, _CODE["unreachable"])
             ok &= okn

@@ -58,21 +58,30 @@ def _mm(a, b, out):  # out = a @ b (3 x 3)
             out[i, j] = a[i, 0] * b[0, j] + a[i, 1] * b[1, j] + a[i, 2] * b[2, j]
 
 
+@njit(inline="always")
+def _copy33(a, out):
+    for i in range(3):
+        for j in range(3):
+            out[i, j] = a[i, j]
+
+
 @njit()
 def scratch(n):
     """The work buffer of :func:`fk_row` for n joints (allocate once per batch)."""
     return np.empty((11 + n, 3))
 
 
-@njit()
+@njit(inline="always")
 def fk_row(q, bpos, brot, ops, pos, rot, jac, with_jac, work):
     """TCP pose (pos (3,), rot (3, 3)) and Jacobian jac (6, n) of one configuration q (n,)
     in the frame of the base pose (bpos, brot), written into the outputs; work from
     :func:`scratch`."""
     kind, vec, mat, axis, joint, kk, sign, site_pos, site_rot = ops
     p, r, tmp, tr, rj, anchors = work[0], work[1:4], work[4], work[5:8], work[8:11], work[11:]
-    p[:] = bpos
-    r[:, :] = brot
+    for i in range(3):
+        p[i] = bpos[i]
+        for j in range(3):
+            r[i, j] = brot[i, j]
     col = 0
     for s in range(len(kind)):
         if kind[s] == FIXED:
@@ -80,7 +89,7 @@ def fk_row(q, bpos, brot, ops, pos, rot, jac, with_jac, work):
             for i in range(3):
                 p[i] += tmp[i]
             _mm(r, mat[s], tr)
-            r[:, :] = tr
+            _copy33(tr, r)
             continue
         i_q = joint[s]
         if kind[s] == FAST:
@@ -114,7 +123,7 @@ def fk_row(q, bpos, brot, ops, pos, rot, jac, with_jac, work):
                 k2 = km[i, 0] * km[0, j] + km[i, 1] * km[1, j] + km[i, 2] * km[2, j]
                 rj[i, j] = (1.0 if i == j else 0.0) + sn * km[i, j] + (1.0 - c) * k2
         _mm(r, rj, tr)
-        r[:, :] = tr
+        _copy33(tr, r)
         for i in range(3):
             tmp[i] = -vec[s, i]
         p[0] = aw0 + tr[0, 0] * tmp[0] + tr[0, 1] * tmp[1] + tr[0, 2] * tmp[2]

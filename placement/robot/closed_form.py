@@ -17,6 +17,8 @@ import numpy as np
 
 from placement.errors import RobotModelError
 from placement.geometry.pose import Pose
+from placement.robot import ik_kernels
+from placement.robot.jit import use_compiled
 from placement.robot.model import Robot
 
 FLANGE_SITE = "attachment_site"
@@ -134,6 +136,29 @@ class ClosedFormIK(ABC):
     def branch_signs(self, q: np.ndarray) -> np.ndarray:
         """The three +-1 signs (arm, elbow, wrist) of configurations q (..., n) -> (..., 3)."""
 
+    def solve_rows_compiled(
+        self, pos: np.ndarray, rot: np.ndarray, signs: np.ndarray, q_ref4: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray] | None:
+        """:meth:`solve_wrapped` of rows pos (M, 3), rot (M, 3, 3), branch signs (M, 3),
+        reference q4 (M,) by a compiled kernel (:mod:`placement.robot.ik_kernels`), or None
+        where the family has none (the numpy code runs)."""
+        return None
+
+    def _solve_raw(self, pos, rot, br, ref, compiled: bool | None):
+        """:meth:`solve_wrapped`, by the compiled kernel where there is one and it is on."""
+        if use_compiled(compiled) and hasattr(self, "_SIGNS"):
+            shape = pos.shape[:-1]
+            signs = self._SIGNS[np.asarray(br).reshape(-1)].astype(float)
+            rows = self.solve_rows_compiled(
+                np.ascontiguousarray(pos.reshape(-1, 3)),
+                np.ascontiguousarray(rot.reshape(-1, 3, 3)),
+                signs,
+                np.ascontiguousarray(ref[..., 3].reshape(-1), dtype=float),
+            )
+            if rows is not None:
+                return rows[0].reshape(*shape, -1), rows[1].reshape(shape)
+        return self.solve_wrapped(pos, rot, br, ref)
+
     def branch_of(self, q: np.ndarray) -> np.ndarray:
         """Index into :attr:`branches` of configurations q (..., n): the signs read as bits
         (a negative arm 4, elbow 2, wrist 1), the order every family lists its names in."""
@@ -147,6 +172,7 @@ class ClosedFormIK(ABC):
         q_ref: np.ndarray | None = None,
         *,
         wrapped_only: bool = False,
+        compiled: bool | None = None,
     ) -> tuple[np.ndarray, np.ndarray]:
         """Solves for the joint values of one branch, vectorized over poses.
 
@@ -157,6 +183,8 @@ class ClosedFormIK(ABC):
                 nearest it (continuity), and a degenerate wrist keeps its first joint. None
                 (a start configuration): the in-range wrap nearest zero.
             wrapped_only: Return the angles wrapped to (-pi, pi] without choosing wraps.
+            compiled: Use the compiled kernel (True), numpy (False), or
+                :func:`placement.robot.jit.use_compiled` (None).
 
         Returns:
             q (..., n) [rad] and ok (...): False where the pose is out of reach.
@@ -167,7 +195,7 @@ class ClosedFormIK(ABC):
         n = len(self.lower)
         br = np.broadcast_to(np.asarray(branch), shape)
         ref = np.zeros((*shape, n)) if q_ref is None else np.broadcast_to(q_ref, (*shape, n))
-        raw, ok = self.solve_wrapped(pos, rot, br, ref)
+        raw, ok = self._solve_raw(pos, rot, br, ref, compiled)
         if wrapped_only:
             return raw, ok
         if q_ref is None:  # a start: the in-range wrap nearest zero
@@ -177,7 +205,11 @@ class ClosedFormIK(ABC):
         return wrap_nearest(raw, ref), ok
 
     def march(
-        self, poses: Pose, branch: int | np.ndarray, q_start: np.ndarray
+        self,
+        poses: Pose,
+        branch: int | np.ndarray,
+        q_start: np.ndarray,
+        compiled: bool | None = None,
     ) -> tuple[np.ndarray, np.ndarray]:
         """IK along a sequence of poses by continuity from q_start.
 
@@ -185,6 +217,7 @@ class ClosedFormIK(ABC):
             poses: K poses along the path per candidate: pos (..., K, 3), rot (..., K, 3, 3).
             branch: Branch per candidate (...).
             q_start: Start configuration per candidate (..., n).
+            compiled: As :meth:`solve`.
 
         Returns:
             q (..., K, n), each sample the wrap nearest the previous one, and ok (..., K).
@@ -194,9 +227,12 @@ class ClosedFormIK(ABC):
         prev = np.asarray(q_start, dtype=float)
         # The reference of a degenerate wrist is the start (the march is coarse anyway).
         ref = np.broadcast_to(prev[..., None, :], (*poses.pos.shape[:-1], prev.shape[-1]))
-        raw, ok = self.solve_wrapped(
-            np.asarray(poses.pos, dtype=float), np.asarray(poses.rot, dtype=float), br, ref
-        )
+        raw, ok = self._solve_raw(
+            np.asarray(poses.pos, dtype=float), np.asarray(poses.rot, dtype=float), br, ref,
+            compiled,
+        )  # fmt: skip
+        if use_compiled(compiled) and raw.ndim == 3:
+            return ik_kernels.march_wraps(np.ascontiguousarray(raw), np.ascontiguousarray(prev)), ok
         q = np.empty_like(raw)
         for i in range(k):
             prev = q[..., i, :] = wrap_nearest(raw[..., i, :], prev)

@@ -49,6 +49,7 @@ import numpy as np
 
 from placement.errors import RobotModelError
 from placement.geometry.pose import Pose
+from placement.robot import ik_kernels
 from placement.robot.closed_form import FLANGE_SITE, ClosedFormIK, site_offset, wrap, zyz_wrist
 from placement.robot.model import Robot
 
@@ -211,6 +212,19 @@ class OpwIK(ClosedFormIK):
             np.full(6, -np.pi) if lower is None else np.asarray(lower, dtype=float),
             np.full(6, np.pi) if upper is None else np.asarray(upper, dtype=float),
         )
+
+    _SIGNS: ClassVar[np.ndarray] = _SIGNS
+
+    def solve_rows_compiled(self, pos, rot, signs, q_ref4):
+        """:meth:`solve_wrapped` by :func:`placement.robot.ik_kernels.opw_rows`."""
+        p = self.params
+        lengths = np.array([p.a1, p.a2, p.b, p.c1, p.c2, p.c3, p.c4], dtype=float)
+        return ik_kernels.opw_rows(
+            pos, rot, signs, q_ref4,
+            np.ascontiguousarray(self.tool.pos, dtype=float),
+            np.ascontiguousarray(self.tool.rot, dtype=float),
+            lengths, np.asarray(p.offsets, dtype=float), np.asarray(p.signs, dtype=float),
+        )  # fmt: skip
 
     def wrist_geometry(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Reach x' [m] (wrist centre along the rotated arm plane's x), the elbow angle

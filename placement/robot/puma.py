@@ -24,6 +24,7 @@ from typing import ClassVar
 import numpy as np
 
 from placement.errors import RobotModelError
+from placement.robot import ik_kernels
 from placement.robot.closed_form import ClosedFormIK, wrap, zyz_wrist
 from placement.robot.model import Robot
 
@@ -71,6 +72,15 @@ class Puma560IK(ClosedFormIK):
             )
         d1, a2, a3, d3, d4 = (float(x) for x in dh)
         return cls(d1, a2, a3, d3, d4, np.array([tool[1], 0.0, tool[2]]), robot.lower, robot.upper)
+
+    _SIGNS: ClassVar[np.ndarray] = _SIGNS
+
+    def solve_rows_compiled(self, pos, rot, signs, q_ref4):
+        """:meth:`solve_wrapped` by :func:`placement.robot.ik_kernels.puma_rows`."""
+        return ik_kernels.puma_rows(
+            pos, rot, signs, q_ref4, np.asarray(self.tool, dtype=float),
+            self.d1, self.a2, self.a3, self.d3, self.d4,
+        )  # fmt: skip
 
     def branch_signs(self, q: np.ndarray) -> np.ndarray:
         """(arm, elbow, wrist) signs of configurations q (..., 6)."""
