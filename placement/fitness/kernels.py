@@ -25,15 +25,15 @@ from placement.robot.chain_kernels import fk_row, scratch
 from placement.robot.jit import njit
 
 
-@njit()
+@njit(inline="always")
 def _inverse(a, out, work):
     """out = a^-1 (n x n) by Gauss-Jordan with partial pivoting; NaN where a pivot is 0
     (numpy's inv raises there, and the evaluator's fallback writes NaN)."""
     n = a.shape[0]
     m = work
-    m[:, :n] = a
     for i in range(n):
         for j in range(n):
+            m[i, j] = a[i, j]
             m[i, n + j] = 1.0 if i == j else 0.0
     for col in range(n):
         piv, best = col, abs(m[col, col])
@@ -42,7 +42,9 @@ def _inverse(a, out, work):
             if v > best:
                 piv, best = r, v
         if best == 0.0 or not np.isfinite(best):
-            out[:, :] = np.nan
+            for i in range(n):
+                for j in range(n):
+                    out[i, j] = np.nan
             return False
         if piv != col:
             for j in range(2 * n):
@@ -56,18 +58,22 @@ def _inverse(a, out, work):
                 if f != 0.0:
                     for j in range(2 * n):
                         m[r, j] -= f * m[col, j]
-    out[:, :] = m[:, n:]
+    for i in range(n):
+        for j in range(n):
+            out[i, j] = m[i, n + j]
     return True
 
 
-@njit()
+@njit(inline="always")
 def _solve(a, b, out, work):
     """out = a^-1 b (n x n, n) by Gaussian elimination with partial pivoting; False where a
     pivot is 0."""
     n = a.shape[0]
     m = work
-    m[:, :n] = a
-    m[:, n] = b
+    for i in range(n):
+        for j in range(n):
+            m[i, j] = a[i, j]
+        m[i, n] = b[i]
     for col in range(n):
         piv, best = col, abs(m[col, col])
         for r in range(col + 1, n):
@@ -194,7 +200,8 @@ def node_rows(q, bidx, bpos, brot, dx, speed, lower, upper, vmax, sigma, sx, sq,
         if not fast:
             code[i] = 3
             continue
-        dq[i] = y
+        for a in range(n):
+            dq[i, a] = y[a]
         # r = 1 / |W_q^1/2 J^-1 W_x^-1/2 u|, u = unit(W_x^1/2 dX_d/ds).
         norm_u = 0.0
         for c in range(6):
@@ -355,7 +362,9 @@ def rne_rows(q, qd, qdd, gravity, bodies, vecs, mats, scal, joint_terms):
                 _rigid3(t4, dwb, wb, d, ab, t1, t2)
             for k in range(3):
                 pos[b, k], w[b, k], dw[b, k], acc[b, k] = r[k], wb[k], dwb[k], ab[k]
-            rot[b] = rr
+            for a in range(3):
+                for c in range(3):
+                    rot[b, a, c] = rr[a, c]
             _mv3(rr, vecs[e, 3], d)
             _rigid3(ab, dwb, wb, d, t4, t1, t2)
             mass = scal[e, 1]
