@@ -1,0 +1,137 @@
+"""The compiled evaluator core (numba) against its numpy reference, to 1e-9.
+
+Each kernel is held to the numpy code it replaces, and the whole batched evaluator's
+verdicts, node counts and AMMVR to the numpy evaluator's, on search-like candidates
+(`compiled=False` forces the numpy path in the same process).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import warnings
+
+import numpy as np
+import pytest
+
+from placement.fitness.batched import BatchedEvaluator
+from placement.fitness.dynamics import InverseDynamics, base_gravity
+from placement.geometry.pose import Pose
+from placement.geometry.rotations import quat_to_mat
+from placement.robot import jit
+from placement.robot.kinematics import ChainKinematics
+from placement.scene.scene import load_scene
+
+from conftest import ROOT
+from test_batched import _candidates
+
+pytestmark = pytest.mark.skipif(jit.numba is None, reason="numba is not installed")
+ARMS = ["paper_puma560", "ur5e_dispense", "irb2400_frame_weld"]
+TOL = 1e-9
+
+
+@pytest.fixture(scope="module", params=ARMS)
+def scene(request):
+    return load_scene(ROOT / "scenes" / f"{request.param}.yaml").paths[0]
+
+
+def _random_bases(rng, count: int) -> Pose:
+    quat = rng.normal(size=(count, 4))
+    quat /= np.linalg.norm(quat, axis=1, keepdims=True)
+    return Pose(rng.normal(size=(count, 3)), quat_to_mat(quat))
+
+
+def test_switch_and_fallback(monkeypatch):
+    """PLACEMENT_NUMBA=0 forces numpy; without numba the numpy path runs with one warning."""
+    monkeypatch.setenv("PLACEMENT_NUMBA", "0")
+    assert jit.use_compiled() is False
+    assert jit.use_compiled(True) is True
+    monkeypatch.setenv("PLACEMENT_NUMBA", "1")
+    assert jit.use_compiled() is True
+    monkeypatch.setattr(jit, "numba", None)
+    monkeypatch.setattr(jit, "_warned", False)
+    with pytest.warns(UserWarning, match="numba is not installed"):
+        assert jit.use_compiled(True) is False
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # once only
+        assert jit.use_compiled() is False
+
+
+def test_chain_kinematics(scene):
+    """FK and Jacobians, with and without base poses, single rows too."""
+    rng = np.random.default_rng(1)
+    robot = scene.robot
+    q = rng.uniform(robot.lower, robot.upper, (2000, robot.n))
+    base = _random_bases(rng, len(q))
+    ref, fast = ChainKinematics(robot, compiled=False), ChainKinematics(robot, compiled=True)
+    assert fast.compiled and not ref.compiled
+    for b in (None, base):
+        pa, ja = ref.forward_jacobian(q, b)
+        pb, jb = fast.forward_jacobian(q, b)
+        assert np.abs(pa.pos - pb.pos).max() < TOL
+        assert np.abs(pa.rot - pb.rot).max() < TOL
+        assert np.abs(ja - jb).max() < TOL
+    one_a, one_b = ref.forward(q[3], base[3]), fast.forward(q[3], base[3])
+    assert one_b.pos.shape == (3,)
+    assert np.abs(one_a.pos - one_b.pos).max() < TOL
+
+
+def test_closed_form_ik(scene):
+    """Every branch of the compiled closed form equals numpy's, and the march's wraps."""
+    ik = scene.closed_form
+    rng = np.random.default_rng(2)
+    robot = scene.robot
+    q = rng.uniform(robot.lower, robot.upper, (600, robot.n))
+    pose = ChainKinematics(robot, compiled=False).forward(q)
+    branch = rng.integers(0, len(ik.branches), len(q))
+    ref = q + rng.normal(scale=0.3, size=q.shape)
+    qa, oka = ik.solve(pose, branch, ref, compiled=False)
+    qb, okb = ik.solve(pose, branch, ref, compiled=True)
+    assert np.array_equal(oka, okb) and oka.sum() > 100
+    assert np.abs(qa - qb).max() < TOL
+    # A march: 40 candidates x 15 poses each.
+    poses = Pose(pose.pos[:600].reshape(40, 15, 3), pose.rot[:600].reshape(40, 15, 3, 3))
+    ma, oa = ik.march(poses, branch[:40], q[:40], compiled=False)
+    mb, ob = ik.march(poses, branch[:40], q[:40], compiled=True)
+    assert np.array_equal(oa, ob)
+    assert np.abs(ma - mb).max() < TOL
+
+
+def test_inverse_dynamics(scene):
+    robot = scene.robot
+    rng = np.random.default_rng(3)
+    q = rng.uniform(robot.lower, robot.upper, (500, robot.n))
+    qd, qdd = rng.normal(size=q.shape), rng.normal(scale=5.0, size=q.shape)
+    gravity = base_gravity(robot, _random_bases(rng, len(q)).rot)
+    ref, fast = InverseDynamics(robot, compiled=False), InverseDynamics(robot, compiled=True)
+    assert ref.supported
+    ta, tb = ref.torques(q, qd, qdd, gravity), fast.torques(q, qd, qdd, gravity)
+    assert np.abs(ta).max() > 1.0
+    assert np.abs(ta - tb).max() < TOL * max(1.0, np.abs(ta).max())
+
+
+def _same_results(scene, count: int, seed: int) -> int:
+    """The evaluator compiled and numpy on the same candidates; returns the feasible count."""
+    q, base = _candidates(scene, count, seed)
+    a = BatchedEvaluator(scene, compiled=False).evaluate(q, base)
+    b = BatchedEvaluator(scene, compiled=True).evaluate(q, base)
+    assert np.array_equal(a.feasible, b.feasible)
+    assert np.array_equal(a.reason, b.reason)
+    assert np.array_equal(a.nodes, b.nodes)
+    assert np.abs(a.fitness - b.fitness).max() < TOL
+    assert np.abs(a.node_ammvr - b.node_ammvr).max() < TOL
+    assert np.allclose(a.s_fail, b.s_fail, atol=TOL, equal_nan=True)
+    return int(a.feasible.sum())
+
+
+def test_evaluator_equal(scene):
+    """Verdicts, reasons, nodes and AMMVR equal (collision-blind: the screen is shared)."""
+    blind = dataclasses.replace(scene, collisions=None)
+    feasible = _same_results(blind, 120, 4)
+    assert feasible >= 5  # the comparison covered whole approximations
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", [5, 6])
+def test_evaluator_equal_many(scene, seed):
+    """As test_evaluator_equal on more candidates, collisions on as shipped."""
+    assert _same_results(scene, 800, seed) >= 20
