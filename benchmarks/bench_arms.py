@@ -6,7 +6,8 @@ batched evaluator in chunks of 400 candidates, and a subset by the serial refere
 scene is also solved by damped Newton (``ik: newton``), the path of an arm with no closed
 form (the URDF UR5e of the tests has none). "blind/s" scores the same candidates with the
 collision check off: the IK and the approximation alone, comparable across arms, where the
-collision check's cost depends on the cell.
+collision check's cost depends on the cell. Every rate is measured twice, side by side: the
+numpy evaluator (``compiled=False``, the reference) and the compiled core (numba).
 
 Run by hand (not a test):  python benchmarks/bench_arms.py [--samples N]
 Its output is pasted into docs/performance.md.
@@ -62,51 +63,52 @@ def candidates(scene, samples: int, seed: int):
     return c.q_start, c.base
 
 
-def batched_rate(scene, q, base) -> tuple[float, int]:
-    """Evaluations per second of the batched evaluator, and the feasible count."""
-    ev = BatchedEvaluator(scene)
-    ev.evaluate(q[:50], base[:50])  # warm the path cache, as a search does
-    t = time.perf_counter()
+def batched_rate(scene, q, base, compiled: bool) -> tuple[float, int]:
+    """Evaluations per CPU second of the batched evaluator, and the feasible count."""
+    ev = BatchedEvaluator(scene, compiled=compiled)
+    ev.evaluate(q[:50], base[:50])  # warm the path cache (and the kernels), as a search does
+    t = time.process_time()
     feasible = 0
     for i in range(0, len(q), CHUNK):
         feasible += int(ev.evaluate(q[i : i + CHUNK], base[i : i + CHUNK]).feasible.sum())
-    return len(q) / (time.perf_counter() - t), feasible
+    return len(q) / (time.process_time() - t), feasible
 
 
 def measure(scene, q, base, serial: int) -> dict[str, float]:
-    batched, feasible = batched_rate(scene, q, base)
+    out: dict[str, float] = {}
     blind_scene = dataclasses.replace(scene, collisions=None)
-    blind, _ = batched_rate(blind_scene, q, base)
     # Equal work per candidate: the collision-blind feasible ones only (a full
     # approximation each), and the nodes they need.
     res = BatchedEvaluator(blind_scene).evaluate(q, base)
     keep = np.flatnonzero(res.feasible)
-    full, _ = batched_rate(blind_scene, q[keep], base[keep]) if keep.size else (np.nan, 0)
+    for tag, compiled in (("numpy", False), ("numba", True)):
+        out[f"batched_{tag}"], feasible = batched_rate(scene, q, base, compiled)
+        out[f"blind_{tag}"], _ = batched_rate(blind_scene, q, base, compiled)
+        out[f"full_{tag}"] = (
+            batched_rate(blind_scene, q[keep], base[keep], compiled)[0] if keep.size else np.nan
+        )
     nodes = float(res.nodes[keep].mean()) if keep.size else np.nan
     kin = MujocoKinematics(scene.robot)
     idx = np.linspace(0, len(q) - 1, min(serial, len(q))).astype(int)
-    t = time.perf_counter()
+    t = time.process_time()
     for i in idx:
         evaluate_at(scene, q[i], base[i], kinematics=kin, dense=False)
-    slow = len(idx) / (time.perf_counter() - t)
-    return {
-        "batched": batched,
-        "blind": blind,
-        "full": full,
-        "nodes": nodes,
-        "serial": slow,
-        "feasible": feasible / len(q),
-    }
+    out["serial"] = len(idx) / (time.process_time() - t)
+    out["nodes"], out["feasible"] = nodes, feasible / len(q)
+    return out
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--samples", type=int, default=1500, help="floor samples per scene")
     parser.add_argument("--serial", type=int, default=60, help="serial evaluations per scene")
+    parser.add_argument("--no-newton", action="store_true", help="skip the (newton) rows")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     rows = []
     for name, rel, newton in SCENES:
+        if newton and args.no_newton:
+            continue
         path = ROOT / rel
         if not path.is_file():
             print(f"{name}: {rel} not found, skipped")
@@ -116,18 +118,18 @@ def main() -> None:
         r = measure(scene, q, base, args.serial)
         family = type(scene.closed_form).__name__ if scene.closed_form else "NewtonIK"
         rows.append((name, family, len(q), r))
-    ref = rows[0][3] if rows else {"batched": 1.0, "blind": 1.0, "full": 1.0}
-    print(f"\n{'scene':30s} {'IK':10s} {'cands':>6s} {'feas':>5s} {'batched/s':>10s} "
-          f"{'vs PUMA':>7s} {'blind/s':>8s} {'vs PUMA':>7s} {'full/s':>7s} {'nodes':>5s} "
-          f"{'vs PUMA':>7s} {'serial/s':>9s} {'x serial':>8s}")  # fmt: skip
+    print("\nevaluations per CPU second; numpy = compiled=False (the reference), numba = the "
+          "compiled core, x = numba / numpy")  # fmt: skip
+    head = f"{'scene':30s} {'IK':10s} {'cands':>6s} {'feas':>5s}"
+    for part in ("shipped", "blind", "feasible"):
+        head += f" {part + ' numpy':>14s} {'numba':>7s} {'x':>5s}"
+    print(head + f" {'nodes':>5s} {'serial/s':>9s}")
     for name, family, n, r in rows:
-        print(
-            f"{name:30s} {family:10s} {n:6d} {r['feasible']:5.0%} {r['batched']:10.0f} "
-            f"{r['batched'] / ref['batched']:7.2f} {r['blind']:8.0f} "
-            f"{r['blind'] / ref['blind']:7.2f} {r['full']:7.0f} {r['nodes']:5.1f} "
-            f"{r['full'] / ref['full']:7.2f} {r['serial']:9.1f} "
-            f"{r['batched'] / r['serial']:8.1f}"
-        )
+        line = f"{name:30s} {family:10s} {n:6d} {r['feasible']:5.0%}"
+        for part in ("batched", "blind", "full"):
+            a, b = r[f"{part}_numpy"], r[f"{part}_numba"]
+            line += f" {a:14.0f} {b:7.0f} {b / a:5.2f}"
+        print(line + f" {r['nodes']:5.1f} {r['serial']:9.1f}")
 
 
 if __name__ == "__main__":

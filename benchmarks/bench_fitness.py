@@ -1,9 +1,12 @@
 """Fitness-evaluation benchmark: serial reference vs batched, measured side by side.
 
 Run by hand (not a test):  python benchmarks/bench_fitness.py [--quick] [--paper-checks]
-Its output is pasted into docs/performance.md. Section (e) prints the cost of the checks
-beyond the paper (the limits between the nodes, the AMMVR over the check points) on every
-shipped scene, on and off side by side; ``--paper-checks`` runs (a)-(d) with them off.
+[--compare]. Its output is pasted into docs/performance.md. Section (a) prints the numpy
+evaluator (the reference, ``compiled=False``) and the compiled core (numba) side by side, on
+GA populations and on their feasible candidates; section (e) the cost of the checks beyond
+the paper (the limits between the nodes with the acceleration and torque checks, the AMMVR
+over the check points) on every shipped scene, on and off side by side, numpy and compiled;
+``--paper-checks`` runs (a)-(d) with them off; ``--compare`` runs (a) and (e) only.
 """
 
 from __future__ import annotations
@@ -69,35 +72,56 @@ def search_samples(scene, count: int, seed: int):
 
 
 def new_checks_cost(quick: bool) -> None:
-    """(e): CPU time of the batched evaluator per population, the new checks off / on."""
+    """(e): CPU time of the batched evaluator per population, the new checks off / on,
+    numpy and compiled side by side (collision-blind: the screen is the same either way)."""
     count = 200 if quick else 1000
     print(
         f"\n## (e) the checks beyond the paper, batched, {count} search-drawn candidates per "
-        "scene, CPU time per call (best of 3)"
+        "scene, collision-blind, CPU time per call (best of 3)"
     )
     print(
-        f"{'scene':>24} {'feasible':>9} {'paper':>9} {'+limits':>9} {'+ammvr cp':>10} "
+        f"{'scene':>24} {'path':>5} {'feasible':>9} {'paper':>9} {'+limits':>9} {'+ammvr cp':>10} "
         f"{'limits x':>9} {'both x':>7}"
     )
     for path in sorted((ROOT / "scenes").glob("*.yaml")):
-        scene = load_scene(path).paths[0]
+        scene = dataclasses.replace(load_scene(path).paths[0], collisions=None)
         q, base = search_samples(scene, count, 7)
-        times, feasible = [], 0.0
-        for opts in (PAPER_CHECKS, {"ammvr_check_points": False}, {}):
-            ev = BatchedEvaluator(with_options(scene, **opts))
-            ev.evaluate(q[:50], base[:50])  # warm the path cache
-            best = np.inf
-            for _ in range(3):
-                t = time.process_time()
-                out = ev.evaluate(q, base)
-                best = min(best, time.process_time() - t)
-            times.append(best)
-            feasible = out.feasible.mean()
-        print(
-            f"{path.stem:>24} {100 * feasible:>8.1f}% {1e3 * times[0]:>7.0f}ms "
-            f"{1e3 * times[1]:>7.0f}ms {1e3 * times[2]:>8.0f}ms "
-            f"{times[1] / times[0]:>9.2f} {times[2] / times[0]:>7.2f}"
-        )
+        for tag, compiled in (("numpy", False), ("numba", True)):
+            times, feasible = [], 0.0
+            for opts in (PAPER_CHECKS, {"ammvr_check_points": False}, {}):
+                ev = BatchedEvaluator(with_options(scene, **opts), compiled=compiled)
+                ev.evaluate(q[:50], base[:50])  # warm the path cache
+                best = np.inf
+                for _ in range(3):
+                    t = time.process_time()
+                    out = ev.evaluate(q, base)
+                    best = min(best, time.process_time() - t)
+                times.append(best)
+                feasible = out.feasible.mean()
+            print(
+                f"{path.stem:>24} {tag:>5} {100 * feasible:>8.1f}% {1e3 * times[0]:>7.0f}ms "
+                f"{1e3 * times[1]:>7.0f}ms {1e3 * times[2]:>8.0f}ms "
+                f"{times[1] / times[0]:>9.2f} {times[2] / times[0]:>7.2f}",
+                flush=True,
+            )
+
+
+def compare_paths(scene, pops: np.ndarray) -> None:
+    """(a'): numpy vs compiled, evaluations per CPU second, on GA populations and on the
+    feasible candidates of the same populations (a whole approximation each)."""
+    flat = pops.reshape(-1, pops.shape[-1])
+    feas = BatchedEvaluator(scene, compiled=False).evaluate(flat).feasible
+    sets = {"GA populations": list(pops), "feasible only": [flat[feas]]}
+    print(f"{'':22s} {'numpy /s':>10s} {'numba /s':>10s} {'x':>6s}")
+    for label, batches in sets.items():
+        rates = []
+        for compiled in (False, True):
+            ev = BatchedEvaluator(scene, compiled=compiled)
+            ev.evaluate(batches[0][:50])  # warm the path cache and the kernels
+            t = time.process_time()
+            n = sum(len(ev.evaluate(b).fitness) for b in batches)
+            rates.append(n / (time.process_time() - t))
+        print(f"{label:22s} {rates[0]:10.0f} {rates[1]:10.0f} {rates[1] / rates[0]:6.2f}")
 
 
 def with_tolerance(scene, position: float, orientation: float):
@@ -186,6 +210,7 @@ def main() -> None:
         help="(a)-(d) with the node checks alone (no limits between the nodes, AMMVR at the nodes)",
     )  # fmt: skip
     ap.add_argument("--only-new-checks", action="store_true", help="section (e) alone")
+    ap.add_argument("--compare", action="store_true", help="sections (a) and (e) only")
     args = ap.parse_args()
     if args.only_new_checks:
         new_checks_cost(args.quick)
@@ -216,6 +241,11 @@ def main() -> None:
     print(f"serial (mj_jacSite per call)   {serial_rate:10.0f} /s")
     print(f"batched (one call per pop.)    {batched_rate:10.0f} /s")
     print(f"ratio batched / serial         {batched_rate / serial_rate:10.1f} x")
+    print("\n## (a') numpy vs compiled core, the same populations, CPU time")
+    compare_paths(scene, picks)
+    if args.compare:
+        new_checks_cost(args.quick)
+        return
 
     # (b) a full 200 x 500 GA run, three ways, and the peak memory.
     cfg = scene.optimizer
