@@ -12,6 +12,7 @@ import warnings
 
 import numpy as np
 import pytest
+from test_batched import _candidates
 
 from placement.fitness.batched import BatchedEvaluator
 from placement.fitness.dynamics import InverseDynamics, base_gravity
@@ -22,7 +23,6 @@ from placement.robot.kinematics import ChainKinematics
 from placement.scene.scene import load_scene
 
 from conftest import ROOT
-from test_batched import _candidates
 
 pytestmark = pytest.mark.skipif(jit.numba is None, reason="numba is not installed")
 ARMS = ["paper_puma560", "ur5e_dispense", "irb2400_frame_weld"]

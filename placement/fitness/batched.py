@@ -207,6 +207,15 @@ class BatchedEvaluator:
         pos, rot, _, _ = self.cache.lookup(s)
         return inv @ Pose(pos, rot)
 
+    def _hermite(self, h, q0, q1, d0, d1, t):
+        """:func:`placement.fitness.approximation.hermite_segments` (compiled where the
+        evaluator is)."""
+        if not self.compiled:
+            return hermite_segments(h, q0, q1, d0, d1, t)
+        t = np.broadcast_to(np.asarray(t, dtype=float), (len(h), np.shape(t)[-1]))
+        c = np.ascontiguousarray
+        return kernels.hermite_rows(c(h, dtype=float), c(q0), c(q1), c(d0), c(d1), c(t))
+
     def _solve(self, targets: Pose, branch: np.ndarray, q_ref: np.ndarray):
         """IK of the new nodes (the closed form compiled where the evaluator is)."""
         if isinstance(self.ik, NewtonIK):
@@ -403,7 +412,7 @@ class BatchedEvaluator:
         m, mid = len(t), self.opt.mid_check()
         while len(seg["c"]):
             c, h = seg["c"], seg["sb"] - seg["sa"]
-            q, dq_chk = hermite_segments(h, seg["qa"], seg["qb"], seg["da"], seg["db"], t)
+            q, dq_chk = self._hermite(h, seg["qa"], seg["qb"], seg["da"], seg["db"], t)
             # Step 4-5, staged: the middle check point first, then the others only for
             # the segments it passes (same verdict as testing all, far fewer FK rows).
             split = ~self._within(q[:, mid], seg["sa"] + t[mid] * h, base[c])
@@ -434,9 +443,7 @@ class BatchedEvaluator:
             # Step 3: a new node at the midpoint, IK warm-started from the spline.
             c, h = seg["c"], seg["sb"] - seg["sa"]
             sm = 0.5 * (seg["sa"] + seg["sb"])
-            q_pred = hermite_segments(
-                h, seg["qa"], seg["qb"], seg["da"], seg["db"], np.array([0.5])
-            )
+            q_pred = self._hermite(h, seg["qa"], seg["qb"], seg["da"], seg["db"], np.array([0.5]))
             qm, ok = self._solve(self._targets(inv[c], sm), branch[c], q_pred[0][:, 0])
             okn, rvm, dm, code = self._node_checks(qm, sm, base[c])
             code = np.where(ok, code, _CODE["unreachable"])
@@ -456,7 +463,7 @@ class BatchedEvaluator:
             sp = self._final_splines(alive, kept)
             if self.opt.spline_limits:
                 failure, points = check_splines(
-                    sp, npop, self.scene.speed_law, self.length, self.limits
+                    sp, npop, self.scene.speed_law, self.length, self.limits, self.compiled
                 )
                 self._kill(verdict, failure)
             if collide:
@@ -509,7 +516,7 @@ class BatchedEvaluator:
         if not np.any(live):
             return
         c = sp.c[live]
-        q, dq = hermite_segments(
+        q, dq = self._hermite(
             (sp.sb - sp.sa)[live], sp.qa[live], sp.qb[live], sp.da[live], sp.db[live],
             self.t_check,
         )  # fmt: skip

@@ -239,6 +239,7 @@ def check_splines(
     law: SpeedLaw,
     length: float,
     limits: SplineLimits,
+    compiled: bool | None = None,
 ) -> tuple[SplineFailure, TorquePoints]:
     """The first kinematic limit each candidate's spline breaks between (and at) its nodes.
 
@@ -252,6 +253,9 @@ def check_splines(
         law: The speed law (s_ddot constant between its breakpoints).
         length: Path length L [m].
         limits: The limits.
+        compiled: Evaluate the spline's rates by the compiled kernel
+            (:func:`placement.fitness.kernels.spline_rates`) or numpy; None:
+            :func:`placement.robot.jit.use_compiled`.
 
     Returns:
         The failures per candidate, and the points where the torques are to be evaluated.
@@ -264,7 +268,14 @@ def check_splines(
     x0, x1, alpha, beta = _pieces(sp, law, length)
     nseg, n = b.shape
 
+    fast = use_compiled(compiled)
+
     def poly(x, k):  # q, q', and the piece's q_ddot at x (S, ..., n)
+        if fast:  # the kernel leaves q out (unused)
+            d1, acc, sd = kernels.spline_rates(
+                *(np.ascontiguousarray(a) for a in (b, c, d, x, alpha[:, k], beta[:, k]))
+            )
+            return None, d1, acc, sd
         bb, cc, dd = b[:, None], c[:, None], d[:, None]
         q = sp.qa[:, None] + bb * x + cc * x**2 + dd * x**3
         d1 = bb + 2.0 * cc * x + 3.0 * dd * x**2

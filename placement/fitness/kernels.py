@@ -408,3 +408,46 @@ def rne_rows(q, qd, qdd, gravity, bodies, vecs, mats, scal, joint_terms):
                 + joint_terms[2, j] * (q[row, j] - joint_terms[3, j])
             )
     return tau
+
+
+@njit()
+def hermite_rows(h, q0, q1, d0, d1, t):
+    """:func:`placement.fitness.approximation.hermite_segments` with t (S, m) per segment:
+    q (S, m, n) [rad] and dq/ds (S, m, n) [rad/m] of the cubic Hermite of Eq. (8)-(9)."""
+    nseg, n = q0.shape
+    m = t.shape[1]
+    q = np.empty((nseg, m, n))
+    dq = np.empty((nseg, m, n))
+    for i in range(nseg):
+        hh = h[i]
+        for j in range(n):
+            dd = q1[i, j] - q0[i, j]
+            qc = 3.0 * dd / hh**2 - (d1[i, j] + 2.0 * d0[i, j]) / hh
+            qd = -2.0 * dd / hh**3 + (d1[i, j] + d0[i, j]) / hh**2
+            for k in range(m):
+                x = t[i, k] * hh
+                q[i, k, j] = q0[i, j] + d0[i, j] * x + qc * x**2 + qd * x**3
+                dq[i, k, j] = d0[i, j] + 2.0 * qc * x + 3.0 * qd * x**2
+    return q, dq
+
+
+@njit()
+def spline_rates(b, c, d, x, alpha, beta):
+    """dq/ds, q_ddot and s_dot at local offsets x (S, m, n) [m] of segments with the
+    Hermite coefficients b, c, d (S, n) on a piece with s_dot^2 = alpha + beta x (S,), as
+    ``poly`` in :func:`placement.fitness.dynamics.check_splines` (NaN x gives NaN)."""
+    nseg, m, n = x.shape
+    d1 = np.empty((nseg, m, n))
+    acc = np.empty((nseg, m, n))
+    sd = np.empty((nseg, m, n))
+    for i in range(nseg):
+        al, be = alpha[i], beta[i]
+        for k in range(m):
+            for j in range(n):
+                xx = x[i, k, j]
+                v = b[i, j] + 2.0 * c[i, j] * xx + 3.0 * d[i, j] * xx**2
+                s2 = al + be * xx
+                d1[i, k, j] = v
+                acc[i, k, j] = (2.0 * c[i, j] + 6.0 * d[i, j] * xx) * s2 + v * be / 2.0
+                sd[i, k, j] = np.sqrt(0.0 if s2 < 0.0 else s2)
+    return d1, acc, sd

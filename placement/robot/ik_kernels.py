@@ -22,10 +22,7 @@ def _wrap(a):
 def _zyz(r, s_wrist, a_ref, out, off):
     """:func:`placement.robot.closed_form.zyz_wrist` of one 3x3 r, into out[off:off + 3]."""
     sb = np.hypot(r[0, 2], r[1, 2])
-    if sb < 1e-12:
-        a = a_ref
-    else:
-        a = np.arctan2(s_wrist * r[1, 2], s_wrist * r[0, 2])
+    a = a_ref if sb < 1e-12 else np.arctan2(s_wrist * r[1, 2], s_wrist * r[0, 2])
     ca, sa = np.cos(a), np.sin(a)
     b = np.arctan2(ca * r[0, 2] + sa * r[1, 2], r[2, 2])
     if sb < 1e-12:
@@ -117,7 +114,9 @@ def opw_rows(pos, rot, signs, q_ref4, tool_pos, tool_rot, lengths, offsets, jsig
         r = rot[i]
         for a in range(3):  # R6 = R Rt^T
             for c in range(3):
-                r6[a, c] = r[a, 0] * tool_rot[c, 0] + r[a, 1] * tool_rot[c, 1] + r[a, 2] * tool_rot[c, 2]
+                r6[a, c] = (
+                    r[a, 0] * tool_rot[c, 0] + r[a, 1] * tool_rot[c, 1] + r[a, 2] * tool_rot[c, 2]
+                )
         cx = pos[i, 0] - (r6[0, 0] * tool_pos[0] + r6[0, 1] * tool_pos[1] + r6[0, 2] * tool_pos[2])
         cy = pos[i, 1] - (r6[1, 0] * tool_pos[0] + r6[1, 1] * tool_pos[1] + r6[1, 2] * tool_pos[2])
         cz = pos[i, 2] - (r6[2, 0] * tool_pos[0] + r6[2, 1] * tool_pos[1] + r6[2, 2] * tool_pos[2])

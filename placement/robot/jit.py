@@ -43,8 +43,7 @@ def use_compiled(requested: bool | None = None) -> bool:
     if requested and numba is None:
         if not _warned:
             warnings.warn(
-                "numba is not installed: the numpy evaluator runs (slower); "
-                "fix: pip install numba",
+                "numba is not installed: the numpy evaluator runs (slower); fix: pip install numba",
                 stacklevel=2,
             )
             _warned = True

@@ -179,9 +179,7 @@ class ChainKinematics(_Batched):
                 k = int(self._axis_index[i])
                 fast = k >= 0 and not np.any(anchor)
                 kind.append(chain_kernels.FAST if fast else chain_kernels.GENERAL)
-                cross = np.array(
-                    [[0.0, -ax[2], ax[1]], [ax[2], 0.0, -ax[0]], [-ax[1], ax[0], 0.0]]
-                )
+                cross = np.array([[0.0, -ax[2], ax[1]], [ax[2], 0.0, -ax[0]], [-ax[1], ax[0], 0.0]])
                 vec.append(anchor), mat.append(cross), axis.append(ax)
                 joint.append(i), kk.append(max(k, 0)), sign.append(float(self._axis_sign[i]))
         return chain_kernels.ChainOps(
