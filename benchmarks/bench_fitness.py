@@ -6,7 +6,9 @@ evaluator (the reference, ``compiled=False``) and the compiled core (numba) side
 GA populations and on their feasible candidates; section (e) the cost of the checks beyond
 the paper (the limits between the nodes with the acceleration and torque checks, the AMMVR
 over the check points) on every shipped scene, on and off side by side, numpy and compiled;
-``--paper-checks`` runs (a)-(d) with them off; ``--compare`` runs (a) and (e) only.
+section (f) numpy vs compiled per arm (PUMA, UR5e, IRB 2400) on all and on feasible
+candidates; ``--paper-checks`` runs (a)-(d) with them off; ``--compare`` runs (a), (e) and
+(f) only, ``--only-arms`` (f) alone.
 """
 
 from __future__ import annotations
@@ -104,6 +106,46 @@ def new_checks_cost(quick: bool) -> None:
                 f"{times[1] / times[0]:>9.2f} {times[2] / times[0]:>7.2f}",
                 flush=True,
             )
+
+
+def compare_scenes(count: int) -> None:
+    """(f): numpy vs compiled per arm on search-drawn candidates (collision-blind), all of
+    them and the feasible ones only, CPU time, with the largest difference of the results."""
+    print(
+        f"\n## (f) numpy vs compiled, {count} search-drawn candidates per scene (all branches "
+        "of fixed-base scenes), collision-blind, evaluations per CPU second"
+    )
+    print(
+        f"{'scene':>20} {'cands':>6} {'feas':>5} {'all numpy':>10} {'numba':>7} {'x':>5} "
+        f"{'feasible numpy':>15} {'numba':>7} {'x':>5} {'max |diff|':>10} {'verdicts':>8}"
+    )
+    for name in ("paper_puma560", "ur5e_dispense", "irb2400_frame_weld"):
+        scene = dataclasses.replace(load_scene(ROOT / "scenes" / f"{name}.yaml").paths[0],
+                                    collisions=None)  # fmt: skip
+        q, base = search_samples(scene, count, 7)
+        evs = [BatchedEvaluator(scene, compiled=c) for c in (False, True)]
+        for ev in evs:
+            ev.evaluate(q[:50], base[:50])  # warm the path cache and the kernels
+        line, results = f"{name:>20} {len(q):>6}", []
+        keep = None
+        for rows in ("all", "feasible"):
+            sel = np.arange(len(q)) if keep is None else keep
+            rates = []
+            for ev in evs:
+                t = time.process_time()
+                out = ev.evaluate(q[sel], base[sel])
+                rates.append(len(sel) / (time.process_time() - t))
+                results.append(out)
+            if keep is None:
+                keep = np.flatnonzero(results[0].feasible)
+                line += f" {len(keep) / len(q):5.0%}"
+            width = 10 if rows == "all" else 15
+            line += f" {rates[0]:>{width}.0f} {rates[1]:7.0f} {rates[1] / rates[0]:5.2f}"
+        a, b = results[0], results[1]
+        diff = max(np.abs(a.fitness - b.fitness).max(), np.abs(a.node_ammvr - b.node_ammvr).max())
+        same = np.array_equal(a.feasible, b.feasible) and np.array_equal(a.reason, b.reason)
+        same = same and np.array_equal(a.nodes, b.nodes)
+        print(line + f" {diff:10.1e} {'equal' if same else 'DIFFER':>8}", flush=True)
 
 
 def compare_paths(scene, pops: np.ndarray) -> None:
@@ -210,8 +252,12 @@ def main() -> None:
         help="(a)-(d) with the node checks alone (no limits between the nodes, AMMVR at the nodes)",
     )  # fmt: skip
     ap.add_argument("--only-new-checks", action="store_true", help="section (e) alone")
-    ap.add_argument("--compare", action="store_true", help="sections (a) and (e) only")
+    ap.add_argument("--compare", action="store_true", help="sections (a), (e) and (f) only")
+    ap.add_argument("--only-arms", action="store_true", help="section (f) alone")
     args = ap.parse_args()
+    if args.only_arms:
+        compare_scenes(300 if args.quick else 1000)
+        return
     if args.only_new_checks:
         new_checks_cost(args.quick)
         return
@@ -245,6 +291,7 @@ def main() -> None:
     compare_paths(scene, picks)
     if args.compare:
         new_checks_cost(args.quick)
+        compare_scenes(300 if args.quick else 1000)
         return
 
     # (b) a full 200 x 500 GA run, three ways, and the peak memory.
@@ -356,6 +403,7 @@ def main() -> None:
         f"= {1 / (per_eval * batch[1]):.0f} evals/s on one core; measured {batched_rate:.0f}"
     )
     new_checks_cost(args.quick)
+    compare_scenes(300 if args.quick else 1000)
 
 
 if __name__ == "__main__":
