@@ -505,7 +505,9 @@ class BatchedEvaluator:
         def torques(c, q, qd, qdd):
             return self.dynamics.torques(q, qd, qdd, gravity[c])
 
-        check_torques(points, failure, verdict.alive, self.limits, torques, self.t_check)
+        check_torques(
+            points, failure, verdict.alive, self.limits, torques, self.t_check, self.compiled
+        )
         self._kill(verdict, failure)
 
     def _check_point_mvr(self, ammvr, alive, base: Pose, sp: Splines) -> None:

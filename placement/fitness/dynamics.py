@@ -346,6 +346,7 @@ def check_torques(
     limits: SplineLimits,
     torques,
     t_check: np.ndarray,
+    compiled: bool | None = None,
 ) -> None:
     """Adds to ``failure`` the first torque limit each candidate alive breaks (at the
     smallest s, held to ``limits.torque_margin`` of the limit).
@@ -358,6 +359,9 @@ def check_torques(
         torques: Callable (c (M,), q, q_dot, q_ddot (M, n)) -> tau (M, n) [N m] of
             candidates c (their base frames' gravity).
         t_check: Interior fractions of each segment where torques are evaluated too.
+        compiled: The spline's states at the points by the compiled kernel
+            (:func:`placement.fitness.kernels.point_states`) or numpy; None:
+            :func:`placement.robot.jit.use_compiled`.
     """
     sp = points.sp
     if limits.torque is None or points.terms is None:
@@ -368,6 +372,9 @@ def check_torques(
     if not np.any(keep):
         return
     h, b, c, d, x0, alpha, beta, x1 = points.terms
+    fast = use_compiled(compiled)
+    if fast:
+        b, c, d, alpha, beta = (np.ascontiguousarray(a) for a in (b, c, d, alpha, beta))
 
     def evaluate(seg: np.ndarray, fractions: np.ndarray, ends: bool) -> tuple:
         """tau at the piece ends (and peak vertices) when ``ends``, and at the fractions of
@@ -384,6 +391,9 @@ def check_torques(
         xs, ks = np.concatenate(rows_x, axis=1), np.concatenate(rows_k, axis=1)
         si, pj = np.nonzero(np.isfinite(xs))
         segi, x, k = seg[si], xs[si, pj], ks[si, pj]
+        if fast:
+            qv, qd, qdd = kernels.point_states(segi, x, k, sp.qa, b, c, d, alpha, beta)
+            return sp.c[segi], sp.sa[segi] + x, torques(sp.c[segi], qv, qd, qdd)
         xx = x[:, None]
         bb, cc, dd = b[segi], c[segi], d[segi]
         qv = sp.qa[segi] + bb * xx + cc * xx**2 + dd * xx**3

@@ -451,3 +451,24 @@ def spline_rates(b, c, d, x, alpha, beta):
                 acc[i, k, j] = (2.0 * c[i, j] + 6.0 * d[i, j] * xx) * s2 + v * be / 2.0
                 sd[i, k, j] = np.sqrt(0.0 if s2 < 0.0 else s2)
     return d1, acc, sd
+
+
+@njit()
+def point_states(segi, x, k, qa, b, c, d, alpha, beta):
+    """q, q_dot, q_ddot (M, n) at points x (M,) [m] of segments segi (M,) on pieces k (M,)
+    (the torque points of :func:`placement.fitness.dynamics.check_torques`)."""
+    m = len(segi)
+    n = qa.shape[1]
+    qv, qd, qdd = np.empty((m, n)), np.empty((m, n)), np.empty((m, n))
+    for i in range(m):
+        g, xx = segi[i], x[i]
+        al, be = alpha[g, k[i]], beta[g, k[i]]
+        s2 = al + be * xx
+        s2 = 0.0 if s2 < 0.0 else s2
+        sd = np.sqrt(s2)
+        for j in range(n):
+            v = b[g, j] + 2.0 * c[g, j] * xx + 3.0 * d[g, j] * xx**2
+            qv[i, j] = qa[g, j] + b[g, j] * xx + c[g, j] * xx**2 + d[g, j] * xx**3
+            qd[i, j] = v * sd
+            qdd[i, j] = (2.0 * c[g, j] + 6.0 * d[g, j] * xx) * s2 + v * be / 2.0
+    return qv, qd, qdd
