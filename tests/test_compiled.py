@@ -135,3 +135,25 @@ def test_evaluator_equal(scene):
 def test_evaluator_equal_many(scene, seed):
     """As test_evaluator_equal on more candidates, collisions on as shipped."""
     assert _same_results(scene, 800, seed) >= 20
+
+
+def test_tight_limits_equal():
+    """With acceleration and torque limits cut, the spline checks bind: the compiled and
+    numpy evaluators fail the same candidates for the same reason at the same s."""
+    from placement.fitness.approximation import CHECKS
+
+    scene = load_scene(ROOT / "scenes" / "paper_puma560.yaml").paths[0]
+    blind = dataclasses.replace(scene, collisions=None)
+    q, base = _candidates(blind, 150, 8)
+    results = []
+    for compiled in (False, True):
+        ev = BatchedEvaluator(blind, compiled=compiled)
+        lim = ev.limits
+        ev.limits = dataclasses.replace(lim, accel=lim.accel * 0.5, torque=lim.torque * 0.25)
+        results.append(ev.evaluate(q, base))
+    a, b = results
+    assert np.array_equal(a.reason, b.reason) and np.array_equal(a.feasible, b.feasible)
+    assert np.allclose(a.s_fail, b.s_fail, atol=TOL, equal_nan=True)
+    assert np.abs(a.fitness - b.fitness).max() < TOL
+    named = {CHECKS[r] for r in a.reason}
+    assert {"joint_acceleration", "joint_torque"} <= named  # both checks decided something
