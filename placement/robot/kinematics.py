@@ -195,10 +195,15 @@ class ChainKinematics(_Batched):
         )
 
     def _batch(self, q: np.ndarray, base: Pose | None, with_jac: bool):
-        if not self.compiled:
-            return super()._batch(q, base, with_jac)
         q = np.asarray(q, dtype=float)
         single = q.ndim == 1
+        rows = 1 if single else len(q)
+        if (
+            not self.compiled
+            or q.ndim > 2
+            or (base is not None and base.pos.size not in (3, 3 * rows))
+        ):
+            return super()._batch(q, base, with_jac)  # numpy broadcasts the other shapes
         qq = np.ascontiguousarray(q[None] if single else q)
         bpos, brot = _base_rows(base, len(qq))
         pos, rot, jac = chain_kernels.fk_batch(qq, bpos, brot, self.ops, with_jac)
