@@ -254,7 +254,17 @@ def main() -> None:
     ap.add_argument("--only-new-checks", action="store_true", help="section (e) alone")
     ap.add_argument("--compare", action="store_true", help="sections (a), (e) and (f) only")
     ap.add_argument("--only-arms", action="store_true", help="section (f) alone")
+    ap.add_argument("--only-ga", action="store_true", help="section (a') alone")
     args = ap.parse_args()
+    if args.only_ga:
+        scene = load_scene(SCENE)
+        pops = recorded_populations(scene, 200, 10 if args.quick else 60, seed=7)
+        picks = pops[np.random.default_rng(0).choice(len(pops), size=5 if args.quick else 10,
+                                                     replace=False)]  # fmt: skip
+        print(f"## (a') numpy vs compiled core, {len(picks)} GA-run populations of 200, "
+              f"{SCENE.name}, CPU time")  # fmt: skip
+        compare_paths(scene, picks)
+        return
     if args.only_arms:
         compare_scenes(300 if args.quick else 1000)
         return
