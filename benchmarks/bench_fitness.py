@@ -1,9 +1,14 @@
 """Fitness-evaluation benchmark: serial reference vs batched, measured side by side.
 
 Run by hand (not a test):  python benchmarks/bench_fitness.py [--quick] [--paper-checks]
-Its output is pasted into docs/performance.md. Section (e) prints the cost of the checks
-beyond the paper (the limits between the nodes, the AMMVR over the check points) on every
-shipped scene, on and off side by side; ``--paper-checks`` runs (a)-(d) with them off.
+[--compare]. Its output is pasted into docs/performance.md. Section (a) prints the numpy
+evaluator (the reference, ``compiled=False``) and the compiled core (numba) side by side, on
+GA populations and on their feasible candidates; section (e) the cost of the checks beyond
+the paper (the limits between the nodes with the acceleration and torque checks, the AMMVR
+over the check points) on every shipped scene, on and off side by side, numpy and compiled;
+section (f) numpy vs compiled per arm (PUMA, UR5e, IRB 2400) on all and on feasible
+candidates; ``--paper-checks`` runs (a)-(d) with them off; ``--compare`` runs (a), (e) and
+(f) only, ``--only-arms`` (f) alone.
 """
 
 from __future__ import annotations
@@ -69,35 +74,96 @@ def search_samples(scene, count: int, seed: int):
 
 
 def new_checks_cost(quick: bool) -> None:
-    """(e): CPU time of the batched evaluator per population, the new checks off / on."""
+    """(e): CPU time of the batched evaluator per population, the new checks off / on,
+    numpy and compiled side by side (collision-blind: the screen is the same either way)."""
     count = 200 if quick else 1000
     print(
         f"\n## (e) the checks beyond the paper, batched, {count} search-drawn candidates per "
-        "scene, CPU time per call (best of 3)"
+        "scene, collision-blind, CPU time per call (best of 3)"
     )
     print(
-        f"{'scene':>24} {'feasible':>9} {'paper':>9} {'+limits':>9} {'+ammvr cp':>10} "
+        f"{'scene':>24} {'path':>5} {'feasible':>9} {'paper':>9} {'+limits':>9} {'+ammvr cp':>10} "
         f"{'limits x':>9} {'both x':>7}"
     )
     for path in sorted((ROOT / "scenes").glob("*.yaml")):
-        scene = load_scene(path).paths[0]
+        scene = dataclasses.replace(load_scene(path).paths[0], collisions=None)
         q, base = search_samples(scene, count, 7)
-        times, feasible = [], 0.0
-        for opts in (PAPER_CHECKS, {"ammvr_check_points": False}, {}):
-            ev = BatchedEvaluator(with_options(scene, **opts))
-            ev.evaluate(q[:50], base[:50])  # warm the path cache
-            best = np.inf
-            for _ in range(3):
+        for tag, compiled in (("numpy", False), ("numba", True)):
+            times, feasible = [], 0.0
+            for opts in (PAPER_CHECKS, {"ammvr_check_points": False}, {}):
+                ev = BatchedEvaluator(with_options(scene, **opts), compiled=compiled)
+                ev.evaluate(q[:50], base[:50])  # warm the path cache
+                best = np.inf
+                for _ in range(3):
+                    t = time.process_time()
+                    out = ev.evaluate(q, base)
+                    best = min(best, time.process_time() - t)
+                times.append(best)
+                feasible = out.feasible.mean()
+            print(
+                f"{path.stem:>24} {tag:>5} {100 * feasible:>8.1f}% {1e3 * times[0]:>7.0f}ms "
+                f"{1e3 * times[1]:>7.0f}ms {1e3 * times[2]:>8.0f}ms "
+                f"{times[1] / times[0]:>9.2f} {times[2] / times[0]:>7.2f}",
+                flush=True,
+            )
+
+
+def compare_scenes(count: int) -> None:
+    """(f): numpy vs compiled per arm on search-drawn candidates (collision-blind), all of
+    them and the feasible ones only, CPU time, with the largest difference of the results."""
+    print(
+        f"\n## (f) numpy vs compiled, {count} search-drawn candidates per scene (all branches "
+        "of fixed-base scenes), collision-blind, evaluations per CPU second"
+    )
+    print(
+        f"{'scene':>20} {'cands':>6} {'feas':>5} {'all numpy':>10} {'numba':>7} {'x':>5} "
+        f"{'feasible numpy':>15} {'numba':>7} {'x':>5} {'max |diff|':>10} {'verdicts':>8}"
+    )
+    for name in ("paper_puma560", "ur5e_dispense", "irb2400_frame_weld"):
+        scene = dataclasses.replace(load_scene(ROOT / "scenes" / f"{name}.yaml").paths[0],
+                                    collisions=None)  # fmt: skip
+        q, base = search_samples(scene, count, 7)
+        evs = [BatchedEvaluator(scene, compiled=c) for c in (False, True)]
+        for ev in evs:
+            ev.evaluate(q[:50], base[:50])  # warm the path cache and the kernels
+        line, results = f"{name:>20} {len(q):>6}", []
+        keep = None
+        for rows in ("all", "feasible"):
+            sel = np.arange(len(q)) if keep is None else keep
+            rates = []
+            for ev in evs:
                 t = time.process_time()
-                out = ev.evaluate(q, base)
-                best = min(best, time.process_time() - t)
-            times.append(best)
-            feasible = out.feasible.mean()
-        print(
-            f"{path.stem:>24} {100 * feasible:>8.1f}% {1e3 * times[0]:>7.0f}ms "
-            f"{1e3 * times[1]:>7.0f}ms {1e3 * times[2]:>8.0f}ms "
-            f"{times[1] / times[0]:>9.2f} {times[2] / times[0]:>7.2f}"
-        )
+                out = ev.evaluate(q[sel], base[sel])
+                rates.append(len(sel) / (time.process_time() - t))
+                results.append(out)
+            if keep is None:
+                keep = np.flatnonzero(results[0].feasible)
+                line += f" {len(keep) / len(q):5.0%}"
+            width = 10 if rows == "all" else 15
+            line += f" {rates[0]:>{width}.0f} {rates[1]:7.0f} {rates[1] / rates[0]:5.2f}"
+        a, b = results[0], results[1]
+        diff = max(np.abs(a.fitness - b.fitness).max(), np.abs(a.node_ammvr - b.node_ammvr).max())
+        same = np.array_equal(a.feasible, b.feasible) and np.array_equal(a.reason, b.reason)
+        same = same and np.array_equal(a.nodes, b.nodes)
+        print(line + f" {diff:10.1e} {'equal' if same else 'DIFFER':>8}", flush=True)
+
+
+def compare_paths(scene, pops: np.ndarray) -> None:
+    """(a'): numpy vs compiled, evaluations per CPU second, on GA populations and on the
+    feasible candidates of the same populations (a whole approximation each)."""
+    flat = pops.reshape(-1, pops.shape[-1])
+    feas = BatchedEvaluator(scene, compiled=False).evaluate(flat).feasible
+    sets = {"GA populations": list(pops), "feasible only": [flat[feas]]}
+    print(f"{'':22s} {'numpy /s':>10s} {'numba /s':>10s} {'x':>6s}")
+    for label, batches in sets.items():
+        rates = []
+        for compiled in (False, True):
+            ev = BatchedEvaluator(scene, compiled=compiled)
+            ev.evaluate(batches[0][:50])  # warm the path cache and the kernels
+            t = time.process_time()
+            n = sum(len(ev.evaluate(b).fitness) for b in batches)
+            rates.append(n / (time.process_time() - t))
+        print(f"{label:22s} {rates[0]:10.0f} {rates[1]:10.0f} {rates[1] / rates[0]:6.2f}")
 
 
 def with_tolerance(scene, position: float, orientation: float):
@@ -186,7 +252,22 @@ def main() -> None:
         help="(a)-(d) with the node checks alone (no limits between the nodes, AMMVR at the nodes)",
     )  # fmt: skip
     ap.add_argument("--only-new-checks", action="store_true", help="section (e) alone")
+    ap.add_argument("--compare", action="store_true", help="sections (a), (e) and (f) only")
+    ap.add_argument("--only-arms", action="store_true", help="section (f) alone")
+    ap.add_argument("--only-ga", action="store_true", help="section (a') alone")
     args = ap.parse_args()
+    if args.only_ga:
+        scene = load_scene(SCENE)
+        pops = recorded_populations(scene, 200, 10 if args.quick else 60, seed=7)
+        picks = pops[np.random.default_rng(0).choice(len(pops), size=5 if args.quick else 10,
+                                                     replace=False)]  # fmt: skip
+        print(f"## (a') numpy vs compiled core, {len(picks)} GA-run populations of 200, "
+              f"{SCENE.name}, CPU time")  # fmt: skip
+        compare_paths(scene, picks)
+        return
+    if args.only_arms:
+        compare_scenes(300 if args.quick else 1000)
+        return
     if args.only_new_checks:
         new_checks_cost(args.quick)
         return
@@ -216,6 +297,12 @@ def main() -> None:
     print(f"serial (mj_jacSite per call)   {serial_rate:10.0f} /s")
     print(f"batched (one call per pop.)    {batched_rate:10.0f} /s")
     print(f"ratio batched / serial         {batched_rate / serial_rate:10.1f} x")
+    print("\n## (a') numpy vs compiled core, the same populations, CPU time")
+    compare_paths(scene, picks)
+    if args.compare:
+        new_checks_cost(args.quick)
+        compare_scenes(300 if args.quick else 1000)
+        return
 
     # (b) a full 200 x 500 GA run, three ways, and the peak memory.
     cfg = scene.optimizer
@@ -326,6 +413,7 @@ def main() -> None:
         f"= {1 / (per_eval * batch[1]):.0f} evals/s on one core; measured {batched_rate:.0f}"
     )
     new_checks_cost(args.quick)
+    compare_scenes(300 if args.quick else 1000)
 
 
 if __name__ == "__main__":

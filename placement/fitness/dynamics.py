@@ -44,10 +44,12 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from placement.fitness import kernels
 from placement.fitness.approximation import CHECKS, Infeasibility, hermite_coefficients
 from placement.fitness.cycle_time import joint_accel_limits, quadratic_roots
 from placement.geometry.rotations import quat_to_mat
 from placement.path.speed_law import SpeedLaw
+from placement.robot.jit import use_compiled
 from placement.robot.model import Robot
 
 _CODE = {name: i for i, name in enumerate(CHECKS)}
@@ -237,6 +239,7 @@ def check_splines(
     law: SpeedLaw,
     length: float,
     limits: SplineLimits,
+    compiled: bool | None = None,
 ) -> tuple[SplineFailure, TorquePoints]:
     """The first kinematic limit each candidate's spline breaks between (and at) its nodes.
 
@@ -250,6 +253,9 @@ def check_splines(
         law: The speed law (s_ddot constant between its breakpoints).
         length: Path length L [m].
         limits: The limits.
+        compiled: Evaluate the spline's rates by the compiled kernel
+            (:func:`placement.fitness.kernels.spline_rates`) or numpy; None:
+            :func:`placement.robot.jit.use_compiled`.
 
     Returns:
         The failures per candidate, and the points where the torques are to be evaluated.
@@ -262,7 +268,14 @@ def check_splines(
     x0, x1, alpha, beta = _pieces(sp, law, length)
     nseg, n = b.shape
 
+    fast = use_compiled(compiled)
+
     def poly(x, k):  # q, q', and the piece's q_ddot at x (S, ..., n)
+        if fast:  # the kernel leaves q out (unused)
+            d1, acc, sd = kernels.spline_rates(
+                *(np.ascontiguousarray(a) for a in (b, c, d, x, alpha[:, k], beta[:, k]))
+            )
+            return None, d1, acc, sd
         bb, cc, dd = b[:, None], c[:, None], d[:, None]
         q = sp.qa[:, None] + bb * x + cc * x**2 + dd * x**3
         d1 = bb + 2.0 * cc * x + 3.0 * dd * x**2
@@ -333,6 +346,7 @@ def check_torques(
     limits: SplineLimits,
     torques,
     t_check: np.ndarray,
+    compiled: bool | None = None,
 ) -> None:
     """Adds to ``failure`` the first torque limit each candidate alive breaks (at the
     smallest s, held to ``limits.torque_margin`` of the limit).
@@ -345,6 +359,9 @@ def check_torques(
         torques: Callable (c (M,), q, q_dot, q_ddot (M, n)) -> tau (M, n) [N m] of
             candidates c (their base frames' gravity).
         t_check: Interior fractions of each segment where torques are evaluated too.
+        compiled: The spline's states at the points by the compiled kernel
+            (:func:`placement.fitness.kernels.point_states`) or numpy; None:
+            :func:`placement.robot.jit.use_compiled`.
     """
     sp = points.sp
     if limits.torque is None or points.terms is None:
@@ -355,6 +372,9 @@ def check_torques(
     if not np.any(keep):
         return
     h, b, c, d, x0, alpha, beta, x1 = points.terms
+    fast = use_compiled(compiled)
+    if fast:
+        b, c, d, alpha, beta = (np.ascontiguousarray(a) for a in (b, c, d, alpha, beta))
 
     def evaluate(seg: np.ndarray, fractions: np.ndarray, ends: bool) -> tuple:
         """tau at the piece ends (and peak vertices) when ``ends``, and at the fractions of
@@ -371,6 +391,9 @@ def check_torques(
         xs, ks = np.concatenate(rows_x, axis=1), np.concatenate(rows_k, axis=1)
         si, pj = np.nonzero(np.isfinite(xs))
         segi, x, k = seg[si], xs[si, pj], ks[si, pj]
+        if fast:
+            qv, qd, qdd = kernels.point_states(segi, x, k, sp.qa, b, c, d, alpha, beta)
+            return sp.c[segi], sp.sa[segi] + x, torques(sp.c[segi], qv, qd, qdd)
         xx = x[:, None]
         bb, cc, dd = b[segi], c[segi], d[segi]
         qv = sp.qa[segi] + bb * xx + cc * xx**2 + dd * xx**3
@@ -474,13 +497,18 @@ class InverseDynamics:
     inertias, joint armature, damping and stiffness, gravity given per row. Supports models
     whose bodies hold at most one joint, a hinge of the arm (every shipped arm); for any
     other :attr:`supported` is False and :meth:`torques` falls back to ``mj_inverse``.
+    Compiled (:func:`placement.fitness.kernels.rne_rows`, the same pass row by row) where
+    :func:`placement.robot.jit.use_compiled` says so.
 
     Args:
         robot: The arm.
+        compiled: True/False to choose the compiled kernel or the numpy pass; None:
+            :func:`placement.robot.jit.use_compiled`.
     """
 
-    def __init__(self, robot: Robot):
+    def __init__(self, robot: Robot, compiled: bool | None = None):
         self.robot = robot
+        self.compiled = use_compiled(compiled)
         m = robot.model
         jindex = {int(j): i for i, j in enumerate(robot.joint_ids)}
         self.supported = bool(not np.any(m.body_gravcomp)) and m.nv == robot.n
@@ -511,6 +539,29 @@ class InverseDynamics:
         self._damping = m.dof_damping[dof].copy()
         self._stiffness = m.jnt_stiffness[robot.joint_ids].copy()
         self._springref = m.qpos_spring[robot.qpos_adr].copy()
+        self._arrays = self._kernel_arrays() if self.supported else None
+
+    def _kernel_arrays(self) -> tuple[np.ndarray, ...]:
+        """The bodies as :func:`placement.fitness.kernels.rne_rows` takes them."""
+        rows, vecs, mats, scal = [], [], [], []
+        zero = np.zeros(3)
+        for b, p, off, roff, i, jpos, jaxis, q0, mass, ipos, irot, inertia in self._bodies:
+            jpos = zero if jpos is None else jpos
+            jaxis = zero if jaxis is None else jaxis
+            k = np.array([[0, -jaxis[2], jaxis[1]], [jaxis[2], 0, -jaxis[0]],
+                          [-jaxis[1], jaxis[0], 0]], dtype=float)  # fmt: skip
+            rows.append((b, p, i))
+            vecs.append((off, jpos, jaxis, ipos, inertia))
+            mats.append((roff, irot, k))
+            scal.append((q0, mass))
+        terms = np.stack([self._armature, self._damping, self._stiffness, self._springref])
+        return (
+            np.array(rows, dtype=np.int64).reshape(-1, 3),
+            np.array(vecs, dtype=float).reshape(-1, 5, 3),
+            np.array(mats, dtype=float).reshape(-1, 3, 3, 3),
+            np.array(scal, dtype=float).reshape(-1, 2),
+            np.ascontiguousarray(terms, dtype=float),
+        )
 
     def torques(
         self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, gravity: np.ndarray
@@ -519,6 +570,13 @@ class InverseDynamics:
         gravity (M, 3) [m/s^2] in the base frame."""
         if not self.supported:
             return mj_inverse_torques(self.robot, q, qd, qdd, gravity)
+        if self.compiled:
+            rows = len(q)
+            return kernels.rne_rows(
+                *(np.ascontiguousarray(x, dtype=float) for x in (q, qd, qdd)),
+                np.ascontiguousarray(np.broadcast_to(gravity, (rows, 3)), dtype=float),
+                *self._arrays,
+            )
         nrow = len(q)
         q, qd, qdd = q.T, qd.T, qdd.T  # (n, M): a joint's values contiguous
         zero = np.zeros((3, nrow))
