@@ -40,7 +40,7 @@ from placement.fitness.dynamics import (
 from placement.fitness.mvr import mvr
 from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
-from placement.geometry.rotations import mat_angle, quat_to_mat
+from placement.geometry.rotations import mat_angle, quat_to_mat, rot_z
 from placement.robot.ik import NewtonIK
 from placement.robot.kinematics import ChainKinematics
 
@@ -177,10 +177,11 @@ class BatchedEvaluator:
             self._checker = CollisionChecker(self.scene)
         return self._checker
 
-    def _targets(self, inv: Pose, s: np.ndarray) -> Pose:
-        """Path poses X_d(s) in each candidate's base frame (inv: world -> base, (M,))."""
+    def _targets(self, inv: Pose, s: np.ndarray, tool: np.ndarray | None = None) -> Pose:
+        """Path poses X_d(s) in each candidate's base frame (inv: world -> base, (M,)),
+        turned by ``tool`` = Rz(theta) (M, 3, 3) about a free tool axis where given."""
         pos, rot, _, _ = self.cache.lookup(s)
-        return inv @ Pose(pos, rot)
+        return inv @ Pose(pos, rot if tool is None else rot @ tool)
 
     def _above_singularity(self, jac: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """sigma_min(J) > threshold (Eq. 14), an SVD only where bounds cannot decide.
@@ -205,11 +206,15 @@ class BatchedEvaluator:
             good[unsure] = np.linalg.svd(jac[unsure], compute_uv=False)[:, -1] > thr
         return good, jinv
 
-    def _within(self, q: np.ndarray, s: np.ndarray, base: Pose) -> np.ndarray:
-        """dP and dO within the tolerances times the margin (Eq. 20-21), per row."""
+    def _within(
+        self, q: np.ndarray, s: np.ndarray, base: Pose, tool: np.ndarray | None = None
+    ) -> np.ndarray:
+        """dP and dO within the tolerances times the margin (Eq. 20-21), per row (the
+        target turned by ``tool`` (M, 3, 3) where given, as :meth:`_targets`)."""
         tol, margin = self.opt.tolerance, self.opt.deviation_margin
         actual = self.kin.forward(q, base)
         pos, rot, _, _ = self.cache.lookup(s)
+        rot = rot if tool is None else rot @ tool
         dp = np.linalg.norm(actual.pos - pos, axis=1)
         return (dp <= tol.position * margin) & (
             mat_angle(rot, actual.rot) <= tol.orientation * margin
@@ -259,19 +264,25 @@ class BatchedEvaluator:
         rv[rows] = 1.0 / np.linalg.norm(y, axis=1)
         return ok, rv, dq_ds, code
 
-    def evaluate(self, q_start: np.ndarray, base: Pose | None = None) -> BatchedResult:
+    def evaluate(
+        self, q_start: np.ndarray, base: Pose | None = None, axis: np.ndarray | None = None
+    ) -> BatchedResult:
         """Runs the approximation for every candidate.
 
         Args:
             q_start: Start configurations (P, n) [rad].
             base: Base poses (P,), or None for the free base of Fig. 2.
+            axis: Per-candidate rotation theta (P,) [rad] about the tool z axis, applied on
+                top of the path's orientation, X_d(s) Rz(theta) (a free tool axis), or None.
         """
         q_start = np.atleast_2d(np.asarray(q_start, dtype=float))
         npop = len(q_start)
+        tool = None if axis is None else rot_z(np.broadcast_to(np.asarray(axis, float), npop))
         if base is None:
             pos0, rot0, _, _ = self.cache.lookup(np.zeros(1))
             start = Pose(
-                np.broadcast_to(pos0[0], (npop, 3)), np.broadcast_to(rot0[0], (npop, 3, 3))
+                np.broadcast_to(pos0[0], (npop, 3)),
+                np.broadcast_to(rot0[0], (npop, 3, 3)) if tool is None else rot0[0] @ tool,
             )
             base = start @ self.kin.forward(q_start).inverse()
         inv = base.inverse()
@@ -282,7 +293,9 @@ class BatchedEvaluator:
         # Step 1: IK along the march by continuity, all candidates and samples at once.
         k = len(self.s_march) - 1
         pos, rot, _, _ = self.cache.lookup(self.s_march[1:])
-        targets = inv[:, None] @ Pose(pos[None], rot[None])  # (P, K)
+        rot = rot[None] if tool is None else rot[None] @ tool[:, None]  # X_d Rz(theta)
+        pos = np.broadcast_to(pos, (*rot.shape[:-2], 3))
+        targets = inv[:, None] @ Pose(pos, rot)  # (P, K)
         if isinstance(self.ik, NewtonIK):  # loose between the nodes, as the serial march
             qm, ok = self.ik.march(targets, branch, q_start, exact=self.is_node[1:])
         else:
@@ -335,7 +348,8 @@ class BatchedEvaluator:
             q, dq_chk = hermite_segments(h, seg["qa"], seg["qb"], seg["da"], seg["db"], t)
             # Step 4-5, staged: the middle check point first, then the others only for
             # the segments it passes (same verdict as testing all, far fewer FK rows).
-            split = ~self._within(q[:, mid], seg["sa"] + t[mid] * h, base[c])
+            tc = None if tool is None else tool[c]
+            split = ~self._within(q[:, mid], seg["sa"] + t[mid] * h, base[c], tc)
             rest = np.nonzero(~split)[0]
             if len(rest) and m > 1:
                 others = np.delete(np.arange(m), mid)
@@ -344,6 +358,7 @@ class BatchedEvaluator:
                     q[rest][:, others].reshape(len(rest) * (m - 1), -1),
                     s_o.reshape(-1),
                     base[np.repeat(c[rest], m - 1)],
+                    None if tool is None else tool[np.repeat(c[rest], m - 1)],
                 )
                 split[rest] = ~ok.reshape(-1, m - 1).all(axis=1)
             if self.opt.mvr_tolerance is not None and not split.all():
@@ -366,7 +381,8 @@ class BatchedEvaluator:
             q_pred = hermite_segments(
                 h, seg["qa"], seg["qb"], seg["da"], seg["db"], np.array([0.5])
             )
-            qm, ok = self.ik.solve(self._targets(inv[c], sm), branch[c], q_pred[0][:, 0])
+            target = self._targets(inv[c], sm, None if tool is None else tool[c])
+            qm, ok = self.ik.solve(target, branch[c], q_pred[0][:, 0])
             okn, rvm, dm, code = self._node_checks(qm, sm, base[c])
             code = np.where(ok, code, _CODE["unreachable"])
             ok &= okn
@@ -490,7 +506,9 @@ class MemoizedFitness:
         self._memo: dict[bytes, float] = {}
         self.hits = 0
 
-    def __call__(self, q_start: np.ndarray, base: Pose | None = None) -> np.ndarray:
+    def __call__(
+        self, q_start: np.ndarray, base: Pose | None = None, axis: np.ndarray | None = None
+    ) -> np.ndarray:
         q_start = np.ascontiguousarray(np.atleast_2d(q_start), dtype=float)
         keys = [
             q_start[i].tobytes()
@@ -498,6 +516,9 @@ class MemoizedFitness:
             else q_start[i].tobytes() + base.pos[i].tobytes() + base.rot[i].tobytes()
             for i in range(len(q_start))
         ]
+        if axis is not None:  # a free tool axis: theta is part of the candidate
+            axis = np.broadcast_to(np.asarray(axis, dtype=float), len(q_start))
+            keys = [k + b"axis" + axis[i].tobytes() for i, k in enumerate(keys)]
         out = np.empty(len(q_start))
         todo = []
         for i, k in enumerate(keys):
@@ -509,7 +530,12 @@ class MemoizedFitness:
         self.hits += len(q_start) - len(todo)
         if todo:
             idx = np.array(todo)
-            out[idx] = self.evaluate(q_start[idx], None if base is None else base[idx])
+            b = None if base is None else base[idx]
+            out[idx] = (
+                self.evaluate(q_start[idx], b)
+                if axis is None
+                else self.evaluate(q_start[idx], b, axis[idx])
+            )
             for i in todo:
                 self._memo[keys[i]] = float(out[i])
             while len(self._memo) > self.capacity:

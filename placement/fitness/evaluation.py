@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import itertools
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -36,6 +37,7 @@ from placement.fitness.mvr import condition_number, manipulability, mvr
 from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import mat_angle
+from placement.path.orientation import AxisOffset, free_axis
 from placement.robot.ik import AnalyticBranch, BranchSolver, NewtonBranch, wrap_into
 from placement.robot.kinematics import Kinematics, MujocoKinematics
 
@@ -337,6 +339,41 @@ def dense_profile(
     # The MVR depends on the direction only; use dX/ds where s_dot vanishes (speed-law ends).
     direction = np.einsum("kij,kj->ki", jac, dq)
     return DenseProfile(s, q, qdot, dp, do, mvr(jac, direction, scene.weights), twist)
+
+
+def axis_offsets(problem: Problem) -> tuple[float | None, ...]:
+    """Each path's rotation about its free tool axis [rad] (None: the axis is not free)."""
+    return tuple(
+        p.path.orientation.offset if free_axis(p.path.orientation) else None for p in problem.paths
+    )
+
+
+def with_axis(problem: Problem, offsets: Sequence[float | None]) -> Problem:
+    """The problem with each free tool axis turned to ``offsets[k]`` [rad] (beyond the
+    paper: a round tool's rotation about its z axis, :class:`AxisOffset`), None leaving
+    path k as it is. The serial reference of a free-axis candidate is the plain reference
+    on this problem, exactly as ``placement evaluate`` scores the written scene.
+
+    Args:
+        problem: The problem (multi-path: one offset per path of ``problem.paths``).
+        offsets: Absolute offsets [rad] or None, one per path.
+    """
+    paths = problem.paths
+    if len(offsets) != len(paths):
+        raise ValueError(f"offsets: {len(offsets)} for {len(paths)} paths; give one per path")
+
+    def turned(p: Problem, theta: float | None) -> Problem:
+        law = p.path.orientation
+        if theta is None or not isinstance(law, AxisOffset) or theta == law.offset:
+            return p
+        path = dataclasses.replace(p.path, orientation=law.with_offset(float(theta)))
+        return dataclasses.replace(p, path=path)
+
+    first = turned(paths[0], offsets[0])
+    if not problem.other_paths:
+        return first
+    others = tuple(turned(p, t) for p, t in zip(paths[1:], offsets[1:], strict=True))
+    return dataclasses.replace(first, other_paths=others)
 
 
 def evaluate_at(

@@ -14,6 +14,8 @@ checker's assembled cell) and is dropped with the run. Two evaluators stand behi
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from placement.errors import ArgumentError
@@ -23,6 +25,7 @@ from placement.fitness.collision import CollisionChecker
 from placement.fitness.evaluation import evaluate_at
 from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
+from placement.path.orientation import AxisOffset
 from placement.robot.kinematics import MujocoKinematics
 
 EVALUATORS = ("serial", "batched")
@@ -58,7 +61,7 @@ class PopulationFitness:
         if self.kind == "batched":
             self._batched = BatchedEvaluator(problem)
             batched = self._batched
-            self._score = MemoizedFitness(lambda q, b: batched.evaluate(q, b).fitness)
+            self._score = MemoizedFitness(lambda q, b, a=None: batched.evaluate(q, b, a).fitness)
 
     @property
     def checker(self) -> CollisionChecker | None:
@@ -72,23 +75,36 @@ class PopulationFitness:
             self._checker = CollisionChecker(self.problem)
         return self._checker
 
-    def __call__(self, q_start: np.ndarray, base: Pose | None = None) -> np.ndarray:
+    def __call__(
+        self, q_start: np.ndarray, base: Pose | None = None, axis: np.ndarray | None = None
+    ) -> np.ndarray:
         """Fitness (P,) of candidates.
 
         Args:
             q_start: Start configurations (P, n) [rad].
             base: Per-candidate base poses (pos (P, 3), rot (P, 3, 3)), or None for the
                 free base of Fig. 2 (T_base = T_d(0) FK(q_s)^-1).
+            axis: Per-candidate rotation (P,) [rad] about the tool z axis on top of the
+                path's orientation (a free tool axis), or None.
         """
-        return self._score(np.atleast_2d(np.asarray(q_start, dtype=float)), base)
+        q = np.atleast_2d(np.asarray(q_start, dtype=float))
+        return self._score(q, base) if axis is None else self._score(q, base, axis)
 
-    def _serial(self, q_start: np.ndarray, base: Pose | None) -> np.ndarray:
+    def _serial(
+        self, q_start: np.ndarray, base: Pose | None, axis: np.ndarray | None = None
+    ) -> np.ndarray:
         out = np.zeros(len(q_start))
         for i, q in enumerate(q_start):
-            b = free_base(self.problem.path, self._kin, q) if base is None else base[i]
-            ev = evaluate_at(
-                self._first, q, b, kinematics=self._kin, dense=False, checker=self.checker
-            )
+            first = self._first
+            if axis is not None:  # the path's law turned by axis[i] about the tool z axis
+                law = first.path.orientation
+                theta = law.offset + float(axis[i]) if isinstance(law, AxisOffset) else None
+                if theta is None:
+                    law, theta = AxisOffset(law, 0.0, None), float(axis[i])
+                path = dataclasses.replace(first.path, orientation=law.with_offset(theta))
+                first = dataclasses.replace(first, path=path)
+            b = free_base(first.path, self._kin, q) if base is None else base[i]
+            ev = evaluate_at(first, q, b, kinematics=self._kin, dense=False, checker=self.checker)
             out[i] = ev.fitness
         return out
 

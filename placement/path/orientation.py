@@ -1,7 +1,8 @@
 """Orientation laws R(s): the tool orientation along a curve, world frame.
 
 The laws are :class:`FixedOrientation`, :class:`EulerOrientation`, :class:`SlerpOrientation`
-and :class:`TangentOrientation`; :class:`BlendedOrientation` wraps a law whose rate jumps
+and :class:`TangentOrientation`; :class:`AxisOffset` turns any of them about the tool z axis
+(a round tool's free axis); :class:`BlendedOrientation` wraps a law whose rate jumps
 (a tangent tool where a line meets an arc, a slerp key) and makes it C1 across each jump
 over a blend length, as a robot controller's blend zone does. Every method takes a scalar
 s or an array of s [m] and returns batched results: rotations (..., 3, 3) and angular
@@ -37,12 +38,15 @@ from placement.geometry.rotations import (
 from placement.path.curves import Curve, _cross, _dot, _merge, _unit, _vec3
 
 __all__ = [
+    "FREE_AXIS",
+    "AxisOffset",
     "BlendedOrientation",
     "EulerOrientation",
     "FixedOrientation",
     "OrientationLaw",
     "SlerpOrientation",
     "TangentOrientation",
+    "free_axis",
 ]
 
 _ELEMENTARY = (rot_x, rot_y, rot_z)
@@ -458,3 +462,64 @@ class BlendedOrientation(OrientationLaw):
     def breakpoints(self, curve: Curve) -> np.ndarray:
         """The law's own and the zone ends (omega_s is continuous there, its slope not)."""
         return np.concatenate([self.inner.breakpoints(curve), self.zones(curve).ravel()])
+
+
+FREE_AXIS = (-math.pi, math.pi)
+"""Default range [rad] of the rotation about a free tool axis (``free_axis_deg``)."""
+
+
+class AxisOffset(OrientationLaw):
+    """A law turned about its own tool z axis: R(s) = R_inner(s) Rz(offset).
+
+    A round tool (torch, nozzle, spindle) does the same work at any rotation about its
+    axis, so that rotation is a decision, not a requirement. A constant body-frame offset
+    leaves the positions and the world angular velocity of the path unchanged
+    (d/ds (R Rz) = skew(omega_s) R Rz): only the target rotation of the IK changes, and
+    with it the arm's configurations, the Jacobian and the MVR (Eq. 22).
+
+    Args:
+        inner: The law turned.
+        offset: Rotation about the tool z axis [rad].
+        free: The range (lo, hi) [rad] the search may choose the offset in, or None when
+            the offset is fixed (the tool's axis is not free).
+    """
+
+    def __init__(
+        self,
+        inner: OrientationLaw,
+        offset: float = 0.0,
+        free: tuple[float, float] | None = FREE_AXIS,
+    ) -> None:
+        if not math.isfinite(offset):
+            raise ArgumentError(f"offset: must be a finite angle [rad], got {offset!r}")
+        if free is not None:
+            lo, hi = float(free[0]), float(free[1])
+            if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+                raise ArgumentError(
+                    f"free: expected a range lo < hi [rad], got {free!r}; fix: e.g. "
+                    "free_axis_deg: [-180, 180]"
+                )
+            free = (lo, hi)
+        self.inner, self.offset, self.free = inner, float(offset), free
+        self._Rz = rot_z(self.offset)
+
+    def __repr__(self) -> str:
+        return f"AxisOffset({self.inner!r}, offset={self.offset}, free={self.free})"
+
+    def with_offset(self, offset: float) -> AxisOffset:
+        """The same law and range at another offset [rad]."""
+        return AxisOffset(self.inner, offset, self.free)
+
+    def rotation(self, s: ArrayLike, curve: Curve) -> np.ndarray:
+        return self.inner.rotation(s, curve) @ self._Rz
+
+    def omega_s(self, s: ArrayLike, curve: Curve) -> np.ndarray:
+        return self.inner.omega_s(s, curve)  # a body-frame constant: omega unchanged
+
+    def breakpoints(self, curve: Curve) -> np.ndarray:
+        return self.inner.breakpoints(curve)
+
+
+def free_axis(law: OrientationLaw) -> tuple[float, float] | None:
+    """The range [rad] of a law's free tool axis, or None when its axis is not free."""
+    return law.free if isinstance(law, AxisOffset) else None

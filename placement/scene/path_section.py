@@ -28,6 +28,9 @@ Schema (YAML)::
       # tangent and slerp also take blend | blend_mm: where the tool's rate jumps (a tangent
       # tool where a line meets an arc, a slerp key), the frame is blended C1 over that
       # length across the junction (placement.path.orientation.BlendedOrientation)
+      # every type also takes free_axis: true (a round tool: the rotation about the tool z
+      # axis is searched, placement.path.orientation.AxisOffset) and free_axis_deg: [lo, hi]
+      # (its range, default [-180, 180]); the chosen rotation is stored in base.axis_offset
       speed_law: {type: constant, speed: 1.0}  # optional, see placement.scene.speed_section
 
 Angles are radians unless the key ends in ``_deg``; lengths are metres unless the key ends
@@ -39,6 +42,7 @@ orientation laws and their math are in :mod:`placement.path`.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Mapping
 from typing import Any
@@ -58,6 +62,8 @@ from placement.path.curves import (
     arc_radius,
 )
 from placement.path.orientation import (
+    FREE_AXIS,
+    AxisOffset,
     BlendedOrientation,
     EulerOrientation,
     FixedOrientation,
@@ -70,7 +76,7 @@ from placement.path.speed_law import SpeedLaw
 from placement.scene.fields import ANGLE, LENGTH, Fields, Units, bound_text, spellings
 from placement.scene.speed_section import SPEED_EXAMPLE, speed_law_from_fields
 
-__all__ = ["path_from_dict", "path_from_fields"]
+__all__ = ["axis_offsets", "path_from_dict", "path_from_fields"]
 
 PATH_EXAMPLE = "{curve: {type: line, ...}, orientation: {type: fixed, ...}}"
 CURVE_EXAMPLE = "{type: line, start: [0, 0, 0], end: [0.5, 0, 0]}"
@@ -101,6 +107,7 @@ _CURVE_KEYS: dict[str, set[str]] = {
     "composite": {"segments"},
 }
 
+_FREE_AXIS_KEYS = {"free_axis", "free_axis_deg"}
 _ORIENTATION_KEYS: dict[str, set[str]] = {
     "fixed": {"convention", *_ROTATION_KEYS},
     "euler": {
@@ -124,10 +131,11 @@ BLENDED = ("slerp", "tangent")
 _SLERP_KEY_KEYS = {"at", "convention", *_ROTATION_KEYS}
 
 
-def _typed(f: Fields, keys: dict[str, set[str]]) -> str:
-    """The mapping's ``type`` (one of ``keys``), after checking its keys against that type."""
+def _typed(f: Fields, keys: dict[str, set[str]], extra: frozenset[str] = frozenset()) -> str:
+    """The mapping's ``type`` (one of ``keys``), after checking its keys against that type
+    (and the ``extra`` keys every type takes)."""
     kind = f.choice("type", tuple(keys))
-    f.check_keys({"type", *keys[kind]}, context=f"type {kind}")
+    f.check_keys({"type", *keys[kind], *extra}, context=f"type {kind}")
     return kind
 
 
@@ -268,10 +276,33 @@ def _rotation_spec(f: Fields, convention: str, required: bool = True) -> np.ndar
 def _orientation(f: Fields, length: float) -> OrientationLaw:
     """The orientation law of mapping ``f`` (one of :data:`_ORIENTATION_KEYS`) on a curve of
     ``length`` [m], blended where its ``blend`` length is given (:data:`BLENDED`)."""
-    kind = _typed(f, _ORIENTATION_KEYS)
+    kind = _typed(f, _ORIENTATION_KEYS, frozenset(_FREE_AXIS_KEYS))
     law = _law(f, kind, length)
-    if kind not in BLENDED:
+    if kind in BLENDED:
+        law = _blended(f, law, length)
+    return _free_axis(f, law)
+
+
+def _free_axis(f: Fields, law: OrientationLaw) -> OrientationLaw:
+    """``law`` with a free tool axis (offset 0, :class:`AxisOffset`) when ``free_axis: true``."""
+    free = f.boolean("free_axis", False)
+    span = f.array("free_axis_deg", (2,), required=False)
+    if span is not None and not free:
+        f.fail("free_axis_deg", "given without free_axis: true", "add free_axis: true")
+    if not free:
         return law
+    lo, hi = FREE_AXIS if span is None else np.radians(span)
+    if not (lo < hi and hi - lo <= 2.0 * np.pi + 1e-12):
+        f.fail(
+            "free_axis_deg",
+            f"{np.degrees([lo, hi]).tolist()} is not a range lo < hi of at most 360 deg",
+            "give e.g. [-180, 180]",
+        )
+    return f.construct(AxisOffset, law, 0.0, (float(lo), float(hi)))
+
+
+def _blended(f: Fields, law: OrientationLaw, length: float) -> OrientationLaw:
+    """``law`` blended over its ``blend`` length where given (:data:`BLENDED`)."""
     blend = f.number("blend", units=LENGTH, positive=True)
     if blend is None:
         return law
@@ -351,6 +382,52 @@ def _law(f: Fields, kind: str, length: float) -> OrientationLaw:
     frenet = f.boolean("use_frenet", False)
     ref = (0.0, 0.0, 1.0) if ref is None else ref
     return f.construct(TangentOrientation, ref, tilt, travel, frenet)
+
+
+def axis_offsets(f: Fields, paths: list[ToolPath]) -> list[ToolPath]:
+    """The paths turned by ``base.axis_offset`` [rad] (or ``axis_offset_deg``): the rotation
+    about each free tool axis that ``placement optimize`` chose and wrote.
+
+    A number for one path, a list of one number per path for several (0 for a path whose
+    axis is not free); each must lie in its path's ``free_axis_deg`` range.
+
+    Args:
+        f: The ``base:`` mapping.
+        paths: The scene's paths, in order.
+    """
+    k, scale = ("axis_offset", 1.0) if "axis_offset" in f.data else ("axis_offset_deg", None)
+    if k not in f.data:
+        return paths
+    v = f.data[k]
+    scale = np.pi / 180.0 if scale is None else 1.0
+    values = v if isinstance(v, list) else [v]
+    if len(values) != len(paths) or not all(
+        isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in values
+    ):
+        want = "a number" if len(paths) == 1 else f"a list of {len(paths)} numbers"
+        f.fail(k, f"must be {want} (one per path), got {v!r}", f"give {want}")
+    out = []
+    for i, (path, x) in enumerate(zip(paths, values, strict=True)):
+        theta = float(x) * scale
+        law = path.orientation
+        if theta == 0.0 and not isinstance(law, AxisOffset):
+            out.append(path)
+            continue
+        where = k if len(paths) == 1 else f"{k}[{i}]"
+        if not isinstance(law, AxisOffset) or law.free is None:
+            f.fail(
+                where, "the path's tool axis is not free", "add free_axis: true to its orientation"
+            )
+        lo, hi = law.free
+        if not lo - 1e-12 <= theta <= hi + 1e-12:
+            f.fail(
+                where,
+                f"{np.degrees(theta):.6g} deg is outside free_axis_deg "
+                f"[{np.degrees(lo):g}, {np.degrees(hi):g}]",
+                "give an offset inside the range, or widen it",
+            )
+        out.append(dataclasses.replace(path, orientation=law.with_offset(theta)))
+    return out
 
 
 def path_from_fields(f: Fields, speed_law: SpeedLaw | None = None) -> ToolPath:

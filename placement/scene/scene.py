@@ -26,6 +26,7 @@ A scene is a YAML file (keys below; lengths in m, angles in rad unless a key end
       pos: [x, y, z]                        # and/or a base pose; with a pose and no q_s,
       quat: [w, x, y, z]                    # q_s is IK at X_d(0) on `branch` (or the best)
       branch: right-up-noflip
+      axis_offset: 0.65                     # rotation about a free tool axis [rad] (per path)
     optimizer: {...}                        # read by `placement optimize`
     workcell: {model: ../models/cells/x.xml, frame: robot_mount}
     collisions: {enabled: true, samples_per_segment: 8, margin: 0.0}
@@ -66,7 +67,7 @@ from placement.scene.cell_section import workcell_from_dict
 from placement.scene.fields import ANGLE, LENGTH, Fields, show, spellings
 from placement.scene.joint_margin import narrowed
 from placement.scene.optimizer_section import optimizer_from_dict
-from placement.scene.path_section import path_from_dict
+from placement.scene.path_section import axis_offsets, path_from_dict
 from placement.scene.speed_section import check_timing, speed_law_from_dict
 from placement.scene.yaml_file import read_yaml
 from placement.search.optimize import OptimizerConfig
@@ -404,6 +405,8 @@ def scene_from_dict(raw: Any, file: Path) -> Scene:
                 "quat",
                 "branch",
                 "path_branches",
+                "axis_offset",
+                "axis_offset_deg",
                 "ammvr",
                 "date",
                 "method",
@@ -411,6 +414,9 @@ def scene_from_dict(raw: Any, file: Path) -> Scene:
             },
         )
         q_start = bf.angles("q_start", robot.n)
+        turned = axis_offsets(bf, [e.path for e in entries])  # free tool axes' rotations
+        entries = [dataclasses.replace(e, path=p) for e, p in zip(entries, turned, strict=True)]
+        first, path = entries[0], entries[0].path
         pos = bf.array("pos", (3,), units=BASE_POS, required=False)
         _check_base_distance(bf, pos, robot, first.path)
         quat = bf.vector("quat", 4) if "quat" in bf.data else None

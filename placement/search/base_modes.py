@@ -23,6 +23,12 @@ scores all of them in ONE fitness call, and folds the scores back to one fitness
   q1: a yaw change is undone by q1 unless the q1 range (+-160 deg) or the speed of joint 1
   binds. Yaw stays a gene anyway (it matters near the q1 limits and for other arms).
 
+A free tool axis (beyond the paper: ``orientation: {..., free_axis: true}``, a round tool)
+adds one gene per such path, theta [rad] in its ``free_axis_deg`` range, after the mode's
+own: the path's orientation becomes R_d(s) Rz(theta), a constant offset per candidate
+(:class:`placement.path.orientation.AxisOffset`). The free base follows from the turned
+start, T_base = T_d(0) Rz(theta) FK(q_s)^-1; the floor mode's IK aims at X_d(0) Rz(theta).
+
 Every mode also gives the *serial reference* evaluation of one x (:meth:`BaseMode.reference`),
 computed exactly as ``placement evaluate`` will compute it from the values written back into
 the scene (:attr:`Stored`), so the round trip reproduces the AMMVR bit for bit.
@@ -41,13 +47,16 @@ from placement.errors import OptionError
 from placement.fitness.approximation import Infeasibility, free_base
 from placement.fitness.evaluation import (
     Evaluation,
+    axis_offsets,
     evaluate_at,
     evaluate_with_base,
+    with_axis,
 )
 from placement.fitness.evaluators import PopulationFitness
 from placement.fitness.problem import Placement, Problem
 from placement.geometry.pose import Pose
-from placement.geometry.rotations import mat_to_quat, quat_mul, quat_to_mat
+from placement.geometry.rotations import mat_to_quat, quat_mul, quat_to_mat, rot_z
+from placement.path.orientation import free_axis
 from placement.robot.ik import solve_newton_batch, wrap_into
 from placement.robot.kinematics import ChainKinematics, MujocoKinematics
 
@@ -115,11 +124,14 @@ class Candidates:
         q_start: (M, n) [rad].
         base: Base poses (M,).
         owner: Row of x each candidate belongs to (M,).
+        axis: Rotation about the free tool axis (M,) [rad] relative to the scored
+            problem's path (:meth:`BaseMode.axis_columns`), or None (no free axis).
     """
 
     q_start: np.ndarray
     base: Pose
     owner: np.ndarray
+    axis: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -134,6 +146,9 @@ class Stored:
         branch: IK branch name, or None.
         path_branches: The branches of paths 2.. of a multi-path scene (each from IK at
             its own start), in order; empty for one path.
+        axis_offset: The rotation about each path's free tool axis [rad] (0.0 for a path
+            whose axis is not free), or None when no path has a free axis; written as
+            ``base.axis_offset`` (repr of the float, so ``evaluate`` reproduces it).
     """
 
     pos: np.ndarray
@@ -141,6 +156,7 @@ class Stored:
     q_start: np.ndarray | None
     branch: str | None
     path_branches: tuple[str | None, ...] = ()
+    axis_offset: tuple[float, ...] | None = None
 
 
 def stored_pose(pos: np.ndarray, quat: np.ndarray) -> Pose:
@@ -168,7 +184,11 @@ def _infeasible(fail: Infeasibility, base: Pose, q_start: np.ndarray) -> Evaluat
 
 
 def start_candidates(
-    problem: Problem, base: Pose, owner: np.ndarray, chain: ChainKinematics
+    problem: Problem,
+    base: Pose,
+    owner: np.ndarray,
+    chain: ChainKinematics,
+    axis: np.ndarray | None = None,
 ) -> Candidates:
     """q_s at the path start X_d(0) from fixed bases, on every branch.
 
@@ -182,19 +202,24 @@ def start_candidates(
         base: Base poses (P,).
         owner: Row of x each base belongs to (P,).
         chain: Batched kinematics of the arm.
+        axis: Rotation (P,) [rad] about the tool z axis of X_d(0) (a free tool axis), or
+            None; kept in the candidates for the fitness.
     """
     robot = problem.robot
     if len(owner) == 0:
         return _empty(robot.n)
     pos, quat = problem.path.pose(0.0)
-    target = base.inverse() @ Pose.from_quat(pos, quat)
+    start = Pose.from_quat(pos, quat)
+    if axis is not None:
+        start = Pose(np.broadcast_to(start.pos, (len(owner), 3)), start.rot @ rot_z(axis))
+    target = base.inverse() @ start
     ik = problem.closed_form
     if ik is None:
         home = robot.keyframe("home")
         q, ok = solve_newton_batch(chain, target, np.broadcast_to(home, (len(owner), robot.n)))
         q = wrap_into(q, home, robot.lower, robot.upper)
         rows = np.flatnonzero(ok & robot.within_limits(q))
-        return Candidates(q[rows], base[rows], owner[rows])
+        return Candidates(q[rows], base[rows], owner[rows], None if axis is None else axis[rows])
     p, nb = len(owner), len(ik.branches)
     poses = Pose(
         np.broadcast_to(target.pos[:, None], (p, nb, 3)),
@@ -203,7 +228,7 @@ def start_candidates(
     q, ok = ik.solve(poses, np.broadcast_to(np.arange(nb), (p, nb)))
     ok &= robot.within_limits(q)
     rows, br = np.nonzero(ok)
-    return Candidates(q[rows, br], base[rows], owner[rows])
+    return Candidates(q[rows, br], base[rows], owner[rows], None if axis is None else axis[rows])
 
 
 class BaseMode(ABC):
@@ -227,6 +252,58 @@ class BaseMode(ABC):
         self._followers = [
             PopulationFitness(p, evaluator=self.score.kind) for p in scene.other_paths
         ]
+        # Free tool axes: one gene theta per such path, after the mode's own genes; the
+        # scorers' paths stand at the scene's offsets, theta is given relative to them.
+        self._free = [free_axis(p.path.orientation) for p in scene.paths]
+        self._offset0 = [o or 0.0 for o in axis_offsets(scene)]
+        self._scored0 = [o or 0.0 for o in axis_offsets(self.score.problem)]
+
+    def _add_axis_genes(self) -> None:
+        """Appends the free tool axes' genes to the mode's box (called by each mode)."""
+        self.base_genes = len(self.lower)
+        paths = [k for k, f in enumerate(self._free) if f is not None]
+        one = len(self._free) == 1
+        self.genes = (
+            *self.genes,
+            *("theta [rad]" if one else f"theta{k + 1} [rad]" for k in paths),
+        )
+        self.lower = np.concatenate([self.lower, [self._free[k][0] for k in paths]])
+        self.upper = np.concatenate([self.upper, [self._free[k][1] for k in paths]])
+        self._axis_col = {k: self.base_genes + i for i, k in enumerate(paths)}
+
+    @property
+    def free_axis(self) -> bool:
+        """Whether some path's tool axis is free (the box then holds its theta genes)."""
+        return bool(self._axis_col)
+
+    def axis_of(self, x: np.ndarray, k: int = 0) -> np.ndarray | None:
+        """Absolute theta (P,) [rad] of path k in rows x (P, d), or None (axis not free)."""
+        col = self._axis_col.get(k)
+        return None if col is None else np.atleast_2d(x)[:, col]
+
+    def _relative(self, x: np.ndarray, k: int, scored: list[float]) -> np.ndarray | None:
+        theta = self.axis_of(x, k)
+        return None if theta is None else theta - scored[k]
+
+    def turned(self, x: np.ndarray) -> Problem:
+        """The scene with each free tool axis at x's theta (the reference's problem)."""
+        if not self.free_axis:
+            return self.scene
+        x = np.asarray(x, dtype=float)
+        offsets = [
+            None if (t := self.axis_of(x, k)) is None else float(t[0])
+            for k in range(len(self._free))
+        ]
+        return with_axis(self.scene, offsets)
+
+    def _stored_axis(self, x: np.ndarray) -> tuple[float, ...] | None:
+        if not self.free_axis:
+            return None
+        x = np.asarray(x, dtype=float)
+        return tuple(
+            self._offset0[k] if (t := self.axis_of(x, k)) is None else float(t[0])
+            for k in range(len(self._free))
+        )
 
     @abstractmethod
     def row_bases(self, x: np.ndarray) -> Pose:
@@ -254,7 +331,7 @@ class BaseMode(ABC):
         out = np.zeros(len(x))
         c = self.candidates(x)
         if len(c.owner):
-            f = self.score(c.q_start, c.base)
+            f = self.score(c.q_start, c.base, c.axis)
             self.candidate_evaluations += len(c.owner)
             np.maximum.at(out, c.owner, f)
         if self._followers:
@@ -265,14 +342,16 @@ class BaseMode(ABC):
         """The other paths of a multi-path scene: ``out`` becomes the smallest AMMVR over
         the paths, each path on its best branch from the same base (0 if any fails)."""
         rows = np.flatnonzero(out > 0.0)
-        for problem, score in zip(self.scene.other_paths, self._followers, strict=True):
+        others = zip(self.scene.other_paths, self._followers, strict=True)
+        for k, (problem, score) in enumerate(others, start=1):
             if not rows.size:
                 return
             base = self.row_bases(x[rows])
-            c = start_candidates(problem, base, np.arange(len(rows)), self._chain)
+            axis = self._relative(x[rows], k, self._offset0)
+            c = start_candidates(problem, base, np.arange(len(rows)), self._chain, axis)
             best = np.zeros(len(rows))
             if len(c.owner):
-                np.maximum.at(best, c.owner, score(c.q_start, c.base))
+                np.maximum.at(best, c.owner, score(c.q_start, c.base, c.axis))
                 self.candidate_evaluations += len(c.owner)
             out[rows] = np.minimum(out[rows], best)
             rows = rows[best > 0.0]
@@ -293,16 +372,23 @@ class FreeBase(BaseMode):
         self.constraints = constraints or FreeConstraints()
         self.genes = tuple(f"q{i + 1} [rad]" for i in range(scene.robot.n))
         self.lower, self.upper = scene.robot.lower.copy(), scene.robot.upper.copy()
+        self._add_axis_genes()
         pos, quat = scene.path.pose(0.0)
         self._start = Pose.from_quat(pos, quat)
 
     def bases(self, x: np.ndarray) -> Pose:
-        """Free bases (P,) of q_s rows x (P, n), vectorized (ChainKinematics)."""
-        fk = self._chain.forward(np.atleast_2d(x))
+        """Free bases (P,) of rows x (P, d) (q_s, then theta), vectorized (ChainKinematics):
+        T_d(0) Rz(theta) FK(q_s)^-1."""
+        x = np.atleast_2d(x)
+        fk = self._chain.forward(x[:, : self.base_genes])
         inv = fk.inverse()
+        rot = np.broadcast_to(self._start.rot, (len(x), 3, 3))
+        theta = self._relative(x, 0, self._offset0)
+        if theta is not None:
+            rot = rot @ rot_z(theta)
         return Pose(
-            self._start.pos + np.einsum("ij,pj->pi", self._start.rot, inv.pos),
-            np.einsum("ij,pjk->pik", self._start.rot, inv.rot),
+            self._start.pos + np.einsum("pij,pj->pi", rot, inv.pos),
+            np.einsum("pij,pjk->pik", rot, inv.rot),
         )
 
     def row_bases(self, x: np.ndarray) -> Pose:
@@ -328,7 +414,8 @@ class FreeBase(BaseMode):
         x = np.atleast_2d(x)
         base = self.bases(x)
         idx = np.flatnonzero(self._allowed(base))
-        return Candidates(x[idx], base[idx], idx)
+        axis = self._relative(x[idx], 0, self._scored0)
+        return Candidates(x[idx, : self.base_genes], base[idx], idx, axis)
 
     def base_reason(self, x: np.ndarray, base: Pose | None = None) -> Infeasibility | None:
         if base is None:
@@ -348,22 +435,25 @@ class FreeBase(BaseMode):
         return None
 
     def reference(self, x: np.ndarray, *, dense: bool = True) -> tuple[Evaluation, Stored]:
-        q = np.array(x, dtype=float)
-        kin = MujocoKinematics(self.scene.robot)
-        # Same base as `placement evaluate` derives from a stored q_start.
-        base = free_base(self.scene.path, kin, q)
+        x = np.array(x, dtype=float)
+        q = x[: self.base_genes].copy()
+        scene = self.turned(x)
+        kin = MujocoKinematics(scene.robot)
+        # Same base as `placement evaluate` derives from a stored q_start (and axis_offset).
+        base = free_base(scene.path, kin, q)
         fail = self.base_reason(q, base)
         if fail is not None:
             ev = _infeasible(fail, base, q)
         else:
             ev = evaluate_at(
-                self.scene, q, base, kinematics=kin, dense=dense, checker=self.score.checker
+                scene, q, base, kinematics=kin, dense=dense, checker=self.score.checker
             )
         branch = ev.branch
-        ik = self.scene.closed_form
+        ik = scene.closed_form
         if branch is None and ik is not None:
             branch = ik.branch_name(q)
-        return ev, Stored(base.pos, base.quat, q, branch, _path_branches(ev))
+        axis = self._stored_axis(x)
+        return ev, Stored(base.pos, base.quat, q, branch, _path_branches(ev), axis)
 
 
 class FloorBase(BaseMode):
@@ -380,6 +470,7 @@ class FloorBase(BaseMode):
         (u0, u1), (v0, v1) = spec.box
         self.lower = np.array([u0, v0, spec.yaw[0]])
         self.upper = np.array([u1, v1, spec.yaw[1]])
+        self._add_axis_genes()
         self._mount_quat = mat_to_quat(spec.mount)
         self._origin = np.array([0.0, 0.0, spec.height])
 
@@ -412,7 +503,13 @@ class FloorBase(BaseMode):
         keep = np.flatnonzero(self.inside(x))
         if keep.size == 0:
             return _empty(self.scene.robot.n)
-        return start_candidates(self.scene, self.row_bases(x[keep]), keep, self._chain)
+        c = start_candidates(
+            self.scene, self.row_bases(x[keep]), keep, self._chain,
+            self._relative(x[keep], 0, self._offset0),
+        )  # fmt: skip
+        if c.axis is None:
+            return c
+        return dataclasses.replace(c, axis=self._relative(x[c.owner], 0, self._scored0))
 
     def base_reason(self, x: np.ndarray) -> Infeasibility | None:
         x = np.asarray(x, dtype=float)
@@ -422,15 +519,18 @@ class FloorBase(BaseMode):
         return _base_failure(msg, float("nan"), float("nan"))
 
     def reference(self, x: np.ndarray, *, dense: bool = True) -> tuple[Evaluation, Stored]:
-        pos, quat = (a[0] for a in self.poses(np.asarray(x, dtype=float)))
+        x = np.asarray(x, dtype=float)
+        pos, quat = (a[0] for a in self.poses(x))
         base = stored_pose(pos, quat)  # exactly what the loader rebuilds from the scene
         fail = self.base_reason(x)
         if fail is not None:
             ev = _infeasible(fail, base, np.zeros(self.scene.robot.n))
         else:
-            ev = evaluate_with_base(self.scene, base, dense=dense, checker=self.score.checker)
+            scene = self.turned(x)
+            ev = evaluate_with_base(scene, base, dense=dense, checker=self.score.checker)
         branch = ev.per_path[0].branch
-        return ev, Stored(pos, quat, None, branch, _path_branches(ev))
+        axis = self._stored_axis(x)
+        return ev, Stored(pos, quat, None, branch, _path_branches(ev), axis)
 
 
 def make_mode(
