@@ -167,6 +167,14 @@ def format_summary(res: OptimizationResult, written: list[Path]) -> str:
         f"base pos    [{', '.join(f'{v:.4f}' for v in st.pos)}] m",
         f"base quat   [{', '.join(f'{v:.6f}' for v in st.quat)}] (w, x, y, z)",
         f"q_start     [{', '.join(f'{v:.3f}' for v in np.degrees(ev.q_start))}] deg",
+        *(
+            [
+                f"tool axis   [{', '.join(f'{v:.3f}' for v in np.degrees(st.axis_offset))}] deg"
+                " about the free tool z axis (base.axis_offset)"
+            ]
+            if st.axis_offset is not None
+            else []
+        ),
         format_margin(smallest_margin(res.scene, ev), _asked_margin(res.scene)),
         *_objective_lines(res),
         f"budget      {res.generations}{asked} generations run (stop: {res.stop_reason}), "

@@ -20,6 +20,7 @@ JSON, angles in rad, lengths in m. Fields::
     q_start          [n]
     base             {pos: [3], quat: [4] (w, x, y, z)}
     branch           IK branch name or null
+    axis_offset      (free tool axes) the rotation about each path's tool z axis [rad]
     nodes            [{s, q, dq_ds, qdot, mvr, manipulability, condition, sigma_min}]
     initial_best     {ammvr, q_start, base: {pos, quat}}   best of generation 0
     history          {best: [G], mean: [G], feasible_share: [G]}
@@ -71,7 +72,7 @@ import numpy as np
 from placement.errors import ArgumentError, PlacementError, ResultError
 from placement.files import json_ready, write_text_atomic
 from placement.fitness.cycle_time import cell_cycle_time
-from placement.fitness.evaluation import Evaluation
+from placement.fitness.evaluation import Evaluation, axis_offsets
 from placement.fitness.problem import Problem
 from placement.fitness.time_optimal import timed_cycle_times
 from placement.fitness.trajectory import Placed, nodes_from_dicts
@@ -135,6 +136,15 @@ class ResultFile(dict):
             self.check_scene(scene)
         if not self.get("feasible"):
             raise ResultError(f"{where}: feasible: false, no placement; fix: re-run optimize")
+        own = [o or 0.0 for o in axis_offsets(scene)]
+        turned = self.get("axis_offset")
+        if turned is not None and not np.allclose(turned, own, rtol=0.0, atol=1e-12):
+            raise ResultError(
+                f"{where}: axis_offset: the result turns the free tool axis by "
+                f"{np.degrees(turned).round(4).tolist()} deg, the scene by "
+                f"{np.degrees(own).round(4).tolist()} deg; fix: use the scene the "
+                "optimizer wrote (its base.axis_offset)"
+            )
         q, base = self.start(scene.robot.n), self.base()
         if not scene.other_paths:
             return [Placed(q, base, self._nodes(self.get("nodes"), "nodes"))]
@@ -242,6 +252,8 @@ def result_dict(
         "branch": st.branch,
         "nodes": [n.to_dict() for n in ev.nodes],
     }
+    if st.axis_offset is not None:  # free tool axes (beyond the paper)
+        out["axis_offset"] = list(st.axis_offset)
     if ev.paths:  # a multi-path scene: each path's start, branch, AMMVR and nodes
         out["paths"] = [
             {

@@ -50,6 +50,12 @@ def _base_lines(res: OptimizationResult, nl: str) -> list[str]:
     out += [f"  pos: {flow_list(st.pos)}{nl}", f"  quat: {flow_list(st.quat)}{nl}"]
     if st.branch is not None:
         out.append(f"  branch: {st.branch}{nl}")
+    if st.axis_offset is not None:  # the free tool axes' rotations, exact in rad
+        shown = ", ".join(f"{v:.4f}" for v in np.degrees(st.axis_offset))
+        out.append(f"  # rotation about the free tool axis in deg: [{shown}]; stored in rad{nl}")
+        one = st.axis_offset[0] if len(st.axis_offset) == 1 else None
+        value = yaml_float(one) if one is not None else flow_list(st.axis_offset)
+        out.append(f"  axis_offset: {value}{nl}")
     if st.path_branches:  # paths 2.. of a multi-path scene
         names = ", ".join("null" if b is None else b for b in st.path_branches)
         out.append(f"  path_branches: [{names}]{nl}")
@@ -74,6 +80,11 @@ def _history_entry(old: Any, date: str, nl: str) -> list[str]:
     return [f"- replaced: '{date}'{nl}", f"  base: {dumped}{nl}"]
 
 
+def _axis_list(v: Any) -> list[Any] | None:
+    """``base.axis_offset`` as a list (a number for one path)."""
+    return None if v is None else list(v) if isinstance(v, list) else [v]
+
+
 def _close(a: Any, b: Any) -> bool:
     if a is None or b is None:
         return a is None and b is None
@@ -88,8 +99,10 @@ def same_placement(scene: Scene, stored: Stored) -> bool:
     if p.q_start is None and p.pos is None:
         return False
     branches = tuple(q.placement.branch for q in scene.other_paths)
+    axis = _axis_list((scene.raw.get("base") or {}).get("axis_offset"))
     return (
-        _close(p.q_start, stored.q_start)
+        _close(axis, stored.axis_offset)
+        and _close(p.q_start, stored.q_start)
         and _close(p.pos, stored.pos)
         and _close(p.quat, stored.quat)
         and p.branch == stored.branch
@@ -163,6 +176,8 @@ def _check_edit(scene: Scene, res: OptimizationResult, text: str, old: Any, out:
     if st.q_start is not None and base.get("q_start") != st.q_start.tolist():
         raise fail
     if st.path_branches and base.get("path_branches") != list(st.path_branches):
+        raise fail
+    if st.axis_offset is not None and _axis_list(base.get("axis_offset")) != list(st.axis_offset):
         raise fail
     if old is not None and (new.get("history") or [{}])[-1].get("base") != old:
         raise fail

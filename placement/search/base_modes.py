@@ -159,6 +159,14 @@ class Stored:
     axis_offset: tuple[float, ...] | None = None
 
 
+def stored_problem(problem: Problem, stored: Stored) -> Problem:
+    """The problem a stored placement was scored on: its free tool axes at the stored
+    ``axis_offset`` (the problem itself without a free axis)."""
+    if stored.axis_offset is None:
+        return problem
+    return with_axis(problem, stored.axis_offset)
+
+
 def stored_pose(pos: np.ndarray, quat: np.ndarray) -> Pose:
     """The base pose the scene loader builds from written pos/quat (it normalizes quat)."""
     quat = np.asarray(quat, dtype=float)

@@ -45,7 +45,7 @@ from placement.errors import PlacementError
 from placement.fitness.evaluators import PopulationFitness
 from placement.fitness.problem import Problem
 from placement.fitness.time_optimal import placements_of, traversal
-from placement.search.base_modes import BaseMode, make_mode
+from placement.search.base_modes import BaseMode, make_mode, stored_problem
 from placement.search.config import OptimizerConfig, multistart_budget
 from placement.search.multistart import distinct
 from placement.search.result import Candidate, OptimizationResult
@@ -134,7 +134,7 @@ class _Timer:
         key = x.tobytes()
         if key not in self.memo:
             ev, stored = self.mode.reference(x, dense=False)
-            t = cycle_time_of(self.problem, ev)
+            t = cycle_time_of(stored_problem(self.problem, stored), ev)
             self.memo[key] = (t, Candidate(x.copy(), ev, stored))
             if math.isfinite(t) and (self.best is None or t < self.best[0]):
                 self.best = (t, x.copy())

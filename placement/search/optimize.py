@@ -30,7 +30,7 @@ from placement.errors import OptionError
 from placement.fitness.evaluators import EVALUATORS, PopulationFitness
 from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
-from placement.search.base_modes import BaseMode, make_mode
+from placement.search.base_modes import BaseMode, make_mode, stored_problem
 from placement.search.config import (
     GA_ONLY,
     INITS,
@@ -330,6 +330,12 @@ def optimize(
             score=PopulationFitness(blind, evaluator),
         )  # fmt: skip
     tolerance = cfg.robust_tolerance
+    if tolerance is not None and base_mode.free_axis:  # ShiftScorer keeps the path's axis
+        tolerance = None
+        notes.append(
+            "free tool axis: the robust search does not turn the axis, the nominal search "
+            "ran; the robustness is assessed at the answer's rotation"
+        )
     robust = None if tolerance is None else RobustFitness(base_mode, tolerance, cfg.seed)
     tracked = _BestSoFar(base_mode.fitness if robust is None else robust)
     try:
@@ -347,7 +353,10 @@ def optimize(
             best, _, tried = verified_candidate(robust, [res.best_x, *pool], cfg.seed)
             nominal_optimum = nominal_polish(robust, cfg.seed)
         robustness = None
-        if best.evaluation.feasible:
+        if best.evaluation.feasible and best.stored.axis_offset is not None:
+            turned = stored_problem(problem, best.stored)  # its own scorer, at the rotation
+            robustness = _robustness(turned, cfg, best, robust, PopulationFitness(turned))
+        elif best.evaluation.feasible:
             robustness = _robustness(problem, cfg, best, robust, score)
         if robust is not None and robustness is not None:
             robustness = dataclasses.replace(
@@ -410,4 +419,6 @@ def optimize(
     out = dataclasses.replace(out, notes=(*out.notes, note)) if note else out
     if cfg.objective == "cycle_time":  # beyond the paper: the fastest base, from this search
         out = with_cycle_time(problem, cfg, out, evaluator=score.kind)
+    if out.best.stored.axis_offset is not None:  # free tool axes: the answer's rotations
+        out = dataclasses.replace(out, scene=stored_problem(problem, out.best.stored))
     return out

@@ -39,6 +39,7 @@ from placement.fitness.trajectory import Placed
 from placement.geometry.pose import Pose
 from placement.scene.joint_margin import true_limits
 from placement.search import optimize as search
+from placement.search.base_modes import stored_problem
 from placement.search.config import OptimizerConfig
 from placement.search.engine import GenerationStats
 from placement.search.result import Candidate, OptimizationResult
@@ -264,7 +265,7 @@ def validated(problem: Problem, result: OptimizationResult, **options: Any) -> O
     attempts: list[Attempt] = []
     chosen: int | None = None
     for k, cand in enumerate(pool):
-        report = replay(problem, cand.evaluation, **options)
+        report = replay(stored_problem(problem, cand.stored), cand.evaluation, **options)
         attempts.append(Attempt(labels[k], cand.evaluation.ammvr, report))
         if report.passed:
             chosen = k
@@ -283,6 +284,7 @@ def validated(problem: Problem, result: OptimizationResult, **options: Any) -> O
 
     return dataclasses.replace(
         result,
+        scene=stored_problem(problem, pick.stored),  # free tool axes at the pick's rotation
         best=pick,
         candidates=(pick, *[c for c in result.candidates if kept(c)])[: result.config.top],
         runner_ups=tuple(c for c in result.runner_ups if kept(c)),
@@ -323,7 +325,7 @@ def diagnosed(
     other = search.optimize(relaxed(problem), config, evaluator=evaluator)
     if not other.feasible:
         return result
-    report = replay(problem, other.best.evaluation, **options)
+    report = replay(stored_problem(problem, other.best.stored), other.best.evaluation, **options)
     attempt = Attempt(RELAXED_LABEL, other.best.evaluation.ammvr, report)
     verdict = Verdict((attempt,), None, diagnose(problem, report))
     return dataclasses.replace(
