@@ -169,8 +169,9 @@ def format_summary(res: OptimizationResult, written: list[Path]) -> str:
         f"q_start     [{', '.join(f'{v:.3f}' for v in np.degrees(ev.q_start))}] deg",
         *(
             [
-                f"tool axis   [{', '.join(f'{v:.3f}' for v in np.degrees(st.axis_offset))}] deg"
-                " about the free tool z axis (base.axis_offset)"
+                "tool axis   ["
+                + "; ".join(", ".join(f"{v:.3f}" for v in np.degrees(p)) for p in st.axis_offset)
+                + "] deg about the free tool z axis (base.axis_offset: knots along s)"
             ]
             if st.axis_offset is not None
             else []

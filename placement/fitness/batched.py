@@ -41,6 +41,7 @@ from placement.fitness.mvr import mvr
 from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import mat_angle, quat_to_mat, rot_z
+from placement.path.orientation import axis_basis
 from placement.robot.ik import NewtonIK
 from placement.robot.kinematics import ChainKinematics
 
@@ -177,11 +178,17 @@ class BatchedEvaluator:
             self._checker = CollisionChecker(self.scene)
         return self._checker
 
-    def _targets(self, inv: Pose, s: np.ndarray, tool: np.ndarray | None = None) -> Pose:
+    def _turn(self, s: np.ndarray, knots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Rz(theta(s)) (M, 3, 3) and theta'(s) (M,) [rad/m] of rows turning about a free
+        tool axis by the knot values ``knots`` (M, K) [rad] (placement.path.orientation)."""
+        B, dB = axis_basis(s, self.length, knots.shape[-1])
+        return rot_z(np.sum(B * knots, axis=-1)), np.sum(dB * knots, axis=-1)
+
+    def _targets(self, inv: Pose, s: np.ndarray, knots: np.ndarray | None = None) -> Pose:
         """Path poses X_d(s) in each candidate's base frame (inv: world -> base, (M,)),
-        turned by ``tool`` = Rz(theta) (M, 3, 3) about a free tool axis where given."""
+        turned about a free tool axis by the rows' ``knots`` (M, K) where given."""
         pos, rot, _, _ = self.cache.lookup(s)
-        return inv @ Pose(pos, rot if tool is None else rot @ tool)
+        return inv @ Pose(pos, rot if knots is None else rot @ self._turn(s, knots)[0])
 
     def _above_singularity(self, jac: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """sigma_min(J) > threshold (Eq. 14), an SVD only where bounds cannot decide.
@@ -207,14 +214,14 @@ class BatchedEvaluator:
         return good, jinv
 
     def _within(
-        self, q: np.ndarray, s: np.ndarray, base: Pose, tool: np.ndarray | None = None
+        self, q: np.ndarray, s: np.ndarray, base: Pose, knots: np.ndarray | None = None
     ) -> np.ndarray:
         """dP and dO within the tolerances times the margin (Eq. 20-21), per row (the
-        target turned by ``tool`` (M, 3, 3) where given, as :meth:`_targets`)."""
+        target turned by ``knots`` (M, K) where given, as :meth:`_targets`)."""
         tol, margin = self.opt.tolerance, self.opt.deviation_margin
         actual = self.kin.forward(q, base)
         pos, rot, _, _ = self.cache.lookup(s)
-        rot = rot if tool is None else rot @ tool
+        rot = rot if knots is None else rot @ self._turn(s, knots)[0]
         dp = np.linalg.norm(actual.pos - pos, axis=1)
         return (dp <= tol.position * margin) & (
             mat_angle(rot, actual.rot) <= tol.orientation * margin
@@ -231,9 +238,10 @@ class BatchedEvaluator:
         dips[rows] = inner < ends
         return dips
 
-    def _node_checks(self, q, s, base: Pose):
+    def _node_checks(self, q, s, base: Pose, knots: np.ndarray | None = None):
         """Eq. (14)-(16) for nodes (M,): ok (M,), MVR (M,) (0 where not ok), dq/ds and
-        the failure code (M,) (0 where ok)."""
+        the failure code (M,) (0 where ok); dX_d/ds turned by the rows' free tool axis
+        law ``knots`` (M, K) where given (omega_s + theta'(s) e_z)."""
         r = self.robot
         ok = np.all((q >= r.lower) & (q <= r.upper), axis=1)
         code = np.where(ok, 0, _CODE["joint_limit"])
@@ -247,7 +255,10 @@ class BatchedEvaluator:
         code[rows[~good]] = _CODE["singular"]
         rows, jinv = rows[good], jinv[good]
         ok[:] = False
-        _, _, dx, speed = self.cache.lookup(s[rows])
+        _, rot, dx, speed = self.cache.lookup(s[rows])
+        if knots is not None and knots.shape[1] > 1:  # a law: theta' about the tool axis
+            dx = dx.copy()
+            dx[:, 3:] += self._turn(s[rows], knots[rows])[1][:, None] * rot[:, :, 2]
         d = np.einsum("kij,kj->ki", jinv, dx)  # dq/ds = J^-1 dX_d/ds, with the inverse at hand
         qdot = d * speed[:, None]
         fast = np.all(np.abs(qdot) <= r.speed_limits, axis=1)
@@ -272,17 +283,20 @@ class BatchedEvaluator:
         Args:
             q_start: Start configurations (P, n) [rad].
             base: Base poses (P,), or None for the free base of Fig. 2.
-            axis: Per-candidate rotation theta (P,) [rad] about the tool z axis, applied on
-                top of the path's orientation, X_d(s) Rz(theta) (a free tool axis), or None.
+            axis: Per-candidate rotation about the tool z axis on top of the path's
+                orientation, X_d(s) Rz(theta(s)) (a free tool axis): theta (P,) [rad], or
+                the knot values (P, K) [rad] of a law (:func:`axis_basis`); or None.
         """
         q_start = np.atleast_2d(np.asarray(q_start, dtype=float))
         npop = len(q_start)
-        tool = None if axis is None else rot_z(np.broadcast_to(np.asarray(axis, float), npop))
+        knots = None if axis is None else np.asarray(axis, float).reshape(npop, -1)
         if base is None:
             pos0, rot0, _, _ = self.cache.lookup(np.zeros(1))
             start = Pose(
                 np.broadcast_to(pos0[0], (npop, 3)),
-                np.broadcast_to(rot0[0], (npop, 3, 3)) if tool is None else rot0[0] @ tool,
+                np.broadcast_to(rot0[0], (npop, 3, 3))
+                if knots is None
+                else rot0[0] @ self._turn(np.zeros(npop), knots)[0],
             )
             base = start @ self.kin.forward(q_start).inverse()
         inv = base.inverse()
@@ -293,7 +307,11 @@ class BatchedEvaluator:
         # Step 1: IK along the march by continuity, all candidates and samples at once.
         k = len(self.s_march) - 1
         pos, rot, _, _ = self.cache.lookup(self.s_march[1:])
-        rot = rot[None] if tool is None else rot[None] @ tool[:, None]  # X_d Rz(theta)
+        if knots is not None:  # X_d(s) Rz(theta(s)), (P, K) rows
+            B = axis_basis(self.s_march[1:], self.length, knots.shape[1])[0]
+            rot = rot[None] @ rot_z(knots @ B.T)
+        else:
+            rot = rot[None]
         pos = np.broadcast_to(pos, (*rot.shape[:-2], 3))
         targets = inv[:, None] @ Pose(pos, rot)  # (P, K)
         if isinstance(self.ik, NewtonIK):  # loose between the nodes, as the serial march
@@ -310,7 +328,10 @@ class BatchedEvaluator:
         # Step 2 at the initial nodes.
         cand = np.repeat(np.arange(npop), n0)
         s_flat = np.tile(s0, npop)
-        ok, rv, dq, code = self._node_checks(q0.reshape(-1, q_start.shape[1]), s_flat, base[cand])
+        ok, rv, dq, code = self._node_checks(
+            q0.reshape(-1, q_start.shape[1]), s_flat, base[cand],
+            None if knots is None else knots[cand],
+        )  # fmt: skip
         ok, code = ok.reshape(npop, n0), code.reshape(npop, n0)
         # In the serial order: q_s itself, then the march, then the other initial nodes.
         verdict.kill(np.nonzero(~ok[:, 0])[0], code[~ok[:, 0], 0], 0.0)
@@ -348,7 +369,7 @@ class BatchedEvaluator:
             q, dq_chk = hermite_segments(h, seg["qa"], seg["qb"], seg["da"], seg["db"], t)
             # Step 4-5, staged: the middle check point first, then the others only for
             # the segments it passes (same verdict as testing all, far fewer FK rows).
-            tc = None if tool is None else tool[c]
+            tc = None if knots is None else knots[c]
             split = ~self._within(q[:, mid], seg["sa"] + t[mid] * h, base[c], tc)
             rest = np.nonzero(~split)[0]
             if len(rest) and m > 1:
@@ -358,7 +379,7 @@ class BatchedEvaluator:
                     q[rest][:, others].reshape(len(rest) * (m - 1), -1),
                     s_o.reshape(-1),
                     base[np.repeat(c[rest], m - 1)],
-                    None if tool is None else tool[np.repeat(c[rest], m - 1)],
+                    None if knots is None else knots[np.repeat(c[rest], m - 1)],
                 )
                 split[rest] = ~ok.reshape(-1, m - 1).all(axis=1)
             if self.opt.mvr_tolerance is not None and not split.all():
@@ -381,9 +402,11 @@ class BatchedEvaluator:
             q_pred = hermite_segments(
                 h, seg["qa"], seg["qb"], seg["da"], seg["db"], np.array([0.5])
             )
-            target = self._targets(inv[c], sm, None if tool is None else tool[c])
+            target = self._targets(inv[c], sm, None if knots is None else knots[c])
             qm, ok = self.ik.solve(target, branch[c], q_pred[0][:, 0])
-            okn, rvm, dm, code = self._node_checks(qm, sm, base[c])
+            okn, rvm, dm, code = self._node_checks(
+                qm, sm, base[c], None if knots is None else knots[c]
+            )
             code = np.where(ok, code, _CODE["unreachable"])
             ok &= okn
             verdict.kill(c[~ok], code[~ok], sm[~ok])
@@ -517,7 +540,7 @@ class MemoizedFitness:
             for i in range(len(q_start))
         ]
         if axis is not None:  # a free tool axis: theta is part of the candidate
-            axis = np.broadcast_to(np.asarray(axis, dtype=float), len(q_start))
+            axis = np.asarray(axis, dtype=float).reshape(len(q_start), -1)
             keys = [k + b"axis" + axis[i].tobytes() for i, k in enumerate(keys)]
         out = np.empty(len(q_start))
         todo = []

@@ -341,14 +341,15 @@ def dense_profile(
     return DenseProfile(s, q, qdot, dp, do, mvr(jac, direction, scene.weights), twist)
 
 
-def axis_offsets(problem: Problem) -> tuple[float | None, ...]:
-    """Each path's rotation about its free tool axis [rad] (None: the axis is not free)."""
+def axis_offsets(problem: Problem) -> tuple[np.ndarray | None, ...]:
+    """Each path's rotation about its free tool axis: its knot values (K,) [rad] (one: a
+    constant), or None where the axis is not free."""
     return tuple(
         p.path.orientation.offset if free_axis(p.path.orientation) else None for p in problem.paths
     )
 
 
-def with_axis(problem: Problem, offsets: Sequence[float | None]) -> Problem:
+def with_axis(problem: Problem, offsets: Sequence[Any]) -> Problem:
     """The problem with each free tool axis turned to ``offsets[k]`` [rad] (beyond the
     paper: a round tool's rotation about its z axis, :class:`AxisOffset`), None leaving
     path k as it is. The serial reference of a free-axis candidate is the plain reference
@@ -356,17 +357,21 @@ def with_axis(problem: Problem, offsets: Sequence[float | None]) -> Problem:
 
     Args:
         problem: The problem (multi-path: one offset per path of ``problem.paths``).
-        offsets: Absolute offsets [rad] or None, one per path.
+        offsets: Absolute rotations [rad] or None, one per path: a number (a constant) or
+            the knot values of the path's law.
     """
     paths = problem.paths
     if len(offsets) != len(paths):
         raise ValueError(f"offsets: {len(offsets)} for {len(paths)} paths; give one per path")
 
-    def turned(p: Problem, theta: float | None) -> Problem:
+    def turned(p: Problem, theta: Any) -> Problem:
         law = p.path.orientation
-        if theta is None or not isinstance(law, AxisOffset) or theta == law.offset:
+        if theta is None or not isinstance(law, AxisOffset):
             return p
-        path = dataclasses.replace(p.path, orientation=law.with_offset(float(theta)))
+        theta = np.atleast_1d(np.asarray(theta, dtype=float))
+        if np.array_equal(theta, law.offset):
+            return p
+        path = dataclasses.replace(p.path, orientation=law.with_offset(theta))
         return dataclasses.replace(p, path=path)
 
     first = turned(paths[0], offsets[0])

@@ -84,8 +84,9 @@ class PopulationFitness:
             q_start: Start configurations (P, n) [rad].
             base: Per-candidate base poses (pos (P, 3), rot (P, 3, 3)), or None for the
                 free base of Fig. 2 (T_base = T_d(0) FK(q_s)^-1).
-            axis: Per-candidate rotation (P,) [rad] about the tool z axis on top of the
-                path's orientation (a free tool axis), or None.
+            axis: Per-candidate rotation about the tool z axis on top of the path's
+                orientation (a free tool axis): theta (P,) [rad] or the knot values (P, K)
+                of a law (:class:`~placement.path.orientation.AxisOffset`), or None.
         """
         q = np.atleast_2d(np.asarray(q_start, dtype=float))
         return self._score(q, base) if axis is None else self._score(q, base, axis)
@@ -97,11 +98,12 @@ class PopulationFitness:
         for i, q in enumerate(q_start):
             first = self._first
             if axis is not None:  # the path's law turned by axis[i] about the tool z axis
-                law = first.path.orientation
-                theta = law.offset + float(axis[i]) if isinstance(law, AxisOffset) else None
-                if theta is None:
-                    law, theta = AxisOffset(law, 0.0, None), float(axis[i])
-                path = dataclasses.replace(first.path, orientation=law.with_offset(theta))
+                law, turn = first.path.orientation, np.atleast_1d(axis[i])
+                if not isinstance(law, AxisOffset):
+                    law = AxisOffset(law, np.zeros(turn.size), None)
+                path = dataclasses.replace(
+                    first.path, orientation=law.with_offset(law.offset + turn)
+                )
                 first = dataclasses.replace(first, path=path)
             b = free_base(first.path, self._kin, q) if base is None else base[i]
             ev = evaluate_at(first, q, b, kinematics=self._kin, dense=False, checker=self.checker)

@@ -20,6 +20,7 @@ from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike
+from scipy.interpolate import CubicSpline
 
 from placement.errors import ArgumentError
 from placement.geometry.rotations import (
@@ -46,6 +47,7 @@ __all__ = [
     "OrientationLaw",
     "SlerpOrientation",
     "TangentOrientation",
+    "axis_basis",
     "free_axis",
 ]
 
@@ -468,30 +470,58 @@ FREE_AXIS = (-math.pi, math.pi)
 """Default range [rad] of the rotation about a free tool axis (``free_axis_deg``)."""
 
 
+def axis_basis(s: ArrayLike, length: float, knots: int) -> tuple[np.ndarray, np.ndarray]:
+    """The knot basis of a rotation law theta(s) about the tool axis, and its s-derivative.
+
+    theta(s) = B(s) @ k over ``knots`` values k at evenly spaced arc lengths
+    s_j = j L / (knots - 1): one knot is a constant; two, the line between the path ends;
+    more, the natural cubic spline through them (theta'' continuous, so the tool's angular
+    velocity has no jump). theta is linear in the knot values, so one basis serves every
+    candidate of a population.
+
+    Args:
+        s: Arc lengths [m], any shape.
+        length: Path length L [m].
+        knots: Number of knots (>= 1).
+
+    Returns:
+        B (s.shape + (knots,)) and dB/ds (s.shape + (knots,)) [1/m].
+    """
+    s = np.asarray(s, dtype=float)
+    if knots == 1:
+        return np.ones((*s.shape, 1)), np.zeros((*s.shape, 1))
+    spline = CubicSpline(np.linspace(0.0, length, knots), np.eye(knots), bc_type="natural")
+    x = np.clip(s, 0.0, length)
+    return spline(x), spline(x, 1)
+
+
 class AxisOffset(OrientationLaw):
-    """A law turned about its own tool z axis: R(s) = R_inner(s) Rz(offset).
+    """A law turned about its own tool z axis: R(s) = R_inner(s) Rz(theta(s)).
 
     A round tool (torch, nozzle, spindle) does the same work at any rotation about its
-    axis, so that rotation is a decision, not a requirement. A constant body-frame offset
-    leaves the positions and the world angular velocity of the path unchanged
-    (d/ds (R Rz) = skew(omega_s) R Rz): only the target rotation of the IK changes, and
-    with it the arm's configurations, the Jacobian and the MVR (Eq. 22).
+    axis, so that rotation is a decision, not a requirement. theta(s) is a constant
+    (one knot) or a smooth law through a few knots (:func:`axis_basis`). A constant leaves
+    the positions and the world angular velocity of the path unchanged
+    (d/ds (R Rz) = skew(omega_s) R Rz): only the target rotation of the IK changes; a law
+    adds theta'(s) about the tool axis, omega_s = omega_inner + theta'(s) R_inner e_z
+    (the z axis of R_inner Rz(theta) is that of R_inner).
 
     Args:
         inner: The law turned.
-        offset: Rotation about the tool z axis [rad].
-        free: The range (lo, hi) [rad] the search may choose the offset in, or None when
-            the offset is fixed (the tool's axis is not free).
+        offset: theta [rad]: one number (a constant) or the knot values (K,).
+        free: The range (lo, hi) [rad] the search may choose each knot in, or None when
+            the rotation is fixed (the tool's axis is not free).
     """
 
     def __init__(
         self,
         inner: OrientationLaw,
-        offset: float = 0.0,
+        offset: float | ArrayLike = 0.0,
         free: tuple[float, float] | None = FREE_AXIS,
     ) -> None:
-        if not math.isfinite(offset):
-            raise ArgumentError(f"offset: must be a finite angle [rad], got {offset!r}")
+        knots = np.atleast_1d(np.asarray(offset, dtype=float))
+        if knots.ndim != 1 or not knots.size or not np.all(np.isfinite(knots)):
+            raise ArgumentError(f"offset: must be finite angles [rad], got {offset!r}")
         if free is not None:
             lo, hi = float(free[0]), float(free[1])
             if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
@@ -500,21 +530,38 @@ class AxisOffset(OrientationLaw):
                     "free_axis_deg: [-180, 180]"
                 )
             free = (lo, hi)
-        self.inner, self.offset, self.free = inner, float(offset), free
-        self._Rz = rot_z(self.offset)
+        self.inner, self.knots, self.free = inner, knots, free
+        self._Rz = rot_z(float(knots[0])) if knots.size == 1 else None
 
     def __repr__(self) -> str:
-        return f"AxisOffset({self.inner!r}, offset={self.offset}, free={self.free})"
+        return f"AxisOffset({self.inner!r}, offset={self.knots.tolist()}, free={self.free})"
 
-    def with_offset(self, offset: float) -> AxisOffset:
-        """The same law and range at another offset [rad]."""
+    @property
+    def offset(self) -> np.ndarray:
+        """The knot values (K,) [rad] (one: a constant rotation)."""
+        return self.knots
+
+    def with_offset(self, offset: float | ArrayLike) -> AxisOffset:
+        """The same law and range at other knot values [rad] (their number may change)."""
         return AxisOffset(self.inner, offset, self.free)
 
+    def theta(self, s: ArrayLike, curve: Curve) -> tuple[np.ndarray, np.ndarray]:
+        """theta(s) [rad] and theta'(s) [rad/m]."""
+        B, dB = axis_basis(curve._s(s), curve.length, self.knots.size)
+        return B @ self.knots, dB @ self.knots
+
     def rotation(self, s: ArrayLike, curve: Curve) -> np.ndarray:
-        return self.inner.rotation(s, curve) @ self._Rz
+        if self._Rz is not None:
+            return self.inner.rotation(s, curve) @ self._Rz
+        theta, _ = self.theta(s, curve)
+        return self.inner.rotation(s, curve) @ rot_z(theta)
 
     def omega_s(self, s: ArrayLike, curve: Curve) -> np.ndarray:
-        return self.inner.omega_s(s, curve)  # a body-frame constant: omega unchanged
+        w = self.inner.omega_s(s, curve)
+        if self._Rz is not None:
+            return w  # a body-frame constant: omega unchanged
+        _, rate = self.theta(s, curve)
+        return w + rate[..., None] * self.inner.rotation(s, curve)[..., :, 2]
 
     def breakpoints(self, curve: Curve) -> np.ndarray:
         return self.inner.breakpoints(curve)

@@ -29,8 +29,10 @@ Schema (YAML)::
       # tool where a line meets an arc, a slerp key), the frame is blended C1 over that
       # length across the junction (placement.path.orientation.BlendedOrientation)
       # every type also takes free_axis: true (a round tool: the rotation about the tool z
-      # axis is searched, placement.path.orientation.AxisOffset) and free_axis_deg: [lo, hi]
-      # (its range, default [-180, 180]); the chosen rotation is stored in base.axis_offset
+      # axis is searched, placement.path.orientation.AxisOffset), free_axis_deg: [lo, hi]
+      # (its range, default [-180, 180]) and free_axis_knots: K (1, the default: a constant
+      # rotation; 2: linear along s; more: a natural cubic spline through K evenly spaced
+      # knots); the chosen rotation is stored in base.axis_offset
       speed_law: {type: constant, speed: 1.0}  # optional, see placement.scene.speed_section
 
 Angles are radians unless the key ends in ``_deg``; lengths are metres unless the key ends
@@ -107,7 +109,9 @@ _CURVE_KEYS: dict[str, set[str]] = {
     "composite": {"segments"},
 }
 
-_FREE_AXIS_KEYS = {"free_axis", "free_axis_deg"}
+_FREE_AXIS_KEYS = {"free_axis", "free_axis_deg", "free_axis_knots"}
+MAX_KNOTS = 8
+"""Most knots of a free tool axis law (each is a gene of the search)."""
 _ORIENTATION_KEYS: dict[str, set[str]] = {
     "fixed": {"convention", *_ROTATION_KEYS},
     "euler": {
@@ -287,10 +291,18 @@ def _free_axis(f: Fields, law: OrientationLaw) -> OrientationLaw:
     """``law`` with a free tool axis (offset 0, :class:`AxisOffset`) when ``free_axis: true``."""
     free = f.boolean("free_axis", False)
     span = f.array("free_axis_deg", (2,), required=False)
-    if span is not None and not free:
-        f.fail("free_axis_deg", "given without free_axis: true", "add free_axis: true")
+    for key in ("free_axis_deg", "free_axis_knots"):
+        if key in f.data and not free:
+            f.fail(key, "given without free_axis: true", "add free_axis: true")
     if not free:
         return law
+    knots = f.data.get("free_axis_knots", 1)
+    if isinstance(knots, bool) or not isinstance(knots, int) or not 1 <= knots <= MAX_KNOTS:
+        f.fail(
+            "free_axis_knots",
+            f"must be a whole number from 1 to {MAX_KNOTS}, got {knots!r}",
+            "give 1 (a constant rotation) or 2 (linear along the path)",
+        )
     lo, hi = FREE_AXIS if span is None else np.radians(span)
     if not (lo < hi and hi - lo <= 2.0 * np.pi + 1e-12):
         f.fail(
@@ -298,7 +310,7 @@ def _free_axis(f: Fields, law: OrientationLaw) -> OrientationLaw:
             f"{np.degrees([lo, hi]).tolist()} is not a range lo < hi of at most 360 deg",
             "give e.g. [-180, 180]",
         )
-    return f.construct(AxisOffset, law, 0.0, (float(lo), float(hi)))
+    return f.construct(AxisOffset, law, np.zeros(knots), (float(lo), float(hi)))
 
 
 def _blended(f: Fields, law: OrientationLaw, length: float) -> OrientationLaw:
@@ -388,41 +400,53 @@ def axis_offsets(f: Fields, paths: list[ToolPath]) -> list[ToolPath]:
     """The paths turned by ``base.axis_offset`` [rad] (or ``axis_offset_deg``): the rotation
     about each free tool axis that ``placement optimize`` chose and wrote.
 
-    A number for one path, a list of one number per path for several (0 for a path whose
-    axis is not free); each must lie in its path's ``free_axis_deg`` range.
+    Per path a number (a constant rotation) or its law's knot values (a list of
+    ``free_axis_knots`` numbers); for several paths, a list of one such entry per path
+    (0 for a path whose axis is not free). Each value must lie in its path's
+    ``free_axis_deg`` range.
 
     Args:
         f: The ``base:`` mapping.
         paths: The scene's paths, in order.
     """
-    k, scale = ("axis_offset", 1.0) if "axis_offset" in f.data else ("axis_offset_deg", None)
+    k = "axis_offset" if "axis_offset" in f.data else "axis_offset_deg"
     if k not in f.data:
         return paths
+    scale = 1.0 if k == "axis_offset" else np.pi / 180.0
     v = f.data[k]
-    scale = np.pi / 180.0 if scale is None else 1.0
-    values = v if isinstance(v, list) else [v]
-    if len(values) != len(paths) or not all(
-        isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in values
-    ):
-        want = "a number" if len(paths) == 1 else f"a list of {len(paths)} numbers"
-        f.fail(k, f"must be {want} (one per path), got {v!r}", f"give {want}")
+    entries = v if len(paths) > 1 and isinstance(v, list) else [v]
+    if len(entries) != len(paths):
+        f.fail(k, f"must hold one entry per path ({len(paths)}), got {v!r}", "give one each")
     out = []
-    for i, (path, x) in enumerate(zip(paths, values, strict=True)):
-        theta = float(x) * scale
+    for i, (path, entry) in enumerate(zip(paths, entries, strict=True)):
+        where = k if len(paths) == 1 else f"{k}[{i}]"
+        values = entry if isinstance(entry, list) else [entry]
+        if not values or not all(
+            isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+            for x in values
+        ):
+            f.fail(where, f"must be a number or a list of numbers, got {entry!r}", "give angles")
+        theta = np.array(values, dtype=float) * scale
         law = path.orientation
-        if theta == 0.0 and not isinstance(law, AxisOffset):
+        if not np.any(theta) and not isinstance(law, AxisOffset):
             out.append(path)
             continue
-        where = k if len(paths) == 1 else f"{k}[{i}]"
         if not isinstance(law, AxisOffset) or law.free is None:
             f.fail(
                 where, "the path's tool axis is not free", "add free_axis: true to its orientation"
             )
-        lo, hi = law.free
-        if not lo - 1e-12 <= theta <= hi + 1e-12:
+        if theta.size != law.offset.size:
             f.fail(
                 where,
-                f"{np.degrees(theta):.6g} deg is outside free_axis_deg "
+                f"{theta.size} values for a law of {law.offset.size} knots (free_axis_knots)",
+                f"give {law.offset.size}, or re-run `placement optimize`",
+            )
+        lo, hi = law.free
+        bad = (theta < lo - 1e-12) | (theta > hi + 1e-12)
+        if np.any(bad):
+            f.fail(
+                where,
+                f"{np.degrees(theta[bad][0]):.6g} deg is outside free_axis_deg "
                 f"[{np.degrees(lo):g}, {np.degrees(hi):g}]",
                 "give an offset inside the range, or widen it",
             )

@@ -20,7 +20,8 @@ JSON, angles in rad, lengths in m. Fields::
     q_start          [n]
     base             {pos: [3], quat: [4] (w, x, y, z)}
     branch           IK branch name or null
-    axis_offset      (free tool axes) the rotation about each path's tool z axis [rad]
+    axis_offset      (free tool axes) per path, the knot values [rad] of the rotation
+                     about its tool z axis (one: a constant)
     nodes            [{s, q, dq_ds, qdot, mvr, manipulability, condition, sigma_min}]
     initial_best     {ammvr, q_start, base: {pos, quat}}   best of generation 0
     history          {best: [G], mean: [G], feasible_share: [G]}
@@ -136,14 +137,13 @@ class ResultFile(dict):
             self.check_scene(scene)
         if not self.get("feasible"):
             raise ResultError(f"{where}: feasible: false, no placement; fix: re-run optimize")
-        own = [o or 0.0 for o in axis_offsets(scene)]
+        own = [[0.0] if o is None else o.tolist() for o in axis_offsets(scene)]
         turned = self.get("axis_offset")
-        if turned is not None and not np.allclose(turned, own, rtol=0.0, atol=1e-12):
+        if turned is not None and turned != own:
             raise ResultError(
-                f"{where}: axis_offset: the result turns the free tool axis by "
-                f"{np.degrees(turned).round(4).tolist()} deg, the scene by "
-                f"{np.degrees(own).round(4).tolist()} deg; fix: use the scene the "
-                "optimizer wrote (its base.axis_offset)"
+                f"{where}: axis_offset: the result turns the free tool axis by {turned} rad, "
+                f"the scene by {own} rad; fix: use the scene the optimizer wrote (its "
+                "base.axis_offset)"
             )
         q, base = self.start(scene.robot.n), self.base()
         if not scene.other_paths:
@@ -253,7 +253,7 @@ def result_dict(
         "nodes": [n.to_dict() for n in ev.nodes],
     }
     if st.axis_offset is not None:  # free tool axes (beyond the paper)
-        out["axis_offset"] = list(st.axis_offset)
+        out["axis_offset"] = [list(p) for p in st.axis_offset]
     if ev.paths:  # a multi-path scene: each path's start, branch, AMMVR and nodes
         out["paths"] = [
             {

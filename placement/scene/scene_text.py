@@ -51,10 +51,10 @@ def _base_lines(res: OptimizationResult, nl: str) -> list[str]:
     if st.branch is not None:
         out.append(f"  branch: {st.branch}{nl}")
     if st.axis_offset is not None:  # the free tool axes' rotations, exact in rad
-        shown = ", ".join(f"{v:.4f}" for v in np.degrees(st.axis_offset))
+        shown = "; ".join(", ".join(f"{v:.4f}" for v in np.degrees(p)) for p in st.axis_offset)
         out.append(f"  # rotation about the free tool axis in deg: [{shown}]; stored in rad{nl}")
-        one = st.axis_offset[0] if len(st.axis_offset) == 1 else None
-        value = yaml_float(one) if one is not None else flow_list(st.axis_offset)
+        parts = [yaml_float(p[0]) if len(p) == 1 else flow_list(p) for p in st.axis_offset]
+        value = parts[0] if len(parts) == 1 else "[" + ", ".join(parts) + "]"
         out.append(f"  axis_offset: {value}{nl}")
     if st.path_branches:  # paths 2.. of a multi-path scene
         names = ", ".join("null" if b is None else b for b in st.path_branches)
@@ -80,9 +80,13 @@ def _history_entry(old: Any, date: str, nl: str) -> list[str]:
     return [f"- replaced: '{date}'{nl}", f"  base: {dumped}{nl}"]
 
 
-def _axis_list(v: Any) -> list[Any] | None:
-    """``base.axis_offset`` as a list (a number for one path)."""
-    return None if v is None else list(v) if isinstance(v, list) else [v]
+def axis_value(axis: tuple[tuple[float, ...], ...] | None) -> Any:
+    """``base.axis_offset`` as written for the stored rotations (None: no free axis): per
+    path a number (a constant) or a list of knot values; a list of those for several."""
+    if axis is None:
+        return None
+    parts = [p[0] if len(p) == 1 else list(p) for p in axis]
+    return parts[0] if len(parts) == 1 else parts
 
 
 def _close(a: Any, b: Any) -> bool:
@@ -99,9 +103,9 @@ def same_placement(scene: Scene, stored: Stored) -> bool:
     if p.q_start is None and p.pos is None:
         return False
     branches = tuple(q.placement.branch for q in scene.other_paths)
-    axis = _axis_list((scene.raw.get("base") or {}).get("axis_offset"))
+    axis = (scene.raw.get("base") or {}).get("axis_offset")
     return (
-        _close(axis, stored.axis_offset)
+        axis == axis_value(stored.axis_offset)
         and _close(p.q_start, stored.q_start)
         and _close(p.pos, stored.pos)
         and _close(p.quat, stored.quat)
@@ -177,7 +181,7 @@ def _check_edit(scene: Scene, res: OptimizationResult, text: str, old: Any, out:
         raise fail
     if st.path_branches and base.get("path_branches") != list(st.path_branches):
         raise fail
-    if st.axis_offset is not None and _axis_list(base.get("axis_offset")) != list(st.axis_offset):
+    if base.get("axis_offset") != axis_value(st.axis_offset):
         raise fail
     if old is not None and (new.get("history") or [{}])[-1].get("base") != old:
         raise fail

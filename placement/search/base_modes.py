@@ -124,8 +124,8 @@ class Candidates:
         q_start: (M, n) [rad].
         base: Base poses (M,).
         owner: Row of x each candidate belongs to (M,).
-        axis: Rotation about the free tool axis (M,) [rad] relative to the scored
-            problem's path (:meth:`BaseMode.axis_columns`), or None (no free axis).
+        axis: Rotation about the free tool axis, knot values (M, K) [rad] relative to the
+            scored problem's path, or None (no free axis).
     """
 
     q_start: np.ndarray
@@ -146,9 +146,10 @@ class Stored:
         branch: IK branch name, or None.
         path_branches: The branches of paths 2.. of a multi-path scene (each from IK at
             its own start), in order; empty for one path.
-        axis_offset: The rotation about each path's free tool axis [rad] (0.0 for a path
-            whose axis is not free), or None when no path has a free axis; written as
-            ``base.axis_offset`` (repr of the float, so ``evaluate`` reproduces it).
+        axis_offset: The rotation about each path's free tool axis: its knot values
+            [rad] (one: a constant; (0.0,) for a path whose axis is not free), or None
+            when no path has a free axis; written as ``base.axis_offset`` (repr of the
+            floats, so ``evaluate`` reproduces it).
     """
 
     pos: np.ndarray
@@ -156,7 +157,7 @@ class Stored:
     q_start: np.ndarray | None
     branch: str | None
     path_branches: tuple[str | None, ...] = ()
-    axis_offset: tuple[float, ...] | None = None
+    axis_offset: tuple[tuple[float, ...], ...] | None = None
 
 
 def stored_problem(problem: Problem, stored: Stored) -> Problem:
@@ -210,8 +211,8 @@ def start_candidates(
         base: Base poses (P,).
         owner: Row of x each base belongs to (P,).
         chain: Batched kinematics of the arm.
-        axis: Rotation (P,) [rad] about the tool z axis of X_d(0) (a free tool axis), or
-            None; kept in the candidates for the fitness.
+        axis: Rotation about the tool z axis (a free tool axis), knot values (P, K)
+            [rad] (theta(0) is the first), or None; kept in the candidates for the fitness.
     """
     robot = problem.robot
     if len(owner) == 0:
@@ -219,7 +220,7 @@ def start_candidates(
     pos, quat = problem.path.pose(0.0)
     start = Pose.from_quat(pos, quat)
     if axis is not None:
-        start = Pose(np.broadcast_to(start.pos, (len(owner), 3)), start.rot @ rot_z(axis))
+        start = Pose(np.broadcast_to(start.pos, (len(owner), 3)), start.rot @ rot_z(axis[:, 0]))
     target = base.inverse() @ start
     ik = problem.closed_form
     if ik is None:
@@ -260,58 +261,66 @@ class BaseMode(ABC):
         self._followers = [
             PopulationFitness(p, evaluator=self.score.kind) for p in scene.other_paths
         ]
-        # Free tool axes: one gene theta per such path, after the mode's own genes; the
-        # scorers' paths stand at the scene's offsets, theta is given relative to them.
+        # Free tool axes: K genes (the knot values of theta, one for a constant) per such
+        # path, after the mode's own genes; the scorers' paths stand at the scene's
+        # rotations, and the candidates' rotations are given relative to them.
         self._free = [free_axis(p.path.orientation) for p in scene.paths]
-        self._offset0 = [o or 0.0 for o in axis_offsets(scene)]
-        self._scored0 = [o or 0.0 for o in axis_offsets(self.score.problem)]
+        self._offset0 = [np.zeros(1) if o is None else o for o in axis_offsets(scene)]
+        self._scored0 = [np.zeros(1) if o is None else o for o in axis_offsets(self.score.problem)]
 
     def _add_axis_genes(self) -> None:
         """Appends the free tool axes' genes to the mode's box (called by each mode)."""
         self.base_genes = len(self.lower)
-        paths = [k for k, f in enumerate(self._free) if f is not None]
-        one = len(self._free) == 1
-        self.genes = (
-            *self.genes,
-            *("theta [rad]" if one else f"theta{k + 1} [rad]" for k in paths),
-        )
-        self.lower = np.concatenate([self.lower, [self._free[k][0] for k in paths]])
-        self.upper = np.concatenate([self.upper, [self._free[k][1] for k in paths]])
-        self._axis_col = {k: self.base_genes + i for i, k in enumerate(paths)}
+        genes, lower, upper = list(self.genes), [self.lower], [self.upper]
+        self._axis_cols: dict[int, slice] = {}
+        col = self.base_genes
+        for k, span in enumerate(self._free):
+            if span is None:
+                continue
+            n = self._offset0[k].size
+            name = "theta" if len(self._free) == 1 else f"theta{k + 1}"
+            genes += [f"{name} [rad]"] if n == 1 else [f"{name}.{j} [rad]" for j in range(n)]
+            lower.append(np.full(n, span[0]))
+            upper.append(np.full(n, span[1]))
+            self._axis_cols[k] = slice(col, col + n)
+            col += n
+        self.genes = tuple(genes)
+        self.lower, self.upper = np.concatenate(lower), np.concatenate(upper)
 
     @property
     def free_axis(self) -> bool:
         """Whether some path's tool axis is free (the box then holds its theta genes)."""
-        return bool(self._axis_col)
+        return bool(self._axis_cols)
 
     def axis_of(self, x: np.ndarray, k: int = 0) -> np.ndarray | None:
-        """Absolute theta (P,) [rad] of path k in rows x (P, d), or None (axis not free)."""
-        col = self._axis_col.get(k)
-        return None if col is None else np.atleast_2d(x)[:, col]
+        """Absolute knot values (P, K) [rad] of path k's free tool axis in rows x (P, d),
+        or None (its axis is not free)."""
+        cols = self._axis_cols.get(k)
+        return None if cols is None else np.atleast_2d(x)[:, cols]
 
-    def _relative(self, x: np.ndarray, k: int, scored: list[float]) -> np.ndarray | None:
+    def _relative(self, x: np.ndarray, k: int, scored: list[np.ndarray]) -> np.ndarray | None:
         theta = self.axis_of(x, k)
         return None if theta is None else theta - scored[k]
 
     def turned(self, x: np.ndarray) -> Problem:
-        """The scene with each free tool axis at x's theta (the reference's problem)."""
+        """The scene with each free tool axis at x's rotation (the reference's problem)."""
         if not self.free_axis:
             return self.scene
         x = np.asarray(x, dtype=float)
         offsets = [
-            None if (t := self.axis_of(x, k)) is None else float(t[0])
-            for k in range(len(self._free))
+            None if (t := self.axis_of(x, k)) is None else t[0] for k in range(len(self._free))
         ]
         return with_axis(self.scene, offsets)
 
-    def _stored_axis(self, x: np.ndarray) -> tuple[float, ...] | None:
+    def _stored_axis(self, x: np.ndarray) -> tuple[tuple[float, ...], ...] | None:
         if not self.free_axis:
             return None
         x = np.asarray(x, dtype=float)
-        return tuple(
-            self._offset0[k] if (t := self.axis_of(x, k)) is None else float(t[0])
-            for k in range(len(self._free))
-        )
+        out = []
+        for k in range(len(self._free)):
+            t = self.axis_of(x, k)
+            out.append(tuple(float(v) for v in (self._offset0[k] if t is None else t[0])))
+        return tuple(out)
 
     @abstractmethod
     def row_bases(self, x: np.ndarray) -> Pose:
@@ -392,8 +401,8 @@ class FreeBase(BaseMode):
         inv = fk.inverse()
         rot = np.broadcast_to(self._start.rot, (len(x), 3, 3))
         theta = self._relative(x, 0, self._offset0)
-        if theta is not None:
-            rot = rot @ rot_z(theta)
+        if theta is not None:  # theta(0): the first knot
+            rot = rot @ rot_z(theta[:, 0])
         return Pose(
             self._start.pos + np.einsum("pij,pj->pi", rot, inv.pos),
             np.einsum("pij,pjk->pik", rot, inv.rot),
