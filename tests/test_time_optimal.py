@@ -239,3 +239,27 @@ def test_torque_limit_beyond_gravity_has_no_traversal_and_is_reported_as_none():
     )
     (t,) = time_optimal_times(weak, placed, cycle_times(weak, ev))
     assert t.time_optimal_time is None and t.to_dict()["time_optimal"] is None
+
+
+def test_map_reports_the_best_cells_time_optimal_traversal():
+    from placement.fitness.evaluation import evaluate_with_base
+    from placement.runs.placement_map import placement_map
+    from placement.search.base_modes import FloorBase, stored_pose
+    from placement.search.objectives import cycle_time_of
+
+    scene = load_scene(ROOT / "scenes" / "cut_contour_puma560.yaml")
+    plain = placement_map(scene, cells=3, yaw_samples=4)
+    assert plain.best() is not None and plain.best()["time_optimal_time"] is None
+    timed = dataclasses.replace(scene, speed_law=TimeOptimalSpeed())
+    pmap = placement_map(timed, cells=3, yaw_samples=4)
+    best = pmap.best()
+    assert best["ammvr"] == pytest.approx(plain.best()["ammvr"])  # the marker keeps the MVR
+    t = best["time_optimal_time"]
+    assert pmap.to_dict()["best"]["time_optimal_time"] == t
+    # The value is the serial reference's at the best cell, timed by toppra.
+    mode = FloorBase(timed, timed.optimizer.floor)
+    pos, quat = (a[0] for a in mode.poses(np.array([[best["x"], best["y"], best["yaw"]]])))
+    ev = evaluate_with_base(timed, stored_pose(pos, quat), branch=best["branch"], dense=False)
+    assert ev.ammvr == pytest.approx(best["ammvr"], rel=1e-9)
+    assert t == pytest.approx(cycle_time_of(timed, ev))
+    assert 0.0 < t < timed.path.length / 0.03  # faster than the scene's 30 mm/s

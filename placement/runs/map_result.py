@@ -53,6 +53,8 @@ class PlacementMap:
         paths: The paths' labels (one for a single-path scene).
         failed_path: Index of the path a cell's reason concerns (into ``paths``); -1 where
             feasible or outside the region.
+        time_optimal_time: With ``speed: {type: time_optimal}``, the best cell's
+            time-optimal traversal [s] (the sum over the paths), else None.
     """
 
     scene: str
@@ -74,6 +76,7 @@ class PlacementMap:
     base_pos: np.ndarray
     paths: tuple[str, ...] = ()
     failed_path: np.ndarray | None = None
+    time_optimal_time: float | None = None
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -109,6 +112,7 @@ class PlacementMap:
             "branch": self.branches[b] if b >= 0 and self.branches else None,
             "ammvr": float(self.ammvr[iy, ix]),
             "base_pos": self.base_pos[iy, ix].tolist(),
+            "time_optimal_time": self.time_optimal_time,
         }
 
     def counts(self) -> dict[str, int]:

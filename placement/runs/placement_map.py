@@ -44,7 +44,9 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from placement.errors import ArgumentError
+from placement.fitness.evaluation import evaluate_with_base
 from placement.fitness.problem import Problem
+from placement.fitness.time_optimal import TimeOptimalSpeed
 from placement.robot.kinematics import ChainKinematics
 from placement.runs.map_grid import (
     CELLS,
@@ -57,6 +59,7 @@ from placement.runs.map_grid import (
 from placement.runs.map_result import FEASIBLE, OUTSIDE, PlacementMap
 from placement.runs.map_screen import PathScorer, score_batch
 from placement.search.base_modes import FloorBase, FloorSpec
+from placement.search.objectives import cycle_time_of
 
 __all__ = ["placement_map"]
 
@@ -143,6 +146,14 @@ def placement_map(
             progress(min(start + per_batch, len(inside)), len(inside))
     pos, _ = mode.poses(np.column_stack([centres, np.zeros(ncell)]))
     shape = (ny, nx)
+    best_time = None  # speed: time_optimal: the best cell's traversal time (toppra)
+    timed = any(isinstance(p.speed_law, TimeOptimalSpeed) for p in scene.paths)
+    if timed and np.any(reason == FEASIBLE):
+        k = int(np.nanargmax(ammvr))  # the best cell, as PlacementMap.best_cell
+        base = mode.row_bases(np.array([[*centres[k], best_yaw[k]]]))[0]
+        name = scene.branches[best_branch[k]] if best_branch[k] >= 0 and scene.branches else None
+        ev = evaluate_with_base(scene, base, branch=name, dense=False)
+        best_time = cycle_time_of(scene, ev)
     return PlacementMap(
         scene=scene.name,
         scene_file=str(scene.file),
@@ -163,4 +174,5 @@ def placement_map(
         base_pos=pos.reshape(ny, nx, 3),
         paths=tuple(p.label for p in scene.paths),
         failed_path=failed_path.reshape(shape),
+        time_optimal_time=best_time,
     )
