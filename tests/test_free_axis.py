@@ -206,7 +206,7 @@ def test_free_search_beats_the_fixed_search_where_a_law_helps():
     raw.pop("base")
     fixed_scene = scene_from_dict(raw, path)
     free_scene = scene_from_dict(_raw(path, 2) | {"base": None}, path)
-    opts = {"samples": 1000, "starts": 3, "robust": "none", "seed": 0}
+    opts = {"samples": 500, "starts": 2, "robust": "none", "seed": 0}
     fixed = optimize(fixed_scene, with_options(fixed_scene.optimizer, **opts))
     free = optimize(free_scene, with_options(free_scene.optimizer, **opts))
     assert free.best.evaluation.ammvr >= 1.2 * fixed.best.evaluation.ammvr

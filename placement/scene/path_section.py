@@ -304,10 +304,12 @@ def _free_axis(f: Fields, law: OrientationLaw) -> OrientationLaw:
             "give 1 (a constant rotation) or 2 (linear along the path)",
         )
     lo, hi = FREE_AXIS if span is None else np.radians(span)
-    if not (lo < hi and hi - lo <= 2.0 * np.pi + 1e-12):
+    # A constant needs one turn at most; a law's knots may differ by turns (a spin undone).
+    turns = 1 if knots == 1 else 4
+    if not (lo < hi and hi - lo <= turns * 2.0 * np.pi + 1e-12):
         f.fail(
             "free_axis_deg",
-            f"{np.degrees([lo, hi]).tolist()} is not a range lo < hi of at most 360 deg",
+            f"{np.degrees([lo, hi]).tolist()} is not a range lo < hi of at most {360 * turns} deg",
             "give e.g. [-180, 180]",
         )
     return f.construct(AxisOffset, law, np.zeros(knots), (float(lo), float(hi)))
