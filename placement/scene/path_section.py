@@ -32,7 +32,8 @@ Schema (YAML)::
       # axis is searched, placement.path.orientation.AxisOffset), free_axis_deg: [lo, hi]
       # (its range, default [-180, 180]) and free_axis_knots: K (1, the default: a constant
       # rotation; 2: linear along s; more: a natural cubic spline through K evenly spaced
-      # knots); the chosen rotation is stored in base.axis_offset
+      # knots; a law adds spin to the path, so its AMMVR is not comparable with the fixed
+      # axis's, docs/method.md); the chosen rotation is stored in base.axis_offset
       speed_law: {type: constant, speed: 1.0}  # optional, see placement.scene.speed_section
 
 Angles are radians unless the key ends in ``_deg``; lengths are metres unless the key ends
