@@ -18,6 +18,7 @@ from placement.scene.scene import load_scene, scene_from_dict
 from placement.scene.scene_text import round_trip_check, updated_scene_text
 from placement.scene.yaml_file import read_yaml
 from placement.search.base_modes import make_mode, stored_problem
+from placement.search.objectives import cycle_time_of
 from placement.search.optimize import optimize, with_options
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -198,9 +199,10 @@ def test_free_axis_never_below_the_fixed_axis_on_every_shipped_scene(path):
 
 
 @pytest.mark.slow
-def test_free_search_beats_the_fixed_search_where_a_law_helps():
-    """On the frame weld a linear law (2 knots) gains far more than search noise: the
-    same search with the axis fixed stays below (docs/method.md)."""
+def test_a_law_raises_the_ammvr_by_spin_and_runs_slower():
+    """On the frame weld a linear law (2 knots) raises the AMMVR far beyond search noise,
+    yet its answer runs slower: the MVR rewards the spin about the tool axis that joint 6
+    alone serves (docs/method.md), so the law stays opt-in."""
     path = ROOT / "scenes" / "irb2400_frame_weld.yaml"
     raw = _raw(path, None)
     raw.pop("base")
@@ -211,3 +213,6 @@ def test_free_search_beats_the_fixed_search_where_a_law_helps():
     free = optimize(free_scene, with_options(free_scene.optimizer, **opts))
     assert free.best.evaluation.ammvr >= 1.2 * fixed.best.evaluation.ammvr
     assert len(free.best.stored.axis_offset[0]) == 2
+    t_fixed = cycle_time_of(fixed.scene, fixed.best.evaluation)
+    t_free = cycle_time_of(free.scene, free.best.evaluation)
+    assert t_free > t_fixed
