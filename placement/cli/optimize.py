@@ -168,6 +168,15 @@ def format_summary(res: OptimizationResult, written: list[Path]) -> str:
         f"base quat   [{', '.join(f'{v:.6f}' for v in st.quat)}] (w, x, y, z)",
         *_floor_line(st.pos, st.quat),
         f"q_start     [{', '.join(f'{v:.3f}' for v in np.degrees(ev.q_start))}] deg",
+        *(
+            [
+                "tool axis   ["
+                + "; ".join(", ".join(f"{v:.3f}" for v in np.degrees(p)) for p in st.axis_offset)
+                + "] deg about the free tool z axis (base.axis_offset: knots along s)"
+            ]
+            if st.axis_offset is not None
+            else []
+        ),
         format_margin(smallest_margin(res.scene, ev), _asked_margin(res.scene)),
         *_objective_lines(res),
         f"budget      {res.generations}{asked} generations run (stop: {res.stop_reason}), "

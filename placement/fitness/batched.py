@@ -47,7 +47,8 @@ from placement.fitness.dynamics import (
 from placement.fitness.mvr import mvr
 from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
-from placement.geometry.rotations import mat_angle, quat_to_mat
+from placement.geometry.rotations import mat_angle, quat_to_mat, rot_z
+from placement.path.orientation import axis_basis
 from placement.robot.ik import NewtonIK
 from placement.robot.jit import use_compiled
 from placement.robot.kinematics import ChainKinematics
@@ -202,10 +203,17 @@ class BatchedEvaluator:
             self._checker = CollisionChecker(self.scene)
         return self._checker
 
-    def _targets(self, inv: Pose, s: np.ndarray) -> Pose:
-        """Path poses X_d(s) in each candidate's base frame (inv: world -> base, (M,))."""
+    def _turn(self, s: np.ndarray, knots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Rz(theta(s)) (M, 3, 3) and theta'(s) (M,) [rad/m] of rows turning about a free
+        tool axis by the knot values ``knots`` (M, K) [rad] (placement.path.orientation)."""
+        B, dB = axis_basis(s, self.length, knots.shape[-1])
+        return rot_z(np.sum(B * knots, axis=-1)), np.sum(dB * knots, axis=-1)
+
+    def _targets(self, inv: Pose, s: np.ndarray, knots: np.ndarray | None = None) -> Pose:
+        """Path poses X_d(s) in each candidate's base frame (inv: world -> base, (M,)),
+        turned about a free tool axis by the rows' ``knots`` (M, K) where given."""
         pos, rot, _, _ = self.cache.lookup(s)
-        return inv @ Pose(pos, rot)
+        return inv @ Pose(pos, rot if knots is None else rot @ self._turn(s, knots)[0])
 
     def _hermite(self, h, q0, q1, d0, d1, t):
         """:func:`placement.fitness.approximation.hermite_segments` (compiled where the
@@ -245,14 +253,18 @@ class BatchedEvaluator:
             good[unsure] = np.linalg.svd(jac[unsure], compute_uv=False)[:, -1] > thr
         return good, jinv
 
-    def _within(self, q: np.ndarray, s: np.ndarray, base: Pose) -> np.ndarray:
-        """dP and dO within the tolerances times the margin (Eq. 20-21), per row."""
+    def _within(
+        self, q: np.ndarray, s: np.ndarray, base: Pose, knots: np.ndarray | None = None
+    ) -> np.ndarray:
+        """dP and dO within the tolerances times the margin (Eq. 20-21), per row (the
+        target turned by ``knots`` (M, K) where given, as :meth:`_targets`)."""
         tol, margin = self.opt.tolerance, self.opt.deviation_margin
         pos, rot, _, _ = self.cache.lookup(s)
+        rot = rot if knots is None else rot @ self._turn(s, knots)[0]
         if self.compiled:
             bidx, bpos, brot = _rows(base)
             return kernels.within_rows(
-                np.ascontiguousarray(q), bidx, bpos, brot, pos, rot,
+                np.ascontiguousarray(q), bidx, bpos, brot, pos, np.ascontiguousarray(rot),
                 tol.position * margin, tol.orientation * margin, self.kin.ops,
             )  # fmt: skip
         actual = self.kin.forward(q, base)
@@ -282,10 +294,20 @@ class BatchedEvaluator:
         _, jac = self.kin.forward_jacobian(q, base)
         return mvr(jac, np.einsum("kij,kj->ki", jac, dq), self.scene.weights)
 
-    def _node_checks_compiled(self, q, s, base: Pose):
+    def _rates(self, s: np.ndarray, knots: np.ndarray | None):
+        """dX_d/ds (M, 6) and the speed (M,) at s, dX_d/ds turned by the rows' free tool
+        axis law ``knots`` (M, K) where given (omega_s + theta'(s) e_z)."""
+        _, rot, dx, speed = self.cache.lookup(s)
+        if knots is not None and knots.shape[1] > 1:  # a law: theta' about the tool axis
+            dx = dx.copy()
+            dx[:, 3:] += self._turn(s, knots)[1][:, None] * rot[:, :, 2]
+        return dx, speed
+
+    def _node_checks_compiled(self, q, s, base: Pose, knots: np.ndarray | None = None):
         """:meth:`_node_checks` by :func:`placement.fitness.kernels.node_rows`."""
         r = self.robot
-        _, _, dx, speed = self.cache.lookup(s)
+        dx, speed = self._rates(s, knots)
+        dx = np.ascontiguousarray(dx)
         bidx, bpos, brot = _rows(base)
         q = np.ascontiguousarray(q)
         args = (r.lower, r.upper, r.speed_limits, self.opt.sigma_min, self._sx, self._sq)
@@ -304,11 +326,12 @@ class BatchedEvaluator:
         codes = np.array([0, _CODE["joint_limit"], _CODE["singular"], _CODE["joint_speed"]])
         return code == 0, rv, dq, codes[code]
 
-    def _node_checks(self, q, s, base: Pose):
+    def _node_checks(self, q, s, base: Pose, knots: np.ndarray | None = None):
         """Eq. (14)-(16) for nodes (M,): ok (M,), MVR (M,) (0 where not ok), dq/ds and
-        the failure code (M,) (0 where ok)."""
+        the failure code (M,) (0 where ok); dX_d/ds turned by the rows' free tool axis
+        law ``knots`` (M, K) where given (:meth:`_rates`)."""
         if self.compiled:
-            return self._node_checks_compiled(q, s, base)
+            return self._node_checks_compiled(q, s, base, knots)
         r = self.robot
         ok = np.all((q >= r.lower) & (q <= r.upper), axis=1)
         code = np.where(ok, 0, _CODE["joint_limit"])
@@ -322,7 +345,7 @@ class BatchedEvaluator:
         code[rows[~good]] = _CODE["singular"]
         rows, jinv = rows[good], jinv[good]
         ok[:] = False
-        _, _, dx, speed = self.cache.lookup(s[rows])
+        dx, speed = self._rates(s[rows], None if knots is None else knots[rows])
         d = np.einsum("kij,kj->ki", jinv, dx)  # dq/ds = J^-1 dX_d/ds, with the inverse at hand
         qdot = d * speed[:, None]
         fast = np.all(np.abs(qdot) <= r.speed_limits, axis=1)
@@ -339,19 +362,28 @@ class BatchedEvaluator:
         rv[rows] = 1.0 / np.linalg.norm(y, axis=1)
         return ok, rv, dq_ds, code
 
-    def evaluate(self, q_start: np.ndarray, base: Pose | None = None) -> BatchedResult:
+    def evaluate(
+        self, q_start: np.ndarray, base: Pose | None = None, axis: np.ndarray | None = None
+    ) -> BatchedResult:
         """Runs the approximation for every candidate.
 
         Args:
             q_start: Start configurations (P, n) [rad].
             base: Base poses (P,), or None for the free base of Fig. 2.
+            axis: Per-candidate rotation about the tool z axis on top of the path's
+                orientation, X_d(s) Rz(theta(s)) (a free tool axis): theta (P,) [rad], or
+                the knot values (P, K) [rad] of a law (:func:`axis_basis`); or None.
         """
         q_start = np.atleast_2d(np.asarray(q_start, dtype=float))
         npop = len(q_start)
+        knots = None if axis is None else np.asarray(axis, float).reshape(npop, -1)
         if base is None:
             pos0, rot0, _, _ = self.cache.lookup(np.zeros(1))
             start = Pose(
-                np.broadcast_to(pos0[0], (npop, 3)), np.broadcast_to(rot0[0], (npop, 3, 3))
+                np.broadcast_to(pos0[0], (npop, 3)),
+                np.broadcast_to(rot0[0], (npop, 3, 3))
+                if knots is None
+                else rot0[0] @ self._turn(np.zeros(npop), knots)[0],
             )
             base = start @ self.kin.forward(q_start).inverse()
         inv = base.inverse()
@@ -362,7 +394,13 @@ class BatchedEvaluator:
         # Step 1: IK along the march by continuity, all candidates and samples at once.
         k = len(self.s_march) - 1
         pos, rot, _, _ = self.cache.lookup(self.s_march[1:])
-        targets = inv[:, None] @ Pose(pos[None], rot[None])  # (P, K)
+        if knots is not None:  # X_d(s) Rz(theta(s)), (P, K) rows
+            B = axis_basis(self.s_march[1:], self.length, knots.shape[1])[0]
+            rot = rot[None] @ rot_z(knots @ B.T)
+        else:
+            rot = rot[None]
+        pos = np.broadcast_to(pos, (*rot.shape[:-2], 3))
+        targets = inv[:, None] @ Pose(pos, rot)  # (P, K)
         if isinstance(self.ik, NewtonIK):  # loose between the nodes, as the serial march
             qm, ok = self.ik.march(targets, branch, q_start, exact=self.is_node[1:])
         else:
@@ -377,7 +415,10 @@ class BatchedEvaluator:
         # Step 2 at the initial nodes.
         cand = np.repeat(np.arange(npop), n0)
         s_flat = np.tile(s0, npop)
-        ok, rv, dq, code = self._node_checks(q0.reshape(-1, q_start.shape[1]), s_flat, base[cand])
+        ok, rv, dq, code = self._node_checks(
+            q0.reshape(-1, q_start.shape[1]), s_flat, base[cand],
+            None if knots is None else knots[cand],
+        )  # fmt: skip
         ok, code = ok.reshape(npop, n0), code.reshape(npop, n0)
         # In the serial order: q_s itself, then the march, then the other initial nodes.
         verdict.kill(np.nonzero(~ok[:, 0])[0], code[~ok[:, 0], 0], 0.0)
@@ -415,7 +456,8 @@ class BatchedEvaluator:
             q, dq_chk = self._hermite(h, seg["qa"], seg["qb"], seg["da"], seg["db"], t)
             # Step 4-5, staged: the middle check point first, then the others only for
             # the segments it passes (same verdict as testing all, far fewer FK rows).
-            split = ~self._within(q[:, mid], seg["sa"] + t[mid] * h, base[c])
+            tc = None if knots is None else knots[c]
+            split = ~self._within(q[:, mid], seg["sa"] + t[mid] * h, base[c], tc)
             rest = np.nonzero(~split)[0]
             if len(rest) and m > 1:
                 others = np.delete(np.arange(m), mid)
@@ -424,6 +466,7 @@ class BatchedEvaluator:
                     q[rest][:, others].reshape(len(rest) * (m - 1), -1),
                     s_o.reshape(-1),
                     base[np.repeat(c[rest], m - 1)],
+                    None if knots is None else knots[np.repeat(c[rest], m - 1)],
                 )
                 split[rest] = ~ok.reshape(-1, m - 1).all(axis=1)
             if self.opt.mvr_tolerance is not None and not split.all():
@@ -444,8 +487,9 @@ class BatchedEvaluator:
             c, h = seg["c"], seg["sb"] - seg["sa"]
             sm = 0.5 * (seg["sa"] + seg["sb"])
             q_pred = self._hermite(h, seg["qa"], seg["qb"], seg["da"], seg["db"], np.array([0.5]))
-            qm, ok = self._solve(self._targets(inv[c], sm), branch[c], q_pred[0][:, 0])
-            okn, rvm, dm, code = self._node_checks(qm, sm, base[c])
+            kc = None if knots is None else knots[c]
+            qm, ok = self._solve(self._targets(inv[c], sm, kc), branch[c], q_pred[0][:, 0])
+            okn, rvm, dm, code = self._node_checks(qm, sm, base[c], kc)
             code = np.where(ok, code, _CODE["unreachable"])
             ok &= okn
             verdict.kill(c[~ok], code[~ok], sm[~ok])
@@ -569,7 +613,9 @@ class MemoizedFitness:
         self._memo: dict[bytes, float] = {}
         self.hits = 0
 
-    def __call__(self, q_start: np.ndarray, base: Pose | None = None) -> np.ndarray:
+    def __call__(
+        self, q_start: np.ndarray, base: Pose | None = None, axis: np.ndarray | None = None
+    ) -> np.ndarray:
         q_start = np.ascontiguousarray(np.atleast_2d(q_start), dtype=float)
         keys = [
             q_start[i].tobytes()
@@ -577,6 +623,9 @@ class MemoizedFitness:
             else q_start[i].tobytes() + base.pos[i].tobytes() + base.rot[i].tobytes()
             for i in range(len(q_start))
         ]
+        if axis is not None:  # a free tool axis: theta is part of the candidate
+            axis = np.asarray(axis, dtype=float).reshape(len(q_start), -1)
+            keys = [k + b"axis" + axis[i].tobytes() for i, k in enumerate(keys)]
         out = np.empty(len(q_start))
         todo = []
         for i, k in enumerate(keys):
@@ -588,7 +637,12 @@ class MemoizedFitness:
         self.hits += len(q_start) - len(todo)
         if todo:
             idx = np.array(todo)
-            out[idx] = self.evaluate(q_start[idx], None if base is None else base[idx])
+            b = None if base is None else base[idx]
+            out[idx] = (
+                self.evaluate(q_start[idx], b)
+                if axis is None
+                else self.evaluate(q_start[idx], b, axis[idx])
+            )
             for i in todo:
                 self._memo[keys[i]] = float(out[i])
             while len(self._memo) > self.capacity:

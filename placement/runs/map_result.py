@@ -61,6 +61,8 @@ class PlacementMap:
             (the yaw error the same multiple of the tolerance's), or None.
         tolerance: The installation tolerance of ``robust`` and ``margin_mm``
             (:meth:`RobustTolerance.to_dict`), or None.
+        time_optimal_time: With ``speed: {type: time_optimal}``, the best cell's
+            time-optimal traversal [s] (the sum over the paths), else None.
     """
 
     scene: str
@@ -86,6 +88,7 @@ class PlacementMap:
     robust: np.ndarray | None = None
     margin_mm: np.ndarray | None = None
     tolerance: dict[str, float] | None = None
+    time_optimal_time: float | None = None
 
     @property
     def drawn(self) -> np.ndarray:
@@ -147,6 +150,7 @@ class PlacementMap:
             "branch": self.branches[b] if b >= 0 and self.branches else None,
             "ammvr": float(self.ammvr[iy, ix]),
             "base_pos": self.base_pos[iy, ix].tolist(),
+            "time_optimal_time": self.time_optimal_time,
         }
 
     def counts(self) -> dict[str, int]:

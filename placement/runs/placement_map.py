@@ -45,7 +45,9 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from placement.errors import ArgumentError, OptionError
+from placement.fitness.evaluation import evaluate_with_base
 from placement.fitness.problem import Problem
+from placement.fitness.time_optimal import TimeOptimalSpeed
 from placement.robot.kinematics import ChainKinematics
 from placement.runs.map_grid import (
     CELLS,
@@ -59,6 +61,7 @@ from placement.runs.map_result import FEASIBLE, OUTSIDE, PlacementMap
 from placement.runs.map_robust import VALUES, cell_robustness
 from placement.runs.map_screen import PathScorer, score_batch
 from placement.search.base_modes import FloorBase, FloorSpec
+from placement.search.objectives import cycle_time_of
 from placement.search.tolerance import DEFAULT, RobustTolerance
 
 __all__ = ["placement_map"]
@@ -173,6 +176,14 @@ def placement_map(
             margin = np.full(ncell, np.nan)
             margin[good] = m * tol.position_mm
             margin = margin.reshape(shape)
+    best_time = None  # speed: time_optimal: the best cell's traversal time (toppra)
+    timed = any(isinstance(p.speed_law, TimeOptimalSpeed) for p in scene.paths)
+    if timed and np.any(reason == FEASIBLE):
+        k = int(np.nanargmax(ammvr))  # the best cell, as PlacementMap.best_cell
+        base = mode.row_bases(np.array([[*centres[k], best_yaw[k]]]))[0]
+        name = scene.branches[best_branch[k]] if best_branch[k] >= 0 and scene.branches else None
+        ev = evaluate_with_base(scene, base, branch=name, dense=False)
+        best_time = cycle_time_of(scene, ev)
     return PlacementMap(
         scene=scene.name,
         scene_file=str(scene.file),
@@ -197,4 +208,5 @@ def placement_map(
         robust=robust,
         margin_mm=margin,
         tolerance=None if tol is None else tol.to_dict(),
+        time_optimal_time=best_time,
     )

@@ -28,6 +28,12 @@ Schema (YAML)::
       # tangent and slerp also take blend | blend_mm: where the tool's rate jumps (a tangent
       # tool where a line meets an arc, a slerp key), the frame is blended C1 over that
       # length across the junction (placement.path.orientation.BlendedOrientation)
+      # every type also takes free_axis: true (a round tool: the rotation about the tool z
+      # axis is searched, placement.path.orientation.AxisOffset), free_axis_deg: [lo, hi]
+      # (its range, default [-180, 180]) and free_axis_knots: K (1, the default: a constant
+      # rotation; 2: linear along s; more: a natural cubic spline through K evenly spaced
+      # knots; a law adds spin to the path, so its AMMVR is not comparable with the fixed
+      # axis's, docs/method.md); the chosen rotation is stored in base.axis_offset
       speed_law: {type: constant, speed: 1.0}  # optional, see placement.scene.speed_section
 
     path:                                      # or: the poses of a CSV file (docs/inputs.md)
@@ -47,6 +53,7 @@ orientation laws and their math are in :mod:`placement.path`.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Mapping
 from pathlib import Path
@@ -67,6 +74,8 @@ from placement.path.curves import (
     arc_radius,
 )
 from placement.path.orientation import (
+    FREE_AXIS,
+    AxisOffset,
     BlendedOrientation,
     EulerOrientation,
     FixedOrientation,
@@ -80,7 +89,7 @@ from placement.path.speed_law import SpeedLaw
 from placement.scene.fields import ANGLE, LENGTH, Fields, Units, bound_text, spellings
 from placement.scene.speed_section import SPEED_EXAMPLE, speed_law_from_fields
 
-__all__ = ["path_from_dict", "path_from_fields"]
+__all__ = ["axis_offsets", "path_from_dict", "path_from_fields"]
 
 PATH_EXAMPLE = "{curve: {type: line, ...}, orientation: {type: fixed, ...}}"
 CURVE_EXAMPLE = "{type: line, start: [0, 0, 0], end: [0.5, 0, 0]}"
@@ -111,6 +120,9 @@ _CURVE_KEYS: dict[str, set[str]] = {
     "composite": {"segments"},
 }
 
+_FREE_AXIS_KEYS = {"free_axis", "free_axis_deg", "free_axis_knots"}
+MAX_KNOTS = 8
+"""Most knots of a free tool axis law (each is a gene of the search)."""
 _ORIENTATION_KEYS: dict[str, set[str]] = {
     "fixed": {"convention", *_ROTATION_KEYS},
     "euler": {
@@ -136,10 +148,11 @@ _POSES_KEYS = {"file", "convention", "ignore_columns"}
 POSES_EXAMPLE = "{file: seam.csv, convention: zyx}"
 
 
-def _typed(f: Fields, keys: dict[str, set[str]]) -> str:
-    """The mapping's ``type`` (one of ``keys``), after checking its keys against that type."""
+def _typed(f: Fields, keys: dict[str, set[str]], extra: frozenset[str] = frozenset()) -> str:
+    """The mapping's ``type`` (one of ``keys``), after checking its keys against that type
+    (and the ``extra`` keys every type takes)."""
     kind = f.choice("type", tuple(keys))
-    f.check_keys({"type", *keys[kind]}, context=f"type {kind}")
+    f.check_keys({"type", *keys[kind], *extra}, context=f"type {kind}")
     return kind
 
 
@@ -280,10 +293,43 @@ def _rotation_spec(f: Fields, convention: str, required: bool = True) -> np.ndar
 def _orientation(f: Fields, length: float) -> OrientationLaw:
     """The orientation law of mapping ``f`` (one of :data:`_ORIENTATION_KEYS`) on a curve of
     ``length`` [m], blended where its ``blend`` length is given (:data:`BLENDED`)."""
-    kind = _typed(f, _ORIENTATION_KEYS)
+    kind = _typed(f, _ORIENTATION_KEYS, frozenset(_FREE_AXIS_KEYS))
     law = _law(f, kind, length)
-    if kind not in BLENDED:
+    if kind in BLENDED:
+        law = _blended(f, law, length)
+    return _free_axis(f, law)
+
+
+def _free_axis(f: Fields, law: OrientationLaw) -> OrientationLaw:
+    """``law`` with a free tool axis (offset 0, :class:`AxisOffset`) when ``free_axis: true``."""
+    free = f.boolean("free_axis", False)
+    span = f.array("free_axis_deg", (2,), required=False)
+    for key in ("free_axis_deg", "free_axis_knots"):
+        if key in f.data and not free:
+            f.fail(key, "given without free_axis: true", "add free_axis: true")
+    if not free:
         return law
+    knots = f.data.get("free_axis_knots", 1)
+    if isinstance(knots, bool) or not isinstance(knots, int) or not 1 <= knots <= MAX_KNOTS:
+        f.fail(
+            "free_axis_knots",
+            f"must be a whole number from 1 to {MAX_KNOTS}, got {knots!r}",
+            "give 1 (a constant rotation) or 2 (linear along the path)",
+        )
+    lo, hi = FREE_AXIS if span is None else np.radians(span)
+    # A constant needs one turn at most; a law's knots may differ by turns (a spin undone).
+    turns = 1 if knots == 1 else 4
+    if not (lo < hi and hi - lo <= turns * 2.0 * np.pi + 1e-12):
+        f.fail(
+            "free_axis_deg",
+            f"{np.degrees([lo, hi]).tolist()} is not a range lo < hi of at most {360 * turns} deg",
+            "give e.g. [-180, 180]",
+        )
+    return f.construct(AxisOffset, law, np.zeros(knots), (float(lo), float(hi)))
+
+
+def _blended(f: Fields, law: OrientationLaw, length: float) -> OrientationLaw:
+    """``law`` blended over its ``blend`` length where given (:data:`BLENDED`)."""
     blend = f.number("blend", units=LENGTH, positive=True)
     if blend is None:
         return law
@@ -404,6 +450,64 @@ def _poses_path(f: Fields, speed_law: SpeedLaw | None, folder: Path | None) -> T
     except ValueError as exc:
         problem, _, fix = str(exc).partition("; fix: ")
         pf.fail("file", problem, fix or "give a CSV of poses (docs/inputs.md)")
+
+
+def axis_offsets(f: Fields, paths: list[ToolPath]) -> list[ToolPath]:
+    """The paths turned by ``base.axis_offset`` [rad] (or ``axis_offset_deg``): the rotation
+    about each free tool axis that ``placement optimize`` chose and wrote.
+
+    Per path a number (a constant rotation) or its law's knot values (a list of
+    ``free_axis_knots`` numbers); for several paths, a list of one such entry per path
+    (0 for a path whose axis is not free). Each value must lie in its path's
+    ``free_axis_deg`` range.
+
+    Args:
+        f: The ``base:`` mapping.
+        paths: The scene's paths, in order.
+    """
+    k = "axis_offset" if "axis_offset" in f.data else "axis_offset_deg"
+    if k not in f.data:
+        return paths
+    scale = 1.0 if k == "axis_offset" else np.pi / 180.0
+    v = f.data[k]
+    entries = v if len(paths) > 1 and isinstance(v, list) else [v]
+    if len(entries) != len(paths):
+        f.fail(k, f"must hold one entry per path ({len(paths)}), got {v!r}", "give one each")
+    out = []
+    for i, (path, entry) in enumerate(zip(paths, entries, strict=True)):
+        where = k if len(paths) == 1 else f"{k}[{i}]"
+        values = entry if isinstance(entry, list) else [entry]
+        if not values or not all(
+            isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+            for x in values
+        ):
+            f.fail(where, f"must be a number or a list of numbers, got {entry!r}", "give angles")
+        theta = np.array(values, dtype=float) * scale
+        law = path.orientation
+        if not np.any(theta) and not isinstance(law, AxisOffset):
+            out.append(path)
+            continue
+        if not isinstance(law, AxisOffset) or law.free is None:
+            f.fail(
+                where, "the path's tool axis is not free", "add free_axis: true to its orientation"
+            )
+        if theta.size != law.offset.size:
+            f.fail(
+                where,
+                f"{theta.size} values for a law of {law.offset.size} knots (free_axis_knots)",
+                f"give {law.offset.size}, or re-run `placement optimize`",
+            )
+        lo, hi = law.free
+        bad = (theta < lo - 1e-12) | (theta > hi + 1e-12)
+        if np.any(bad):
+            f.fail(
+                where,
+                f"{np.degrees(theta[bad][0]):.6g} deg is outside free_axis_deg "
+                f"[{np.degrees(lo):g}, {np.degrees(hi):g}]",
+                "give an offset inside the range, or widen it",
+            )
+        out.append(dataclasses.replace(path, orientation=law.with_offset(theta)))
+    return out
 
 
 def path_from_fields(

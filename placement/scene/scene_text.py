@@ -50,6 +50,12 @@ def _base_lines(res: OptimizationResult, nl: str) -> list[str]:
     out += [f"  pos: {flow_list(st.pos)}{nl}", f"  quat: {flow_list(st.quat)}{nl}"]
     if st.branch is not None:
         out.append(f"  branch: {st.branch}{nl}")
+    if st.axis_offset is not None:  # the free tool axes' rotations, exact in rad
+        shown = "; ".join(", ".join(f"{v:.4f}" for v in np.degrees(p)) for p in st.axis_offset)
+        out.append(f"  # rotation about the free tool axis in deg: [{shown}]; stored in rad{nl}")
+        parts = [yaml_float(p[0]) if len(p) == 1 else flow_list(p) for p in st.axis_offset]
+        value = parts[0] if len(parts) == 1 else "[" + ", ".join(parts) + "]"
+        out.append(f"  axis_offset: {value}{nl}")
     if st.path_branches:  # paths 2.. of a multi-path scene
         names = ", ".join("null" if b is None else b for b in st.path_branches)
         out.append(f"  path_branches: [{names}]{nl}")
@@ -74,6 +80,15 @@ def _history_entry(old: Any, date: str, nl: str) -> list[str]:
     return [f"- replaced: '{date}'{nl}", f"  base: {dumped}{nl}"]
 
 
+def axis_value(axis: tuple[tuple[float, ...], ...] | None) -> Any:
+    """``base.axis_offset`` as written for the stored rotations (None: no free axis): per
+    path a number (a constant) or a list of knot values; a list of those for several."""
+    if axis is None:
+        return None
+    parts = [p[0] if len(p) == 1 else list(p) for p in axis]
+    return parts[0] if len(parts) == 1 else parts
+
+
 def _close(a: Any, b: Any) -> bool:
     if a is None or b is None:
         return a is None and b is None
@@ -88,8 +103,10 @@ def same_placement(scene: Scene, stored: Stored) -> bool:
     if p.q_start is None and p.pos is None:
         return False
     branches = tuple(q.placement.branch for q in scene.other_paths)
+    axis = (scene.raw.get("base") or {}).get("axis_offset")
     return (
-        _close(p.q_start, stored.q_start)
+        axis == axis_value(stored.axis_offset)
+        and _close(p.q_start, stored.q_start)
         and _close(p.pos, stored.pos)
         and _close(p.quat, stored.quat)
         and p.branch == stored.branch
@@ -163,6 +180,8 @@ def _check_edit(scene: Scene, res: OptimizationResult, text: str, old: Any, out:
     if st.q_start is not None and base.get("q_start") != st.q_start.tolist():
         raise fail
     if st.path_branches and base.get("path_branches") != list(st.path_branches):
+        raise fail
+    if base.get("axis_offset") != axis_value(st.axis_offset):
         raise fail
     if old is not None and (new.get("history") or [{}])[-1].get("base") != old:
         raise fail
