@@ -2,6 +2,7 @@
 
     python benchmarks/search_reliability.py                 # the table (uses best_known.json)
     python benchmarks/search_reliability.py --best-known    # the long search behind it
+    python benchmarks/search_reliability.py --verdict --seeds 3 --out v.jsonl  # per-seed verdicts
 
 Each run is `placement.api.optimize(scene, method=M, seed=S)` with the scene's own settings
 (multistart: the scene's section; ga and de: their defaults, population 200 and at most
@@ -16,6 +17,13 @@ The best known value per scene (``benchmarks/best_known.json``) comes from ``--b
 multistart runs with a 10x budget (200,000 samples, 100 starts, 400 local iterations) over
 two seeds (100, 101) and one DE run of 200 x 500 (seed 100); the largest value found, with
 every run and the command, is stored.
+
+``--verdict`` runs the command line, ``placement optimize SCENE --seed S`` with the scene's
+own settings (written to a scratch folder, never in place), for the shipped scenes and the
+benchmark scenes (``benchmarks/scenes/``): per run, the exit code (0 written, 1 not), the
+AMMVR written (over the nodes and check points), its fraction of the constrained best
+known, validate's verdict, the note when a runner-up was written, and the diagnosis when
+nothing was; one JSON line per run in ``--out``.
 """
 
 from __future__ import annotations
@@ -24,6 +32,9 @@ import argparse
 import dataclasses
 import json
 import statistics
+import subprocess
+import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -31,6 +42,7 @@ from placement.api import load_scene, optimize
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENES = ("paper_puma560", "pipe_weld_puma560", "cut_contour_puma560")
+BENCH_SCENES = ROOT / "benchmarks" / "scenes"
 BEST_KNOWN = ROOT / "benchmarks" / "best_known.json"
 REACHED = 0.99
 
@@ -69,6 +81,62 @@ def best_known(names: list[str]) -> None:
         BEST_KNOWN.write_text(json.dumps(known, indent=2) + "\n")
 
 
+def scene_file(name: str) -> Path:
+    """A shipped scene (scenes/NAME.yaml) or a benchmark scene (benchmarks/scenes/NAME.yaml)."""
+    for folder in (ROOT / "scenes", BENCH_SCENES):
+        if (folder / f"{name}.yaml").is_file():
+            return folder / f"{name}.yaml"
+    raise SystemExit(f"--scenes: no scene {name!r} in scenes/ or benchmarks/scenes/")
+
+
+def verdict_run(name: str, seed: int, work: Path) -> dict:
+    """One default ``placement optimize`` run of a scene (written into ``work``)."""
+    src = scene_file(name)
+    out, result = work / f"{name}_s{seed}.yaml", work / f"{name}_s{seed}.json"
+    cmd = [sys.executable, "-m", "placement.cli", "optimize", str(src), "--seed", str(seed),
+           "--output", str(out), "--result", str(result), "--quiet"]  # fmt: skip
+    t0 = time.perf_counter()
+    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, check=False)
+    row = {"scene": name, "seed": seed, "exit": proc.returncode,
+           "wall_s": time.perf_counter() - t0, "written": out.is_file()}  # fmt: skip
+    if result.is_file():
+        res = json.loads(result.read_text())
+        v = res.get("validation") or {}
+        row.update(ammvr=res.get("ammvr"), passed=v.get("passed"), chosen=v.get("chosen"),
+                   note=v.get("note"), failed=v.get("failed"),
+                   diagnosis=(v.get("diagnosis") or {}).get("fixes"),
+                   binds=(v.get("diagnosis") or {}).get("binds"))  # fmt: skip
+    else:  # nothing written: the verdict and the diagnosis are on stderr
+        lines = proc.stderr.splitlines()
+        row["binds"] = next((ln.strip() for ln in lines if "binds:" in ln), None)
+        row["diagnosis"] = [ln.strip() for ln in lines if "fix:" in ln]
+    row["stdout"], row["stderr"] = proc.stdout, proc.stderr
+    return row
+
+
+def verdicts(names: list[str], seeds: int, out: Path) -> None:
+    """The per-seed table of ``--verdict`` (one JSON line per run appended to ``out``)."""
+    known = json.loads(BEST_KNOWN.read_text()) if BEST_KNOWN.is_file() else {}
+    print("| scene | seed | exit | AMMVR | % of best known | verdict |")
+    print("|---|---|---|---|---|---|")
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in names:
+            for seed in range(seeds):
+                row = verdict_run(name, seed, Path(tmp))
+                with out.open("a") as f:
+                    f.write(json.dumps(row) + "\n")
+                best = known.get(name, {}).get("ammvr")
+                frac = (
+                    f"{100 * row['ammvr'] / best:.2f}"
+                    if best and row.get("ammvr") and row["written"]
+                    else "-"
+                )
+                ammvr = f"{row['ammvr']:.6f}" if row.get("ammvr") else "-"
+                verdict = "passed" if row.get("passed") else f"failed ({row.get('binds')})"
+                print(f"| {name} | {seed} | {row['exit']} | {ammvr} | {frac} | {verdict} |",
+                      flush=True)  # fmt: skip
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--scenes", nargs="+", default=list(SCENES))
@@ -76,7 +144,12 @@ def main() -> None:
     p.add_argument("--seeds", type=int, default=10)
     p.add_argument("--generations", type=int, default=170, help="ga/de budget (x 200)")
     p.add_argument("--best-known", action="store_true", help="run the long search instead")
+    p.add_argument("--verdict", action="store_true", help="per-seed `placement optimize` runs")
+    p.add_argument("--out", type=Path, default=Path("verdicts.jsonl"), help="--verdict's log")
     args = p.parse_args()
+    if args.verdict:
+        verdicts(args.scenes, args.seeds, args.out)
+        return
     if args.best_known:
         best_known(args.scenes)
         return

@@ -300,3 +300,23 @@ def test_no_shipped_scene_has_a_junction(path):
     joins = [p.path.curve for p in scene.paths if hasattr(p.path.curve, "joins")]
     if path.stem == "ur5e_dispense":
         assert joins and len(joins[0].joins) >= 4, "the bead has joins to check"
+
+
+# ---------------------------------------------------------------- the benchmark scenes
+
+BENCH = sorted((ROOT / "benchmarks" / "scenes").glob("*.yaml"))
+"""The scenes of issue 16's kinds (docs/search.md, "One verdict: constrained best known")."""
+
+
+@pytest.mark.parametrize("path", BENCH, ids=lambda p: p.stem)
+def test_the_benchmark_scenes_load_and_only_the_unblended_torch_has_a_junction(path):
+    """Each benchmark scene loads from its folder (models by relative path); the torch seam
+    without a blend has exactly its line-arc join, the blended one none; the IRB fillet's
+    two tangent-law joins are found as well (its slow speed is what lets it pass)."""
+    scene = load_scene(path)
+    found = problem_junctions(scene)
+    expected = {"torch_line_arc_puma": 1, "irb2400_fillet_line_arc": 2}.get(path.stem, 0)
+    assert len(found) == expected, [j.message() for j in found]
+    for j in found:
+        assert "blend_mm" in j.message() and j.rate_jump > 1.0
+    assert len(BENCH) >= 4
