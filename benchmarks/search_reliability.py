@@ -39,6 +39,7 @@ import time
 from pathlib import Path
 
 from placement.api import load_scene, optimize
+from placement.search.config import OptimizerConfig, multistart_budget
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENES = ("paper_puma560", "pipe_weld_puma560", "cut_contour_puma560")
@@ -55,29 +56,70 @@ def one(scene, method: str, seed: int, generations: int) -> tuple[float, int, fl
     return res.best.evaluation.ammvr, res.evaluations, time.perf_counter() - t0
 
 
-def best_known(names: list[str]) -> None:
-    """The long search: writes benchmarks/best_known.json."""
+def _budget(scene, factor: int) -> dict:
+    """``factor`` x the default multistart budget of the scene's mode (samples, starts),
+    twice its local iterations."""
+    dim = 6 if scene.optimizer.mode == "free" else 3
+    samples, starts, iterations = multistart_budget(OptimizerConfig(), dim)
+    return {"samples": samples * factor, "starts": starts * factor,
+            "local_iterations": 2 * iterations}  # fmt: skip
+
+
+def best_known(names: list[str], factor: int, seeds: list[int], de: bool) -> None:
+    """The long search: writes benchmarks/best_known.json.
+
+    Every run is the library's workflow (search, validate, the best passing basin), so the
+    value stored is the best AMMVR (over the nodes and check points, as reported) of a
+    placement that passes ``placement validate``; a run whose placements all fail is
+    recorded with ``passed: false`` and does not count. The best of the runs and of the
+    values already stored that pass (a per-seed run of ``--verdict`` may be better) wins.
+    """
     known = json.loads(BEST_KNOWN.read_text()) if BEST_KNOWN.is_file() else {}
     for name in names:
-        scene = load_scene(ROOT / "scenes" / f"{name}.yaml")
-        values = []
-        for seed in (100, 101):
-            r = optimize(
-                scene, method="multistart", seed=seed, samples=200_000, starts=100,
-                local_iterations=400,
-            )  # fmt: skip
-            values.append(("multistart x10", seed, r.best.evaluation.ammvr))
-            print(f"{name}: multistart x10 seed {seed}: {values[-1][2]:.6f}", flush=True)
-        r = optimize(scene, method="de", seed=100, population=200, generations=500)
-        values.append(("de 200x500", 100, r.best.evaluation.ammvr))
-        print(f"{name}: de 200x500 seed 100: {values[-1][2]:.6f}", flush=True)
-        how, seed, value = max(values, key=lambda v: v[2])
-        known[name] = {
-            "ammvr": value,
-            "found_by": f"{how}, seed {seed}",
-            "runs": [{"method": m, "seed": s, "ammvr": v} for m, s, v in values],
-            "command": "python benchmarks/search_reliability.py --best-known --scenes " + name,
-        }
+        scene = load_scene(scene_file(name))
+        runs = []
+        for seed in seeds:
+            budget = _budget(scene, factor)
+            r = optimize(scene, method="multistart", seed=seed, **budget)
+            passed = bool(r.validation is not None and r.validation.passed)
+            ev = r.best.evaluation
+            verdict = r.validation.to_dict() if r.validation is not None else {}
+            runs.append(
+                {
+                    "method": f"multistart x{factor}",
+                    "seed": seed,
+                    **budget,
+                    "ammvr": ev.ammvr if r.feasible else None,
+                    "node_ammvr": ev.node_ammvr if r.feasible else None,
+                    "passed": passed,
+                    "chosen": verdict.get("chosen"),
+                    "base_pos": [float(v) for v in ev.base_pos] if r.feasible else None,
+                }
+            )
+            print(f"{name}: multistart x{factor} seed {seed}: {runs[-1]['ammvr']} "
+                  f"passed={passed}", flush=True)  # fmt: skip
+        if de:
+            r = optimize(scene, method="de", seed=seeds[0], population=200, generations=500)
+            passed = bool(r.validation is not None and r.validation.passed)
+            runs.append({"method": "de 200x500", "seed": seeds[0],
+                         "ammvr": r.best.evaluation.ammvr if r.feasible else None,
+                         "passed": passed})  # fmt: skip
+        entry = known.get(name, {})
+        old = [x for x in entry.get("runs", []) if x.get("passed") and x.get("ammvr")]
+        good = [x for x in runs + old if x["passed"] and x["ammvr"] is not None]
+        if not good:
+            known[name] = {"ammvr": None, "found_by": "no run passes validate", "runs": runs}
+        else:
+            top = max(good, key=lambda x: x["ammvr"])
+            known[name] = {
+                "ammvr": top["ammvr"],
+                "found_by": f"{top['method']}, seed {top['seed']}",
+                "constrained": True,
+                **({"previous": entry} if entry and not entry.get("constrained") else {}),
+                "runs": [*old, *runs],
+                "command": f"python benchmarks/search_reliability.py --best-known --factor "
+                f"{factor} --best-seeds {' '.join(map(str, seeds))} --scenes {name}",
+            }
         BEST_KNOWN.write_text(json.dumps(known, indent=2) + "\n")
 
 
@@ -144,6 +186,9 @@ def main() -> None:
     p.add_argument("--seeds", type=int, default=10)
     p.add_argument("--generations", type=int, default=170, help="ga/de budget (x 200)")
     p.add_argument("--best-known", action="store_true", help="run the long search instead")
+    p.add_argument("--factor", type=int, default=5, help="--best-known's budget factor")
+    p.add_argument("--best-seeds", type=int, nargs="+", default=[100, 101])
+    p.add_argument("--de", action="store_true", help="--best-known: also one DE 200 x 500 run")
     p.add_argument("--verdict", action="store_true", help="per-seed `placement optimize` runs")
     p.add_argument("--out", type=Path, default=Path("verdicts.jsonl"), help="--verdict's log")
     args = p.parse_args()
@@ -151,7 +196,7 @@ def main() -> None:
         verdicts(args.scenes, args.seeds, args.out)
         return
     if args.best_known:
-        best_known(args.scenes)
+        best_known(args.scenes, args.factor, args.best_seeds, args.de)
         return
     known = json.loads(BEST_KNOWN.read_text())
     print(f"# search reliability: {args.seeds} seeds, fraction of the best AMMVR known")

@@ -9,8 +9,8 @@
    first that passes; it is evaluated again with the dense profile
    (:func:`placement.search.optimize.reevaluate`), so its reported deviations are finite.
 
-4. When the search finds nothing feasible because of the limits that a slower traversal
-   relieves (joint speeds, accelerations, torques), search again with those limits off:
+4. When the search finds nothing feasible, search again with the limits that a slower
+   traversal relieves (joint speeds, accelerations, torques) off; if that finds one:
    the best placement under every other check, validated, gives the diagnosis (what
    binds, where, the slowest admissible duration, a junction to blend); it becomes the
    result's ``best``, which the verdict marks failed (nothing may be written).
@@ -33,6 +33,7 @@ import numpy as np
 
 from placement.errors import NoTrajectoryError, OptionError
 from placement.fitness.evaluation import Evaluation
+from placement.fitness.evaluators import PopulationFitness
 from placement.fitness.problem import Problem
 from placement.fitness.time_optimal import resolve
 from placement.fitness.trajectory import Placed
@@ -251,7 +252,8 @@ def validated(problem: Problem, result: OptimizationResult, **options: Any) -> O
     validation, and ``validation`` the :class:`Verdict`.
 
     A runner-up that is chosen is evaluated again with the dense profile; it also leads
-    ``candidates``, from which the placements that failed are dropped. When none passes,
+    ``candidates``, from which the placements that failed are dropped, and its robustness
+    (the tolerance it survives) replaces the failed best's. When none passes,
     ``best`` stays the search's and the verdict carries a diagnosis.
 
     Args:
@@ -281,12 +283,18 @@ def validated(problem: Problem, result: OptimizationResult, **options: Any) -> O
     def kept(c: Candidate) -> bool:
         return not any(np.array_equal(c.x, x) for x in [*failed, pick.x])
 
+    # The robustness reported is of the placement written, not of the best that failed.
+    robustness = result.robustness
+    if robustness is not None and pick.evaluation.feasible:
+        score = PopulationFitness(problem, result.evaluator)
+        robustness = search._robustness(problem, result.config, pick, None, score)
     return dataclasses.replace(
         result,
         best=pick,
         candidates=(pick, *[c for c in result.candidates if kept(c)])[: result.config.top],
         runner_ups=tuple(c for c in result.runner_ups if kept(c)),
         validation=verdict,
+        robustness=robustness,
     )
 
 
@@ -314,12 +322,14 @@ def diagnosed(
     evaluator: str,
     **options: Any,
 ) -> OptimizationResult:
-    """Step 4: an infeasible search whose best fails a limit of :data:`RELIEVED` gets the
-    best placement under the other checks as its ``best`` and a failed :class:`Verdict`
-    with the diagnosis; any other infeasible result is returned as it is."""
-    failure = result.best.evaluation.failure
-    if failure is None or failure.check not in RELIEVED:
-        return result
+    """Step 4: an infeasible search is searched again without the limits of
+    :data:`RELIEVED`; when that finds a placement, it becomes the ``best`` with a failed
+    :class:`Verdict` and the diagnosis; else the result is returned as it is.
+
+    Whether the limits were what bound is told by the second search, not by the first
+    one's ``best``: when nothing was feasible that is an arbitrary zero-fitness sample,
+    whose failure (often a joint range at a node, where the samples that reach the path
+    all fail at a line-arc junction) says nothing of the others."""
     other = search.optimize(relaxed(problem), config, evaluator=evaluator)
     if not other.feasible:
         return result
