@@ -25,7 +25,7 @@ from placement.path.speed_law import ConstantSpeed
 from placement.scene.path_section import path_from_dict
 from placement.scene.result import result_dict
 from placement.scene.scene import load_scene
-from placement.workflow.diagnosis import junctions, problem_junctions
+from placement.workflow.diagnosis import Diagnosis, _by_speed, junctions, problem_junctions
 from placement.workflow.solve import Verdict, solve
 
 from conftest import ROOT
@@ -320,3 +320,17 @@ def test_the_benchmark_scenes_load_and_only_the_unblended_torch_has_a_junction(p
     for j in found:
         assert "blend_mm" in j.message() and j.rate_jump > 1.0
     assert len(BENCH) >= 4
+
+
+def test_a_scene_given_by_speed_is_told_a_speed():
+    """A constant law given by its speed (``speed: {type: constant, speed: 0.012}``) gets
+    its fix as a speed (the path's length over the slowest duration, rounded down), the
+    same diagnosis by duration as a duration (rounded up)."""
+    by_speed = Diagnosis("joint_acceleration", "m", 0.25, (), 31.31, 99.81, "speed.speed", 0.37566)
+    (fix,) = by_speed.fixes()
+    assert fix.endswith("fix: speed.speed <= 0.003763 m/s"), fix
+    assert 0.37566 / 0.003763 >= 99.81
+    (fix,) = Diagnosis("joint_acceleration", "m", 0.25, (), 31.31, 99.811).fixes()
+    assert fix.endswith("fix: speed.duration >= 99.82 s"), fix
+    scene = load_scene(ROOT / "benchmarks" / "scenes" / "torch_line_arc_puma.yaml")
+    assert _by_speed(scene.speed_law) and not _by_speed(load_scene(PAPER).speed_law)

@@ -38,7 +38,7 @@ from placement.fitness.problem import Problem
 from placement.path.curves import Composite, Curve
 from placement.path.orientation import BlendedOrientation, SlerpOrientation
 from placement.path.path import ToolPath
-from placement.path.speed_law import Trapezoidal
+from placement.path.speed_law import ConstantSpeed, Trapezoidal
 from placement.sim.validate import CellReport, ValidationReport
 
 __all__ = ["Diagnosis", "Junction", "diagnose", "junctions", "problem_junctions"]
@@ -198,7 +198,9 @@ class Diagnosis:
         min_duration: The shortest traversal within the joint speed and acceleration
             limits that the best placement's spline allows [s] (None without a report of
             it); a longer one than ``duration`` is the fix ``speed.duration >= ...``.
-        speed_key: The speed law's key to change (``speed.duration``).
+        speed_key: The speed law's key to change (``speed.duration``; ``speed.speed``
+            for a constant law given by its speed, the fix then ``speed.speed <= v``).
+        length: The path's length [m] (to turn a duration into a speed).
     """
 
     binds: str
@@ -208,6 +210,7 @@ class Diagnosis:
     duration: float
     min_duration: float | None
     speed_key: str = "speed.duration"
+    length: float | None = None
 
     @property
     def needs_duration(self) -> bool:
@@ -225,10 +228,16 @@ class Diagnosis:
         if self.needs_duration and self.min_duration is not None:
             slowest = math.ceil(self.min_duration * 100.0) / 100.0
             head = "or slow down: the" if self.junctions else "the"
+            fix = f"{self.speed_key} >= {slowest:.2f} s"
+            if self.speed_key.endswith(".speed") and self.length:
+                # the speed at that duration, rounded down to 4 significant digits
+                v = self.length / self.min_duration
+                digits = 3 - math.floor(math.log10(v))
+                fix = f"{self.speed_key} <= {math.floor(v * 10**digits) / 10**digits:.4g} m/s"
             out.append(
                 f"{head} best placement's spline keeps within the joint speed and acceleration "
                 f"limits from a duration of {self.min_duration:.2f} s (now "
-                f"{self.duration:.2f} s); fix: {self.speed_key} >= {slowest:.2f} s"
+                f"{self.duration:.2f} s); fix: {fix}"
             )
         if not out and self.binds != "nothing":
             out.append(
@@ -282,6 +291,11 @@ def _min_duration(problem: Problem, report: ValidationReport) -> float | None:
     return float(ct.constant_time)
 
 
+def _by_speed(law: object) -> bool:
+    """The law is a constant speed given by its speed (``speed: {type: constant, speed:}``)."""
+    return isinstance(law, ConstantSpeed) and "speed" in law.to_dict()
+
+
 def problem_junctions(problem: Problem) -> list[Junction]:
     """:func:`junctions` of every path of the problem, named by their keys in the scene
     (``path``, or ``paths[k]``); cheap, so a caller may warn before the search."""
@@ -322,5 +336,7 @@ def diagnose(problem: Problem, report: ValidationReport | CellReport) -> Diagnos
         junctions=tuple(found),
         duration=float(r.duration),
         min_duration=_min_duration(p, r),
-        speed_key="speed.duration" if len(paths) == 1 else f"paths[{index}].speed.duration",
+        speed_key=("speed" if len(paths) == 1 else f"paths[{index}].speed")
+        + (".speed" if _by_speed(p.speed_law) else ".duration"),
+        length=float(p.path.length),
     )
