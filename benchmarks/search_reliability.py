@@ -156,14 +156,14 @@ def verdict_run(name: str, seed: int, work: Path) -> dict:
     return row
 
 
-def verdicts(names: list[str], seeds: int, out: Path) -> None:
+def verdicts(names: list[str], seeds: list[int], out: Path) -> None:
     """The per-seed table of ``--verdict`` (one JSON line per run appended to ``out``)."""
     known = json.loads(BEST_KNOWN.read_text()) if BEST_KNOWN.is_file() else {}
     print("| scene | seed | exit | AMMVR | % of best known | verdict |")
     print("|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
         for name in names:
-            for seed in range(seeds):
+            for seed in seeds:
                 row = verdict_run(name, seed, Path(tmp))
                 with out.open("a") as f:
                     f.write(json.dumps(row) + "\n")
@@ -190,10 +190,11 @@ def main() -> None:
     p.add_argument("--best-seeds", type=int, nargs="+", default=[100, 101])
     p.add_argument("--de", action="store_true", help="--best-known: also one DE 200 x 500 run")
     p.add_argument("--verdict", action="store_true", help="per-seed `placement optimize` runs")
+    p.add_argument("--seed-list", type=int, nargs="+", help="--verdict: these seeds")
     p.add_argument("--out", type=Path, default=Path("verdicts.jsonl"), help="--verdict's log")
     args = p.parse_args()
     if args.verdict:
-        verdicts(args.scenes, args.seeds, args.out)
+        verdicts(args.scenes, args.seed_list or list(range(args.seeds)), args.out)
         return
     if args.best_known:
         best_known(args.scenes, args.factor, args.best_seeds, args.de)

@@ -334,3 +334,31 @@ def test_a_scene_given_by_speed_is_told_a_speed():
     assert fix.endswith("fix: speed.duration >= 99.82 s"), fix
     scene = load_scene(ROOT / "benchmarks" / "scenes" / "torch_line_arc_puma.yaml")
     assert _by_speed(scene.speed_law) and not _by_speed(load_scene(PAPER).speed_law)
+
+
+# ---------------------------------------------------------------- a small feasible set
+
+
+def test_a_small_feasible_set_gets_more_samples_until_every_start_has_one():
+    """Where the limits leave a tiny feasible set (a ball holding ~0.4 % of the box), the
+    multistart draws more samples (at most MORE_SAMPLES x as many again) until it has a
+    feasible sample per start; where the set is large it draws exactly the samples asked,
+    and where nothing is feasible it stops at the cap."""
+    from placement.search.multistart import MORE_SAMPLES, run_multistart
+
+    lo, hi = np.zeros(3), np.ones(3)
+    centres = np.array([[0.2, 0.2, 0.2], [0.8, 0.2, 0.5], [0.3, 0.8, 0.7], [0.7, 0.7, 0.2]])
+
+    def balls(x, radius):
+        d = np.linalg.norm(x[:, None, :] - centres[None], axis=-1).min(axis=1)
+        return np.clip(1.0 - d / radius, 0.0, None)
+
+    kw = {"samples": 500, "starts": 8, "sigma": 0.05, "iterations": 3, "seed": 0}
+    small = run_multistart(lambda x: balls(x, 0.06), lo, hi, **kw)
+    assert small.samples > 500 and small.samples <= (1 + MORE_SAMPLES) * 500
+    assert small.feasible_samples >= 8 or small.samples == (1 + MORE_SAMPLES) * 500
+    assert len(small.runs) >= 4, "a start in each ball"
+    large = run_multistart(lambda x: balls(x, 0.4), lo, hi, **kw)
+    assert large.samples == 500 and large.feasible_samples >= 8
+    none = run_multistart(lambda x: np.zeros(len(x)), lo, hi, **kw)
+    assert none.samples == (1 + MORE_SAMPLES) * 500 and none.runs == ()

@@ -8,9 +8,11 @@ and stays there (73-96 % of the best known over ten seeds on the paper scene). T
 search instead:
 
 1. samples the decision box uniformly (``samples`` points, one batched fitness call per
-   chunk), so every basin of a useful size is hit. With a ``screen`` (a cheaper fitness
-   that is never below the real one: the collision-blind fitness of a collision-checked
-   problem) the samples are scored by the screen;
+   chunk), so every basin of a useful size is hit; when fewer than ``starts`` are
+   feasible, up to :data:`MORE_SAMPLES` x ``samples`` more are drawn until enough are.
+   With a ``screen`` (a cheaper fitness that is never below the real one: the
+   collision-blind fitness of a collision-checked problem) the samples are scored by the
+   screen;
 2. keeps the best ``starts`` feasible samples that lie apart from each other
    (:func:`distinct`: a normalized distance of at least ``separation``), one per basin as
    far as the samples tell; with a screen, the candidates are scored by the real fitness
@@ -48,6 +50,11 @@ SEPARATION = 0.1
 """Least distance between two starts, in the box scaled to [0, 1] per gene."""
 CHUNK = 4000
 """Samples scored per fitness call in the sampling stage (memory, progress)."""
+MORE_SAMPLES = 3
+"""When fewer feasible samples than starts are found, up to this many times ``samples``
+are drawn again (in chunks, until there are enough): where the joint accelerations bind
+on most of the box (an S spline at 3.25 s on the paper PUMA: 5 feasible in 20,000), the
+starts would otherwise be the few first found."""
 
 
 @dataclass(frozen=True)
@@ -82,7 +89,7 @@ class MultistartResult:
             the sampling stage, each further generation one iteration of all local
             searches; ``initial_best_x`` is the best sample.
         runs: The local runs, best final fitness first.
-        samples: Samples drawn.
+        samples: Samples drawn (more than asked when too few were feasible).
         feasible_samples: Samples with fitness > 0.
     """
 
@@ -187,6 +194,20 @@ def run_multistart(
         rec.scored(x, f, archive=screen is None)
         xs.append(x)
         fs.append(f)
+    # Stage 1b: a feasible set too small to give every start (accelerations that bind on
+    # most of the box) gets more samples, up to MORE_SAMPLES x as many again, until it does.
+    more = np.random.default_rng([seed, 0x5A3C])  # its own stream: stage 1 is unchanged
+    drawn = samples
+    while (
+        sum(int(np.count_nonzero(f > 0)) for f in fs) < starts
+        and drawn < (1 + MORE_SAMPLES) * samples
+    ):
+        x = more.uniform(lo, hi, (min(CHUNK, (1 + MORE_SAMPLES) * samples - drawn), d))
+        f = checked_fitness(fitness if screen is None else screen, x)
+        rec.scored(x, f, archive=screen is None)
+        xs.append(x)
+        fs.append(f)
+        drawn += len(x)
     x_all, f_all = np.vstack(xs), np.concatenate(fs)
     feasible = int(np.count_nonzero(f_all > 0))
 
@@ -199,7 +220,7 @@ def run_multistart(
     rec.improve(x_all, f_all, 0)
     rec.record(f_all, 0)
     if picks.size == 0:
-        return MultistartResult(rec.result("no_feasible_sample"), (), samples, feasible)
+        return MultistartResult(rec.result("no_feasible_sample"), (), drawn, feasible)
 
     # Stage 3: one CMA-ES per start in the box scaled to [0, 1]; a fixed gene stays put.
     def to_x(z: np.ndarray) -> np.ndarray:
@@ -254,7 +275,7 @@ def run_multistart(
     runs.sort(key=lambda r: -r.fitness)
     capped = any("maxiter" in r.stop for r in runs)
     return MultistartResult(
-        rec.result("max_iterations" if capped else "converged"), tuple(runs), samples, feasible
+        rec.result("max_iterations" if capped else "converged"), tuple(runs), drawn, feasible
     )
 
 
