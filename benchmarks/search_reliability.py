@@ -14,9 +14,11 @@ For scenes that check collisions, the cost of the collision-aware multistart ove
 blind one (same seed, collisions off) is printed too.
 
 The best known value per scene (``benchmarks/best_known.json``) comes from ``--best-known``:
-multistart runs with a 10x budget (200,000 samples, 100 starts, 400 local iterations) over
-two seeds (100, 101) and one DE run of 200 x 500 (seed 100); the largest value found, with
-every run and the command, is stored.
+multistart runs with ``--factor`` x the default samples and starts and twice the local
+iterations over ``--best-seeds`` (and one DE run of 200 x 500 with ``--de``), each through
+the library's workflow (search, validate, fall back): only placements that pass
+``placement validate`` count (the constrained best known, issue 16); every run, the
+command and the earlier unconstrained value (``previous``) are stored.
 
 ``--verdict`` runs the command line, ``placement optimize SCENE --seed S`` with the scene's
 own settings (written to a scratch folder, never in place), for the shipped scenes and the
