@@ -1,6 +1,6 @@
 # An acceleration-bound spline on the paper-dimension PUMA 560: a sealing robot lays an
 # S-shaped bead (about 1.5 m of path, two opposite bends) over a horizontal panel in 3.25 s
-# (0.46 m/s), the tool pointing down with a fixed orientation. The paper's joint
+# (0.48 m/s), the tool pointing down with a fixed orientation. The paper's joint
 # acceleration limits (models/puma560_paper, numeric joint_accel_limits) bind: the
 # kinematic optimum (highest AMMVR under the node checks only) needs more acceleration than
 # the arm has, but placements that pass every check exist (benchmarks/best_known.json).
