@@ -25,7 +25,7 @@ from placement.path.speed_law import ConstantSpeed
 from placement.scene.path_section import path_from_dict
 from placement.scene.result import result_dict
 from placement.scene.scene import load_scene
-from placement.workflow.diagnosis import junctions, problem_junctions
+from placement.workflow.diagnosis import Diagnosis, _by_speed, junctions, problem_junctions
 from placement.workflow.solve import Verdict, solve
 
 from conftest import ROOT
@@ -300,3 +300,65 @@ def test_no_shipped_scene_has_a_junction(path):
     joins = [p.path.curve for p in scene.paths if hasattr(p.path.curve, "joins")]
     if path.stem == "ur5e_dispense":
         assert joins and len(joins[0].joins) >= 4, "the bead has joins to check"
+
+
+# ---------------------------------------------------------------- the benchmark scenes
+
+BENCH = sorted((ROOT / "benchmarks" / "scenes").glob("*.yaml"))
+"""The scenes of issue 16's kinds (docs/search.md, "One verdict: constrained best known")."""
+
+
+@pytest.mark.parametrize("path", BENCH, ids=lambda p: p.stem)
+def test_the_benchmark_scenes_load_and_only_the_unblended_torch_has_a_junction(path):
+    """Each benchmark scene loads from its folder (models by relative path); the torch seam
+    without a blend has exactly its line-arc join, the blended one none; the IRB fillet's
+    two tangent-law joins are found as well (its slow speed is what lets it pass)."""
+    scene = load_scene(path)
+    found = problem_junctions(scene)
+    expected = {"torch_line_arc_puma": 1, "irb2400_fillet_line_arc": 2}.get(path.stem, 0)
+    assert len(found) == expected, [j.message() for j in found]
+    for j in found:
+        assert "blend_mm" in j.message() and j.rate_jump > 1.0
+    assert len(BENCH) >= 4
+
+
+def test_a_scene_given_by_speed_is_told_a_speed():
+    """A constant law given by its speed (``speed: {type: constant, speed: 0.012}``) gets
+    its fix as a speed (the path's length over the slowest duration, rounded down), the
+    same diagnosis by duration as a duration (rounded up)."""
+    by_speed = Diagnosis("joint_acceleration", "m", 0.25, (), 31.31, 99.81, "speed.speed", 0.37566)
+    (fix,) = by_speed.fixes()
+    assert fix.endswith("fix: speed.speed <= 0.003763 m/s"), fix
+    assert 0.37566 / 0.003763 >= 99.81
+    (fix,) = Diagnosis("joint_acceleration", "m", 0.25, (), 31.31, 99.811).fixes()
+    assert fix.endswith("fix: speed.duration >= 99.82 s"), fix
+    scene = load_scene(ROOT / "benchmarks" / "scenes" / "torch_line_arc_puma.yaml")
+    assert _by_speed(scene.speed_law) and not _by_speed(load_scene(PAPER).speed_law)
+
+
+# ---------------------------------------------------------------- a small feasible set
+
+
+def test_a_small_feasible_set_gets_more_samples_until_every_start_has_one():
+    """Where the limits leave a tiny feasible set (a ball holding ~0.4 % of the box), the
+    multistart draws more samples (at most MORE_SAMPLES x as many again) until it has a
+    feasible sample per start; where the set is large it draws exactly the samples asked,
+    and where nothing is feasible it stops at the cap."""
+    from placement.search.multistart import MORE_SAMPLES, run_multistart
+
+    lo, hi = np.zeros(3), np.ones(3)
+    centres = np.array([[0.2, 0.2, 0.2], [0.8, 0.2, 0.5], [0.3, 0.8, 0.7], [0.7, 0.7, 0.2]])
+
+    def balls(x, radius):
+        d = np.linalg.norm(x[:, None, :] - centres[None], axis=-1).min(axis=1)
+        return np.clip(1.0 - d / radius, 0.0, None)
+
+    kw = {"samples": 500, "starts": 8, "sigma": 0.05, "iterations": 3, "seed": 0}
+    small = run_multistart(lambda x: balls(x, 0.06), lo, hi, **kw)
+    assert small.samples > 500 and small.samples <= (1 + MORE_SAMPLES) * 500
+    assert small.feasible_samples >= 8 or small.samples == (1 + MORE_SAMPLES) * 500
+    assert len(small.runs) >= 4, "a start in each ball"
+    large = run_multistart(lambda x: balls(x, 0.4), lo, hi, **kw)
+    assert large.samples == 500 and large.feasible_samples >= 8
+    none = run_multistart(lambda x: np.zeros(len(x)), lo, hi, **kw)
+    assert none.samples == (1 + MORE_SAMPLES) * 500 and none.runs == ()
