@@ -76,8 +76,8 @@ path is checked before the search starts, exit 2 when one cannot be written):
              In place, a placement worse than the stored one (re-scored at write time;
              values within 1e-9 relative are equal) is not written: one line naming
              both values, exit 1, nothing written; --replace writes it anyway.
-  MJCF       <scene stem>.placed.xml next to the written scene: the robot with its base
-             body at the optimal pose.
+  MJCF       <scene stem>.placed.xml next to the written scene: the whole answer (the
+             cell, the robot at its base, the path drawn, a start keyframe at q_start).
   result     results/<output stem>.json (the written scene's stem), or --result PATH
              (--json prints it); it names the scene relative to itself (and absolutely)
              with the digest of its problem.
