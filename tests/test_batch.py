@@ -226,22 +226,27 @@ def test_cli_setup_errors_exit_2_before_any_job(tmp_path, capsys):
 # ---------------------------------------------------------------- reasons, failures, resume
 
 
-def test_infeasible_job_reports_its_reason_in_json_and_result(tmp_path, capsys):
+def test_a_job_too_fast_for_any_placement_reports_the_fix_in_json_and_result(tmp_path, capsys):
+    """A duration no placement can keep (0.05 s for the seam): the search under every
+    limit finds nothing, the one searched again without the speed limits finds the best
+    placement under the other checks, and the row says rejected, why, and the duration to
+    set; the result file says the same."""
     scene = scene_copy(tmp_path, "rush", speed={"type": "constant", "duration": 0.05})
     out = tmp_path / "out"
     argv = ["batch", str(scene), "--seeds", "0", "--out", str(out), "--json"]
     assert cli_main([*argv, "--population", "10", "--generations", "3"]) == 1
     (row,) = json.loads(capsys.readouterr().out)
-    assert row["status"] == "infeasible" and row["feasible"] is False
+    assert row["status"] == "rejected" and row["validated"].startswith("failed: joint_speed")
     assert row["reason"] and "\n" not in row["reason"]
+    assert "fix: speed.duration >=" in row["note"] and "(now 0.05 s)" in row["note"]
     saved = json.loads((out / "rush.ga.seed0.json").read_text())
-    assert saved["feasible"] is False and saved["reason"] == row["reason"]
+    assert saved["validation"]["passed"] is False
     assert row["result"] == str(out / "rush.ga.seed0.json")
     summary = json.loads((out / "summary.json").read_text())
     assert summary == [row]
     with (out / "summary.csv").open() as f:
         (csv_row,) = list(csv.DictReader(f))
-    assert csv_row["status"] == "infeasible" and csv_row["reason"] == row["reason"]
+    assert csv_row["status"] == "rejected" and csv_row["reason"] == row["reason"]
     assert list(csv_row) == list(SUMMARY_FIELDS)
 
 
