@@ -91,24 +91,32 @@ def _cli(*args):
     )
 
 
-def test_batch_errors_are_one_line(tmp_path):
+def test_batch_errors_are_one_line(tmp_path, capsys):
+    """One real process (what a shell sees), then the other mistakes in-process (the same
+    main, without a Python start-up each)."""
+    out = _cli("missing.yaml")
+    assert out.returncode == 2, out.stderr
+    assert out.stderr.startswith("placement: error:") and "Traceback" not in out.stderr
+    assert len(out.stderr.strip().splitlines()) == 1, out.stderr
+    checked = 0
     for args in (
-        ("missing.yaml",),
         (str(PAPER), "--seeds", "a-b"),
         (str(PAPER), "--method", "pso"),
         (str(PAPER), "--scheduler", "tcp://127.0.0.1:9", "--out", str(tmp_path)),
         (str(PAPER), "--scheduler", "foo", "--out", str(tmp_path)),
     ):
-        out = _cli(*args)
-        assert out.returncode == 2, (args, out.stderr)
-        assert out.stderr.startswith("placement: error:") and "Traceback" not in out.stderr
-        assert len(out.stderr.strip().splitlines()) == 1, out.stderr
+        assert cli_main(["batch", *args]) == 2, args
+        err = capsys.readouterr().err
+        assert err.startswith("placement: error:") and "Traceback" not in err, err
+        assert len(err.strip().splitlines()) == 1, err
+        checked += 1
+    assert checked == 4
 
 
 # ---------------------------------------------------------------- the checks before any work
 
 PIPE = ROOT / "scenes" / "pipe_weld_puma560.yaml"
-TINY = {"population": 10, "generations": 3, "evaluator": "batched"}
+TINY = {"population": 10, "generations": 3, "evaluator": "batched", "robust": "none"}
 
 
 def scene_copy(folder, name="weld", src=PIPE, **changes):

@@ -27,7 +27,7 @@ from conftest import ROOT
 PIPE = ROOT / "scenes" / "pipe_weld_puma560.yaml"
 # Jobs of about a second each, so that a batch is still running at its first result.
 SLOW = ("--population", "20", "--generations", "10")
-TINY = {"population": 10, "generations": 3, "evaluator": "batched"}
+TINY = {"population": 10, "generations": 3, "evaluator": "batched", "robust": "none"}
 
 pytestmark = pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc")
 

@@ -86,6 +86,7 @@ def test_best_known_bounds_what_the_paper_scene_stores():
     assert values[0] == pytest.approx(records[0].ammvr, rel=1e-6)  # the stored value holds
 
 
+@pytest.mark.slow  # the same path, smaller: test_quick_table_with_our_settings
 def test_quick_table_has_ten_rows_beside_the_paper(tmp_path, capsys):
     out = tmp_path / "docs" / "paper.md"
     code = main([*QUICK, "--output", str(out)])
