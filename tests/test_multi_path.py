@@ -54,6 +54,7 @@ def _grid(mode, n: int) -> np.ndarray:
     return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(axes))
 
 
+@pytest.mark.slow  # the same path, one candidate: test_the_reference_combines_the_paths
 def test_the_batched_fitness_is_the_minimum_of_the_per_path_evaluations(cell):
     mode = make_mode(cell, "floor", floor=cell.optimizer.floor)
     x = _grid(mode, 5)
