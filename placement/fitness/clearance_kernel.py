@@ -14,33 +14,11 @@ from __future__ import annotations
 
 import numpy as np
 
-try:  # the compiled kernel; without numba the numpy code of Clearance.bound_numpy runs
-    import numba
-except ImportError:  # pragma: no cover - numba is installed where it is available
-    numba = None
+from placement.robot.chain_kernels import mat_mat3, mat_vec3
+from placement.robot.jit import njit, numba
 
 
-def _njit(**options):
-    """numba.njit cached to disk (the first run compiles once), or None without numba."""
-    if numba is None:
-        return lambda f: None
-    return numba.njit(cache=True, **options)
-
-
-@_njit(inline="always")
-def _mv(m, v, out):  # out = m @ v (3 x 3, 3)
-    for i in range(3):
-        out[i] = m[i, 0] * v[0] + m[i, 1] * v[1] + m[i, 2] * v[2]
-
-
-@_njit(inline="always")
-def _mm(a, b, out):  # out = a @ b (3 x 3)
-    for i in range(3):
-        for j in range(3):
-            out[i, j] = a[i, 0] * b[0, j] + a[i, 1] * b[1, j] + a[i, 2] * b[2, j]
-
-
-@_njit()
+@njit()
 def _sdf(kind, size, aabb, x, y, z):  # geom_distance for one local point
     if kind == 0:
         return np.sqrt(x * x + y * y + z * z) - size[0]
@@ -61,7 +39,7 @@ def _sdf(kind, size, aabb, x, y, z):  # geom_distance for one local point
     return outside + min(max(qx, qy, qz), 0.0)
 
 
-@_njit()
+@njit()
 def _bound_rows(
     pos, rot, qm, delta, parent, lpos, lrot, jstart, jkind, jarm, jaxis, janchor, jq0,
     sbody, scentre, sradius, sfacing, smoves, bcentre, bradius, pi, pk,
@@ -95,10 +73,10 @@ def _bound_rows(
             p = parent[i]
             pp = zero if p < 0 else bp[p]
             pr = eye if p < 0 else br[p]
-            _mv(pr, lpos[i], x)
+            mat_vec3(pr, lpos[i], x)
             for d in range(3):
                 x[d] += pp[d]
-            _mm(pr, lrot[i], m)
+            mat_mat3(pr, lrot[i], m)
             for jj in range(jstart[i], jstart[i + 1]):
                 k = jarm[jj]
                 q = jq0[jj]
@@ -106,10 +84,10 @@ def _bound_rows(
                 if k >= 0:
                     q = qm[r, k]
                     w = delta[r, k]
-                _mv(m, janchor[jj], tmp)
+                mat_vec3(m, janchor[jj], tmp)
                 for d in range(3):
                     anc[jj, d] = x[d] + tmp[d]
-                _mv(m, jaxis[jj], tmp)
+                mat_vec3(m, jaxis[jj], tmp)
                 for d in range(3):
                     axw[jj, d] = tmp[d]
                 wid[jj] = w
@@ -127,9 +105,9 @@ def _bound_rows(
                     turn[2, 0] = t * u[0] * u[2] - sn * u[1]
                     turn[2, 1] = t * u[1] * u[2] + sn * u[0]
                     turn[2, 2] = t * u[2] * u[2] + c
-                    _mm(m, turn, m2)
+                    mat_mat3(m, turn, m2)
                     m[:, :] = m2
-                    _mv(m, janchor[jj], tmp)
+                    mat_vec3(m, janchor[jj], tmp)
                     for d in range(3):
                         x[d] = anc[jj, d] - tmp[d]
                 else:  # slide
@@ -139,7 +117,7 @@ def _bound_rows(
             br[i] = m
         for s in range(ns):
             b = sbody[s]
-            _mv(br[b], scentre[s], c3)
+            mat_vec3(br[b], scentre[s], c3)
             for d in range(3):
                 c3[d] += bp[b, d]
             moved = 0.0
@@ -175,7 +153,7 @@ def _bound_rows(
                     g += (cen[s, d] - base_pt[e, d]) * base_n[e, d]
                 if g < best:
                     best = g
-            _mv(rot[r], cen[s], wpt)
+            mat_vec3(rot[r], cen[s], wpt)
             for d in range(3):
                 wpt[d] += pos[r, d]
             for e in range(len(plane_pt)):

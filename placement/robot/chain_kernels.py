@@ -46,13 +46,13 @@ class ChainOps(NamedTuple):
 
 
 @njit(inline="always")
-def _mv(m, v, out):  # out = m @ v (3 x 3, 3)
+def mat_vec3(m, v, out):  # out = m @ v (3 x 3, 3)
     for i in range(3):
         out[i] = m[i, 0] * v[0] + m[i, 1] * v[1] + m[i, 2] * v[2]
 
 
 @njit(inline="always")
-def _mm(a, b, out):  # out = a @ b (3 x 3)
+def mat_mat3(a, b, out):  # out = a @ b (3 x 3)
     for i in range(3):
         for j in range(3):
             out[i, j] = a[i, 0] * b[0, j] + a[i, 1] * b[1, j] + a[i, 2] * b[2, j]
@@ -85,10 +85,10 @@ def fk_row(q, bpos, brot, ops, pos, rot, jac, with_jac, work):
     col = 0
     for s in range(len(kind)):
         if kind[s] == FIXED:
-            _mv(r, vec[s], tmp)
+            mat_vec3(r, vec[s], tmp)
             for i in range(3):
                 p[i] += tmp[i]
-            _mm(r, mat[s], tr)
+            mat_mat3(r, mat[s], tr)
             _copy33(tr, r)
             continue
         i_q = joint[s]
@@ -108,11 +108,11 @@ def fk_row(q, bpos, brot, ops, pos, rot, jac, with_jac, work):
                 r[i, b] = c * cb - sn * ca
             continue
         # GENERAL: about the anchor, p' = a + R R_j (-a) with R_j by Rodrigues.
-        _mv(r, vec[s], tmp)
+        mat_vec3(r, vec[s], tmp)
         aw0, aw1, aw2 = p[0] + tmp[0], p[1] + tmp[1], p[2] + tmp[2]
         if with_jac:
             anchors[col, 0], anchors[col, 1], anchors[col, 2] = aw0, aw1, aw2
-            _mv(r, axis[s], tmp)
+            mat_vec3(r, axis[s], tmp)
             for i in range(3):
                 jac[3 + i, col] = tmp[i]
             col += 1
@@ -122,17 +122,17 @@ def fk_row(q, bpos, brot, ops, pos, rot, jac, with_jac, work):
             for j in range(3):
                 k2 = km[i, 0] * km[0, j] + km[i, 1] * km[1, j] + km[i, 2] * km[2, j]
                 rj[i, j] = (1.0 if i == j else 0.0) + sn * km[i, j] + (1.0 - c) * k2
-        _mm(r, rj, tr)
+        mat_mat3(r, rj, tr)
         _copy33(tr, r)
         for i in range(3):
             tmp[i] = -vec[s, i]
         p[0] = aw0 + tr[0, 0] * tmp[0] + tr[0, 1] * tmp[1] + tr[0, 2] * tmp[2]
         p[1] = aw1 + tr[1, 0] * tmp[0] + tr[1, 1] * tmp[1] + tr[1, 2] * tmp[2]
         p[2] = aw2 + tr[2, 0] * tmp[0] + tr[2, 1] * tmp[1] + tr[2, 2] * tmp[2]
-    _mv(r, site_pos, tmp)
+    mat_vec3(r, site_pos, tmp)
     for i in range(3):
         pos[i] = p[i] + tmp[i]
-    _mm(r, site_rot, rot)
+    mat_mat3(r, site_rot, rot)
     if with_jac:
         for j in range(col):
             z0, z1, z2 = jac[3, j], jac[4, j], jac[5, j]
