@@ -26,6 +26,24 @@ from placement.robot.jit import njit
 
 
 @njit(inline="always")
+def _pivot(m, col, width):
+    """Partial pivoting: swaps into row ``col`` the row at or below it with the largest
+    |m[r, col]| (over the first ``width`` columns); False where that pivot is 0 or not
+    finite."""
+    piv, best = col, abs(m[col, col])
+    for r in range(col + 1, m.shape[0]):
+        v = abs(m[r, col])
+        if v > best:
+            piv, best = r, v
+    if best == 0.0 or not np.isfinite(best):
+        return False
+    if piv != col:
+        for j in range(width):
+            m[col, j], m[piv, j] = m[piv, j], m[col, j]
+    return True
+
+
+@njit(inline="always")
 def _inverse(a, out, work):
     """out = a^-1 (n x n) by Gauss-Jordan with partial pivoting; NaN where a pivot is 0
     (numpy's inv raises there, and the evaluator's fallback writes NaN)."""
@@ -36,19 +54,11 @@ def _inverse(a, out, work):
             m[i, j] = a[i, j]
             m[i, n + j] = 1.0 if i == j else 0.0
     for col in range(n):
-        piv, best = col, abs(m[col, col])
-        for r in range(col + 1, n):
-            v = abs(m[r, col])
-            if v > best:
-                piv, best = r, v
-        if best == 0.0 or not np.isfinite(best):
+        if not _pivot(m, col, 2 * n):
             for i in range(n):
                 for j in range(n):
                     out[i, j] = np.nan
             return False
-        if piv != col:
-            for j in range(2 * n):
-                m[col, j], m[piv, j] = m[piv, j], m[col, j]
         inv_p = 1.0 / m[col, col]
         for j in range(2 * n):
             m[col, j] *= inv_p
@@ -75,16 +85,8 @@ def _solve(a, b, out, work):
             m[i, j] = a[i, j]
         m[i, n] = b[i]
     for col in range(n):
-        piv, best = col, abs(m[col, col])
-        for r in range(col + 1, n):
-            v = abs(m[r, col])
-            if v > best:
-                piv, best = r, v
-        if best == 0.0 or not np.isfinite(best):
+        if not _pivot(m, col, n + 1):
             return False
-        if piv != col:
-            for j in range(n + 1):
-                m[col, j], m[piv, j] = m[piv, j], m[col, j]
         for r in range(col + 1, n):
             f = m[r, col] / m[col, col]
             if f != 0.0:
