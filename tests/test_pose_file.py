@@ -265,3 +265,32 @@ def test_paths_entries_take_pose_files_and_the_digest_covers_them(tmp_path):
     assert scene_digest(load_scene(src)) == before  # the same bytes: the same digest
     write_csv(tmp_path / "a" / "arc.csv", ["x", "y", "z"], pts + np.array([0.0, 0.0, 0.001]))
     assert scene_digest(load_scene(src)) != before
+
+
+def test_a_pose_speed_law_round_trips_through_the_scene_s_speed_reader(tmp_path):
+    """``PoseSpeed.to_dict`` wrote ``{type: poses, speeds}``, which the ``speed:`` reader
+    refused (no such type, and no arc lengths): now the mapping reads back into the same
+    law, in a scene too, and a mapping for another path length is a one-line error."""
+    from placement.scene.speed_section import speed_law_from_dict
+
+    law = PoseSpeed([0.0, 0.1, 0.25, 0.3], [0.05, 0.08, 0.06, 0.04])
+    back = speed_law_from_dict(law.to_dict(), "speed")
+    assert isinstance(back, PoseSpeed) and back.to_dict() == law.to_dict()
+    s = np.linspace(0.0, 0.3, 31)
+    np.testing.assert_array_equal(back.time(s, 0.3), law.time(s, 0.3))
+    with pytest.raises(SceneError, match=r"^speed\.s: must be >= 2 arc lengths"):
+        speed_law_from_dict({"type": "poses", "s": [0.0, 0.1], "speeds": [0.1]}, "speed")
+    # In a scene: the arm6 path's law replaced by the pose law over its length.
+    raw = yaml.safe_load(ARM6.read_text())
+    raw["robot"]["model"] = str(ARM6.parent / raw["robot"]["model"])
+    (tmp_path / "probe.yaml").write_text(yaml.safe_dump(raw))
+    length = load_scene(tmp_path / "probe.yaml").path.length
+    raw["speed"] = PoseSpeed([0.0, length / 2, length], [0.05, 0.08, 0.05]).to_dict()
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(raw))
+    scene = load_scene(tmp_path / "s.yaml")
+    assert isinstance(scene.speed_law, PoseSpeed)
+    assert scene.speed_law.to_dict() == raw["speed"]
+    raw["speed"]["s"] = [0.0, length / 2, 2 * length]
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(raw))
+    with pytest.raises(SceneError, match=r"speed\.s: ends at .* not at the path's length"):
+        load_scene(tmp_path / "s.yaml")

@@ -367,7 +367,9 @@ class PoseSpeed(SpeedLaw):
         return _out(np.clip(x, self.key_s[i], self.key_s[i + 1]))
 
     def to_dict(self) -> dict[str, object]:
-        return {"type": "poses", "speeds": self.speeds.tolist()}
+        """``{type: poses, s: [...], speeds: [...]}``: the arc lengths [m] and the speeds
+        [m/s], which the scene's ``speed:`` reader turns back into this law."""
+        return {"type": "poses", "s": self.key_s.tolist(), "speeds": self.speeds.tolist()}
 
 
 @dataclass(frozen=True)

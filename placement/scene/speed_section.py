@@ -7,6 +7,7 @@ Schema (YAML), also accepted as ``path.speed_law``::
     speed: {type: trapezoidal, duration: 6.0, accel_fraction: 0.2}
     speed: {type: time_optimal}                       # as fast as the limits allow
     speed: {type: time_optimal, max_speed_mm_s: 200, rest: true}
+    speed: {type: poses, s: [0, 0.1, 0.3], speeds: [0.1, 0.2, 0.1]}   # [m], [m/s]
 
 ``constant`` takes exactly one of ``duration`` [s] and ``speed`` [m/s]; the paper's s(t) = t
 is ``speed: 1.0``. ``trapezoidal`` accelerates uniformly over ``accel_fraction * duration``
@@ -18,10 +19,13 @@ placement's spline within the joint speed, acceleration and torque limits, by to
 (default false: the end speeds are free within the limits, as the constant law's). Its
 timing depends on the placement, so the scene holds a marker law that the search scores
 without the joint-speed check and that ``evaluate``, ``validate`` and ``render`` time for
-the placement at hand. All numbers must be > 0; over the scene's path the traversal must take
-from :data:`MIN_DURATION` to :data:`MAX_DURATION` (1 ms to 1 h: the replay of ``placement
-validate`` samples every millisecond), and accel_fraction must be at least
-:data:`MIN_ACCEL_FRACTION`. Unknown keys are errors (with a ``did you mean`` hint). Errors
+the placement at hand. ``poses`` is the law of a pose file's speed column
+(:class:`placement.path.pose_file.PoseSpeed`, what its ``to_dict`` writes): the speeds
+[m/s] at the arc lengths ``s`` [m] (from 0 to the path's length, strictly increasing),
+s_dot^2 linear in s between them. All numbers must be > 0; over the scene's path the
+traversal must take from :data:`MIN_DURATION` to :data:`MAX_DURATION` (1 ms to 1 h: the
+replay of ``placement validate`` samples every millisecond), and accel_fraction must be at
+least :data:`MIN_ACCEL_FRACTION`. Unknown keys are errors (with a ``did you mean`` hint). Errors
 read ``speed.duration: <what is wrong>; fix: <what to do>``. The laws and their math are in
 :mod:`placement.path.speed_law`; :meth:`SpeedLaw.to_dict` writes the mapping back.
 """
@@ -31,7 +35,10 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
+import numpy as np
+
 from placement.fitness.time_optimal import TimeOptimalSpeed
+from placement.path.pose_file import PoseSpeed
 from placement.path.speed_law import ConstantSpeed, SpeedLaw, Trapezoidal
 from placement.scene.fields import Fields, bound_text
 
@@ -61,6 +68,7 @@ _FIELDS = {
     "constant": ("duration", "speed"),
     "trapezoidal": ("duration", "accel_fraction"),
     "time_optimal": ("max_speed", "max_speed_mm_s", "rest"),
+    "poses": ("s", "speeds"),
 }
 
 
@@ -83,6 +91,16 @@ def speed_law_from_fields(f: Fields) -> SpeedLaw:
             fix="give the largest path speed, e.g. max_speed_mm_s: 200",
         )
         return f.construct(TimeOptimalSpeed, top, rest=f.boolean("rest", False))
+    if kind == "poses":
+        s, v = f.array("s", (-1,)), f.array("speeds", (-1,))
+        if len(s) != len(v) or len(s) < 2 or s[0] != 0.0 or np.any(np.diff(s) <= 0.0):
+            f.fail(
+                "s",
+                f"must be >= 2 arc lengths from 0, strictly increasing, one per speed "
+                f"({len(v)} speeds), got {len(s)}",
+                "give e.g. {type: poses, s: [0, 0.1, 0.3], speeds: [0.1, 0.2, 0.1]}",
+            )
+        return f.construct(PoseSpeed, s, v)
     if kind == "constant":
         given = [k for k in ("duration", "speed") if k in f.data]
         if len(given) != 1:
@@ -130,6 +148,12 @@ def check_timing(f: Fields, law: SpeedLaw | None, length: float) -> None:
     """
     if law is None or (isinstance(law, TimeOptimalSpeed) and not law.resolved):
         return  # timed per placement
+    if isinstance(law, PoseSpeed) and abs(law.key_s[-1] - length) > 1e-9 * max(length, 1.0):
+        f.fail(
+            "s",
+            f"ends at {law.key_s[-1]:.9g} m, not at the path's length {length:.9g} m",
+            "give the arc lengths of the path's poses, the last one its length",
+        )
     duration = law.duration(length)
     if MIN_DURATION <= duration <= MAX_DURATION:
         return
