@@ -388,3 +388,117 @@ def test_a_result_file_round_trips_through_the_library(two_scenes, tmp_path):
     np.testing.assert_array_equal(p.base.pos, res.best.stored.pos)
     with pytest.raises(PlacementError, match="expected an OptimizationResult or a dict"):
         placement.save_result(tmp_path / "x.json", 3)
+
+
+# --- every file the scene reads is an input (meshes, pose files, URDF meshes) ------------
+
+TETRA_OBJ = "v 0 0 0\nv 0.02 0 0\nv 0 0.02 0\nv 0 0 0.02\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
+ARM6 = ROOT / "tests" / "data" / "arm6.urdf"
+
+
+def poses_and_mesh_scene(folder: Path, many: bool = False) -> Path:
+    """The cutting scene in ``folder`` with its contour given as a pose file (``seam.csv``,
+    in ``paths: [..., ...]`` when ``many``) and a mesh fixture (``block.stl``) far away."""
+    scene = load_scene(cut_copy(folder, "probe.yaml"))
+    s = np.linspace(0.0, scene.path.length, 40)
+    pos, quat = scene.path.pose(s)
+    rows = [",".join(f"{v:.12g}" for v in r) for r in np.hstack([pos, quat])]
+    (folder / "seam.csv").write_text("x,y,z,qw,qx,qy,qz\n" + "\n".join(rows) + "\n")
+    shutil.copy(ROOT / "models" / "cells" / "riser_block.stl", folder / "block.stl")
+    raw = yaml.safe_load((folder / "probe.yaml").read_text())
+    raw.pop("history", None)
+    raw["path"] = {"poses": {"file": "seam.csv"}}
+    if many:
+        raw["paths"] = [
+            {"name": "a", **raw.pop("path")},
+            {"name": "b", "poses": {"file": "seam.csv"}},
+        ]
+    raw["workcell"] = {"meshes": [{"file": "block.stl", "pos": [-1.5, 0.8, 0.0], "scale": 0.001}]}
+    out = folder / "s.yaml"
+    out.write_text(yaml.safe_dump(raw, sort_keys=False))
+    return out
+
+
+@pytest.mark.parametrize(
+    ("flag", "target", "role"),
+    [
+        ("--output", "seam.csv", "the scene's path.poses.file"),
+        ("--result", "seam.csv", "the scene's path.poses.file"),
+        ("--result", "block.stl", "the scene's workcell.meshes[0].file"),
+        ("--output", "block.stl", "the scene's workcell.meshes[0].file"),
+    ],
+    ids=["output-is-poses", "result-is-poses", "result-is-mesh", "output-is-mesh"],
+)
+def test_an_output_over_a_pose_file_or_a_mesh_fixture_is_refused(
+    tmp_path, capsys, monkeypatch, flag, target, role
+):
+    """`optimize s.yaml --result seam.csv` overwrote the scene's pose file with JSON (the
+    check listed only the scene and its two models): now exit 2, one line, nothing
+    written."""
+    scene = poses_and_mesh_scene(tmp_path)
+    monkeypatch.chdir(tmp_path)
+    before = snapshot(tmp_path)
+    code, out, err = run(["optimize", scene, flag, target, *FAST], capsys)
+    line = one_line(err)
+    assert code == 2 and out == ""
+    assert line.startswith(f"placement: error: {flag}: {target} is also {role} (")
+    assert snapshot(tmp_path) == before
+
+
+def test_every_file_a_scene_reads_is_an_input_and_in_its_digest(tmp_path):
+    """The inputs list every file read: ``paths[i]`` pose files, mesh fixtures, a URDF's
+    ``package://`` meshes, an MJCF's includes and meshes; each one's bytes change the
+    digest (the mesh bytes were left out of it before), and none can be written over."""
+    from placement.scene.digest import scene_digest
+    from placement.scene.inputs import model_files, scene_inputs
+
+    scene_file = poses_and_mesh_scene(tmp_path / "a", many=True)
+    scene = load_scene(scene_file)
+    inputs = scene_inputs(scene)
+    folder = tmp_path / "a"
+    assert inputs["the scene's paths[0].poses.file"] == folder / "seam.csv"
+    assert inputs["the scene's paths[1].poses.file"] == folder / "seam.csv"
+    assert inputs["the scene's workcell.meshes[0].file"] == folder / "block.stl"
+    for name in ("block.stl", "seam.csv"):
+        before = scene_digest(scene)
+        with pytest.raises(OutputError, match=rf"result: .*{name} is also the scene's "):
+            write_outputs(scene, None, tmp_path / "a" / "out.yaml", folder / name)
+        data = (folder / name).read_bytes()
+        (folder / name).write_bytes(data + b"\n")  # a changed mesh / pose file
+        assert scene_digest(load_scene(scene_file)) != before
+        (folder / name).write_bytes(data)
+        assert scene_digest(load_scene(scene_file)) == before
+    # A URDF robot whose link1 is a package:// mesh: the mesh is an input and in the digest.
+    pkg = tmp_path / "ws" / "mydesc"
+    (pkg / "meshes").mkdir(parents=True)
+    (pkg / "meshes" / "tetra.obj").write_text(TETRA_OBJ)
+    urdf = pkg / "urdf" / "arm.urdf"
+    urdf.parent.mkdir()
+    geometry = '<cylinder radius="0.05" length="0.12"/>'
+    assert ARM6.read_text().count(geometry) == 1
+    mesh = '<mesh filename="package://mydesc/meshes/tetra.obj"/>'
+    urdf.write_text(ARM6.read_text().replace(geometry, mesh))
+    raw = yaml.safe_load((ROOT / "tests" / "data" / "arm6_scene.yaml").read_text())
+    raw["robot"]["model"] = str(urdf)
+    (tmp_path / "u.yaml").write_text(yaml.safe_dump(raw))
+    urdf_scene = load_scene(tmp_path / "u.yaml")
+    found = {p: r for r, p in scene_inputs(urdf_scene).items()}
+    obj = pkg / "meshes" / "tetra.obj"
+    assert found[obj] == "the scene's robot.model (its file ../meshes/tetra.obj)"
+    before = scene_digest(urdf_scene)
+    obj.write_text(TETRA_OBJ.replace("0.02 0 0", "0.03 0 0"))
+    assert scene_digest(load_scene(tmp_path / "u.yaml")) != before
+    with pytest.raises(OutputError, match=r"output: .*tetra\.obj is also the scene's robot"):
+        write_outputs(urdf_scene, None, obj, tmp_path / "r.json")
+    # An MJCF: its includes (from the main file's folder) and meshdir meshes.
+    (tmp_path / "m" / "parts").mkdir(parents=True)
+    (tmp_path / "m" / "parts" / "tetra.obj").write_text(TETRA_OBJ)
+    (tmp_path / "m" / "assets.xml").write_text(
+        '<mujoco><asset><mesh name="t" file="tetra.obj"/></asset></mujoco>'
+    )
+    (tmp_path / "m" / "top.xml").write_text(
+        '<mujoco><compiler meshdir="parts"/><include file="assets.xml"/>'
+        '<worldbody><geom type="mesh" mesh="t"/></worldbody></mujoco>'
+    )
+    files = model_files(tmp_path / "m" / "top.xml")
+    assert files == [tmp_path / "m" / n for n in ("top.xml", "assets.xml", "parts/tetra.obj")]

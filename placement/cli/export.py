@@ -12,9 +12,9 @@ from __future__ import annotations
 
 import argparse
 
-from placement.cli.sources import load_source, source_placements
+from placement.cli.sources import load_source, refuse_input_clashes, source_placements
 from placement.errors import ArgumentError, UsageError
-from placement.files import check_output_file, refuse_clashes
+from placement.files import check_output_file
 
 
 def cmd_export(args: argparse.Namespace) -> int:
@@ -27,10 +27,7 @@ def cmd_export(args: argparse.Namespace) -> int:
         raise UsageError(f"-o: {exc.problem}; fix: {exc.fix}") from None
     check_output_file(args.output, "-o")
     main, scene = load_source(args.source, "export", force=args.force)
-    refuse_clashes(
-        {"-o": args.output},
-        {"the source": main.file, "the scene": scene.file, "the robot": scene.robot.model_path},
-    )
+    refuse_input_clashes({"-o": args.output}, main, scene)
     placements = source_placements(main, scene)
     try:
         path, what = export(

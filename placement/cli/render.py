@@ -23,7 +23,12 @@ from typing import Any
 import numpy as np
 
 from placement.cli.progress import Progress
-from placement.cli.sources import initial_source, load_source, source_placements
+from placement.cli.sources import (
+    initial_source,
+    load_source,
+    refuse_input_clashes,
+    source_placements,
+)
 from placement.errors import ArgumentError, PlacementError, UsageError
 from placement.files import check_output_file
 
@@ -91,6 +96,10 @@ def cmd_render(args: argparse.Namespace) -> int:
     if args.poster is not None:
         check_output_file(args.poster, "--poster")
     main, scene = load_source(args.source, "render", force=args.force)
+    written = {} if args.no_video else {"-o": out}
+    refuse_input_clashes(
+        written | ({} if args.poster is None else {"--poster": args.poster}), main, scene
+    )
     sources = [main]
     if args.compare is not None:
         if args.compare == "initial":

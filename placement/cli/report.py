@@ -15,7 +15,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from placement.cli.sources import load_source, source_placements
+from placement.cli.sources import load_source, refuse_input_clashes, source_placements
 from placement.errors import UsageError
 from placement.files import check_output_file
 
@@ -53,8 +53,7 @@ def cmd_report(args: argparse.Namespace) -> int:
     if args.jobs:
         raise UsageError("--jobs: for a batch folder; fix: drop it, or give the folder")
     main, scene = load_source(args.source, "report", force=args.force)
-    if out.resolve() in (main.file.resolve(), scene.file.resolve()):
-        raise UsageError(f"-o: {out} is the input; fix: give the report another name")
+    refuse_input_clashes({"-o": out}, main, scene)
     write_placement_report(
         out,
         scene=scene,

@@ -33,6 +33,24 @@ class Source:
     file: Path
 
 
+def refuse_input_clashes(outputs: dict[str, str | Path], main: Source, scene: Any) -> None:
+    """Refuses an output of a command over its source or any file the scene reads
+    (:func:`placement.scene.inputs.scene_inputs`: models, meshes, pose files ...).
+
+    Args:
+        outputs: The files the command writes, by flag (``-o``).
+        main: The source read (a result or the scene).
+        scene: Its scene.
+
+    Raises:
+        OutputError: ``<flag>: <path> is also <role> (<path>)``, with the fix.
+    """
+    from placement.files import refuse_clashes
+    from placement.scene.inputs import scene_inputs
+
+    refuse_clashes(outputs, {"the source": main.file, **scene_inputs(scene)})
+
+
 def warn(message: str) -> None:
     """One warning line on stderr."""
     print(f"placement: warning: {message}", file=sys.stderr)

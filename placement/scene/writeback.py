@@ -11,7 +11,8 @@ final one, renamed over it only once all three are written and checked):
 3. the result file (:mod:`placement.scene.result`).
 
 :func:`check_write_back` refuses, before any work, an output that names an input of the
-run (the scene, when not written in place, its robot or cell model) or another output,
+run (the scene, when not written in place, or any file it reads:
+:func:`placement.scene.inputs.scene_inputs`) or another output,
 and a read-only file unless forced. The read-modify-write holds the scene's lock
 (:func:`placement.lock.file_lock`).
 """
@@ -28,6 +29,7 @@ from placement.files import atomic_path, check_output_file, refuse_clashes, writ
 from placement.fitness.evaluation import evaluate
 from placement.lock import LOCK_WAIT, file_lock
 from placement.scene.digest import scene_digest
+from placement.scene.inputs import SCENE_ROLE, scene_inputs
 from placement.scene.placed_mjcf import check_placed_mjcf, placed_mjcf, placed_mjcf_path
 from placement.scene.result import result_dict, result_text
 from placement.scene.scene import Scene, scene_from_dict
@@ -154,10 +156,11 @@ def check_write_back(
 ) -> tuple[Path, Path, Path]:
     """Checks, before the work, that the write-back of ``scene`` may write its files.
 
-    The written scene ``out`` may be the scene file itself (in place) but no other input:
-    not the robot's or the cell's model; the placed MJCF and the result file may name no
-    input at all; no two of the three outputs may be one file (a symbolic link counts as
-    its target). Each must be writable (:func:`placement.files.check_output_file`); an
+    The written scene ``out`` may be the scene file itself (in place) but no other input
+    (:func:`~placement.scene.inputs.scene_inputs`: the models, the files they include and
+    their meshes, the mesh fixtures, the pose files); the placed MJCF and the result file
+    may name no input at all; no two of the three outputs may be one file (a symbolic link
+    counts as its target). Each must be writable (:func:`placement.files.check_output_file`); an
     existing read-only one is refused unless ``force``.
 
     Args:
@@ -174,12 +177,9 @@ def check_write_back(
     """
     out, result = Path(out), Path(result)
     mjcf = placed_mjcf_path(written_path(out))  # beside the file written (a link's target)
-    models = {"robot.model": scene.robot.model_path}
-    if scene.workcell.model is not None:
-        models["workcell.model"] = Path(scene.workcell.model)
-    inputs = {"the scene": scene.file, **{f"the scene's {k}": v for k, v in models.items()}}
+    inputs = scene_inputs(scene)  # every file the scene reads, meshes and pose files too
     outputs = {"output": out, "placed MJCF": mjcf, "result": result}
-    allowed = {("output", "the scene")}  # in place
+    allowed = {("output", SCENE_ROLE)}  # in place
     refuse_clashes(outputs, inputs, allowed=allowed)
     for path, what in ((out, "output"), (mjcf, "placed MJCF"), (result, "result")):
         check_output_file(path, what, force=force, force_name="force=True")
