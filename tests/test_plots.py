@@ -281,3 +281,30 @@ def test_cli_plot_scene_and_result(result, tmp_path, capsys):
     assert {p.name for p in (tmp_path / "r").glob("*.png")} == EXPECTED
     assert main(["plot", str(tmp_path / "missing.json")]) == 2
     assert "not found" in capsys.readouterr().err
+
+
+def test_a_replaced_figure_keeps_its_mode_and_a_new_one_gets_the_umask_s(tmp_path):
+    """The figure writer chmod-ed every PNG to the umask's default after atomic_path had
+    given it the replaced file's mode (a 0640 figure became 0644): now it keeps it."""
+    import os
+    import stat
+
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure(figsize=(1, 1))
+    try:
+        old = tmp_path / "old.png"
+        old.write_bytes(b"not yet a png")
+        old.chmod(0o640)
+        plots._save(fig, old)
+        assert stat.S_IMODE(old.stat().st_mode) == 0o640
+        assert old.read_bytes().startswith(b"\x89PNG")
+        mask = os.umask(0o022)
+        try:
+            plots._save(fig, tmp_path / "new.png")
+        finally:
+            os.umask(mask)
+        assert stat.S_IMODE((tmp_path / "new.png").stat().st_mode) == 0o644
+        assert sorted(p.name for p in tmp_path.iterdir()) == ["new.png", "old.png"]
+    finally:
+        plt.close(fig)

@@ -502,3 +502,51 @@ def test_every_file_a_scene_reads_is_an_input_and_in_its_digest(tmp_path):
     )
     files = model_files(tmp_path / "m" / "top.xml")
     assert files == [tmp_path / "m" / n for n in ("top.xml", "assets.xml", "parts/tetra.obj")]
+
+
+# --- an interrupted write leaves the old files -------------------------------------------
+
+
+def test_an_exception_mid_write_leaves_the_old_scene_result_and_mjcf(tmp_path, monkeypatch):
+    """A write-back that dies half-way through the scene's text, or while serialising the
+    result, and a result file whose write dies half-way: the old scene, placed MJCF and
+    result files are there byte for byte, and no temporary file is left behind."""
+    from placement.scene import result as result_module
+    from placement.scene import writeback
+
+    scene = load_scene(cut_copy(tmp_path))
+    res = placement.optimize(scene, **TINY)
+    first = write_outputs(scene, res, scene.file, tmp_path / "r.json", replace=True)
+    assert first.refused is None and len(first.files) == 3
+    before = snapshot(tmp_path)
+    assert len(before) == 3  # the scene, its placed MJCF, the result: nothing else
+
+    def half_then_die(tmp: Path, text: str, final: Path) -> None:
+        tmp.write_text(text[: len(text) // 2], encoding="utf-8")
+        raise RuntimeError("killed mid-write")
+
+    def no_result_text(payload: dict) -> str:
+        raise RuntimeError("killed mid-serialisation")
+
+    scene = load_scene(scene.file)
+    for name, fake in (("_write", half_then_die), ("result_text", no_result_text)):
+        with monkeypatch.context() as m:
+            m.setattr(writeback, name, fake)
+            with pytest.raises(RuntimeError, match="killed mid-"):
+                write_outputs(scene, res, scene.file, tmp_path / "r.json", replace=True)
+        assert snapshot(tmp_path) == before, name
+    # save_result: the text written half, then the write fails.
+    real = Path.write_text
+
+    def half_write_text(self: Path, text: str, *args, **kwargs) -> int:
+        real(self, text[: len(text) // 2], *args, **kwargs)
+        raise OSError(28, "No space left on device")
+
+    with monkeypatch.context() as m:
+        m.setattr(Path, "write_text", half_write_text)
+        with pytest.raises(OutputError, match=r"r\.json: cannot write: No space left"):
+            result_module.save_result(tmp_path / "r.json", res)
+    assert snapshot(tmp_path) == before
+    # The same calls unpatched do write (the failures above were the faults, not the data).
+    placement.save_result(tmp_path / "r.json", res)
+    assert json.loads((tmp_path / "r.json").read_text())["scene"] == "cut.yaml"

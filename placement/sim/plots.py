@@ -26,7 +26,6 @@ file                              content                                     pa
 
 from __future__ import annotations
 
-import os
 import re
 from collections.abc import Mapping
 from pathlib import Path
@@ -55,11 +54,8 @@ def slug(label: str) -> str:
 
 
 def _save(fig: Figure, path: Path) -> Path:
-    with atomic_path(path, suffix=".png") as tmp:
+    with atomic_path(path, suffix=".png") as tmp:  # the replaced file's mode, or the umask's
         fig.savefig(tmp, dpi=DPI)
-        mask = os.umask(0)  # mkstemp made the file 0600: give it the usual permissions
-        os.umask(mask)
-        os.chmod(tmp, 0o666 & ~mask)
     return path
 
 

@@ -255,13 +255,6 @@ def _check_captions(captions: Any, count: int) -> list[str] | None:
 # ------------------------------------------------------------------------------ rendering
 
 
-def _umask_permissions(path: Path) -> None:
-    """Gives a finished temporary file the usual permissions (mkstemp makes it 0600)."""
-    mask = os.umask(0)
-    os.umask(mask)
-    os.chmod(path, 0o666 & ~mask)
-
-
 def make_renderer(
     model: mujoco.MjModel, width: int, height: int, quality: str = "standard"
 ) -> mujoco.Renderer:
@@ -752,7 +745,6 @@ def render_video(
         for image in frames:
             w.add_image(image)
         w.close()
-        _umask_permissions(tmp)
     return out
 
 
@@ -849,8 +841,7 @@ def render_stills(
         for at, out in checked:
             image = stage.frame(float(at) * stage.duration)
             with atomic_path(out, suffix=".png") as tmp:
-                mediapy.write_image(tmp, image)
-                _umask_permissions(tmp)
+                mediapy.write_image(tmp, image)  # the mode atomic_path gave tmp is kept
             written.append(out)
     finally:
         stage.close()
