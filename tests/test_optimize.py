@@ -1,6 +1,7 @@
 """The optimize layer: base modes, the search, write-back, the placed MJCF and the CLI.
 
-Small budgets and the serial evaluator keep the whole file well under a minute.
+Small budgets and the batched evaluator (its kernels cached; the serial one is the
+reference where a test compares the two) keep the whole file well under a minute.
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ from placement.search.base_modes import FloorBase, FreeBase, inside_polygon, mak
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "scenes" / "paper_puma560.yaml"
 MODEL = ROOT / "models" / "puma560_paper" / "puma560.xml"
-SMALL = ["--method", "ga", "--population", "40", "--generations", "5", "--evaluator", "serial"]
+SMALL = ["--method", "ga", "--population", "40", "--generations", "5", "--evaluator", "batched"]
 FLOOR = {"height": 0.0, "region": {"box": {"x": [-1.5, 1.5], "y": [-1.5, 1.5]}}}
 
 
@@ -80,17 +81,17 @@ def written(tmp_path_factory):
 
 
 def test_ga_is_deterministic_per_seed(paper):
-    a = optimize(paper, method="ga", population=16, generations=4, seed=3, evaluator="serial")
-    b = optimize(paper, method="ga", population=16, generations=4, seed=3, evaluator="serial")
+    a = optimize(paper, method="ga", population=16, generations=4, seed=3, evaluator="batched")
+    b = optimize(paper, method="ga", population=16, generations=4, seed=3, evaluator="batched")
     da, db = strip_volatile(result_dict(a)), strip_volatile(result_dict(b))
     assert json.dumps(da) == json.dumps(db)
-    c = optimize(paper, method="ga", population=16, generations=4, seed=4, evaluator="serial")
+    c = optimize(paper, method="ga", population=16, generations=4, seed=4, evaluator="batched")
     assert json.dumps(strip_volatile(result_dict(c))) != json.dumps(da)
 
 
 def test_result_dict_matches_the_schema(paper):
     # Seed 2 finds a feasible start in this tiny budget (about 1% of q_s are feasible).
-    r = optimize(paper, method="ga", population=16, generations=4, seed=2, evaluator="serial")
+    r = optimize(paper, method="ga", population=16, generations=4, seed=2, evaluator="batched")
     d = result_dict(r)
     expected = {
         "scene", "scene_name", "method", "seed", "mode", "evaluator", "feasible", "ammvr",
@@ -105,7 +106,7 @@ def test_result_dict_matches_the_schema(paper):
     assert v["passed"] == r.validation.passed and v["report"]["passed"] == v["passed"]
     assert v["tried"][0]["candidate"] == "best"
     unvalidated = optimize(
-        paper, method="ga", population=16, generations=4, seed=2, evaluator="serial",
+        paper, method="ga", population=16, generations=4, seed=2, evaluator="batched",
         validate=False,
     )  # fmt: skip
     assert unvalidated.validation is None and set(result_dict(unvalidated)) == expected - {
@@ -118,7 +119,7 @@ def test_result_dict_matches_the_schema(paper):
     # init 'feasible': generation 0 scored once more, plus up to 10 redraw rounds.
     assert 16 * (r.generations + 1) <= d["evaluations"] <= 16 * (r.generations + 11)
     plain = optimize(
-        paper, method="ga", population=16, generations=4, seed=3, evaluator="serial", init="random"
+        paper, method="ga", population=16, generations=4, seed=3, evaluator="batched", init="random"
     )
     assert plain.evaluations == 16 * plain.generations
     assert d["feasible"] and d["ammvr"] >= d["initial_best"]["ammvr"]
@@ -220,7 +221,7 @@ def test_placed_mjcf_puts_the_tcp_on_the_path_start(written, paper):
 def test_floor_mode_keeps_the_base_upright_in_its_region(tmp_path):
     scene = load_scene(write_scene(tmp_path, {"mode": "floor", "floor": FLOOR}))
     r = optimize(
-        scene, method="ga", population=16, generations=3, seed=1, evaluator="serial", top=3,
+        scene, method="ga", population=16, generations=3, seed=1, evaluator="batched", top=3,
         robust="none",
     )  # fmt: skip
     assert r.feasible and r.config.mode == "floor"
@@ -236,7 +237,7 @@ def test_top_k_gives_distinct_bases_apart(tmp_path, capsys):
     path = write_scene(tmp_path, {"mode": "floor", "floor": FLOOR})
     argv = ["optimize", path, "--output", tmp_path / "out.yaml", "--result", tmp_path / "r.json"]
     argv += ["--method", "ga", "--population", "48", "--generations", "3"]
-    argv += ["--evaluator", "serial", "--seed", "1", "--robust", "none"]
+    argv += ["--evaluator", "batched", "--seed", "1", "--robust", "none"]
     code, out, _ = run([*argv, "--top", "3", "--min-distance", "0.3", "--json"], capsys)
     assert code == 0
     cands = json.loads(out)["candidates"]
@@ -357,7 +358,7 @@ def test_progress_lines_only_on_a_tty_without_quiet(tmp_path, monkeypatch, quiet
     err = Tty() if tty else io.StringIO()
     monkeypatch.setattr(sys, "stderr", err)
     argv = ["optimize", str(path), "--method", "ga", "--population", "4", "--generations", "3"]
-    argv += ["--evaluator", "serial"] + (["--quiet"] if quiet else [])
+    argv += ["--evaluator", "batched"] + (["--quiet"] if quiet else [])
     # Infeasible on purpose (the region is out of reach): quick, and progress is printed
     # during the search; the run must still end as an infeasible run, exit 1.
     assert main(argv) == 1
@@ -384,7 +385,7 @@ OLD = "q_start_deg: [92.979, 114.356, -18.319, 177.452, 50.372, -51.402]"
 
 @pytest.fixture(scope="module")
 def small_result(paper):
-    return optimize(paper, method="ga", population=16, generations=4, seed=3, evaluator="serial")
+    return optimize(paper, method="ga", population=16, generations=4, seed=3, evaluator="batched")
 
 
 @pytest.mark.parametrize(
