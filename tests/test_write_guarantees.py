@@ -29,8 +29,9 @@ from placement.scene.writeback import write_outputs
 ROOT = Path(__file__).resolve().parents[1]
 CUT = ROOT / "scenes" / "cut_contour_puma560.yaml"
 FAST = ["--method", "ga", "--population", "10", "--generations", "2", "--init", "random"]
-FAST += ["--quiet", "--seed", "1"]
+FAST += ["--quiet", "--seed", "1", "--robust", "none"]  # the files, not the tolerance
 TINY = {"method": "ga", "population": 10, "generations": 2, "init": "random", "seed": 1}
+TINY["robust"] = "none"
 
 
 def cut_copy(folder: Path, name: str = "cut.yaml", models_from: Path | None = None) -> Path:
@@ -515,7 +516,7 @@ def test_an_exception_mid_write_leaves_the_old_scene_result_and_mjcf(tmp_path, m
     from placement.scene import writeback
 
     scene = load_scene(cut_copy(tmp_path))
-    res = placement.optimize(scene, **TINY)
+    res = placement.optimize(scene, **TINY, validate=False)  # the files, not the replay
     first = write_outputs(scene, res, scene.file, tmp_path / "r.json", replace=True)
     assert first.refused is None and len(first.files) == 3
     before = snapshot(tmp_path)
