@@ -137,20 +137,30 @@ def check_tracking(scene: Problem, tracking_tolerance: Any) -> Tolerance:
     return tracking
 
 
-def check_inputs(
-    scene: Any, q_start: Any, base: Any, nodes: Any, dt: Any, tracking_tolerance: Any
-) -> tuple[np.ndarray, Pose, list[NodeReport], float, Tolerance]:
-    """Every argument of :func:`~placement.sim.validate.validate`, checked in turn."""
-    n = check_scene(scene).robot.n
+def check_q_start(scene: Problem, q_start: Any, name: str = "q_start") -> np.ndarray:
+    """``q_start`` as the robot's n finite joint values [rad] (n,).
+
+    Raises:
+        ArgumentError: Named ``name``, with the value given and the fix.
+    """
+    n = scene.robot.n
     try:
         q = np.asarray(q_start, dtype=float)
     except (TypeError, ValueError):
         q = np.zeros(0)
     if q.shape != (n,) or not np.all(np.isfinite(q)):
         raise ArgumentError(
-            "q_start", f"must be {n} finite joint values [rad], got {q_start!r}",
-            "pass the placement's q_start",
+            name, f"must be {n} finite joint values [rad], got {q_start!r:.80}",
+            "pass the placement's start configuration q_start",
         )  # fmt: skip
+    return q
+
+
+def check_inputs(
+    scene: Any, q_start: Any, base: Any, nodes: Any, dt: Any, tracking_tolerance: Any
+) -> tuple[np.ndarray, Pose, list[NodeReport], float, Tolerance]:
+    """Every argument of :func:`~placement.sim.validate.validate`, checked in turn."""
+    q = check_q_start(check_scene(scene), q_start)
     base = check_base(base)
     reports = check_nodes(scene, q, nodes)
     return q, base, reports, check_dt(dt), check_tracking(scene, tracking_tolerance)

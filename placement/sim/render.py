@@ -43,6 +43,7 @@ from placement.fitness.trajectory import (
 )
 from placement.geometry.pose import Pose
 from placement.sim import gl
+from placement.sim.arguments import check_q_start
 
 TRACE_RGBA = (1.0, 0.45, 0.05, 1.0)
 """Colour of the TCP trace (orange)."""
@@ -211,16 +212,7 @@ def _check_placements(scene: Problem, placements: Any) -> list[Any]:
                 f"placements[{i}]", "not a (q_start, base, nodes) triple", "use placement.placed"
             )
         q, base, nodes = p
-        try:
-            q = np.asarray(q, dtype=float)
-        except (TypeError, ValueError):
-            q = np.full(0, np.nan)
-        if q.shape != (scene.robot.n,) or not np.all(np.isfinite(q)):
-            raise ArgumentError(
-                f"placements[{i}].q_start",
-                f"must be {scene.robot.n} finite joint values [rad]",
-                "give the placement's start configuration",
-            )
+        q = check_q_start(scene, q, f"placements[{i}].q_start")
         if not isinstance(base, Pose):
             raise ArgumentError(
                 f"placements[{i}].base",
