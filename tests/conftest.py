@@ -16,6 +16,8 @@ MODELS = {
     "real": ROOT / "models" / "puma560" / "puma560.xml",
 }
 SCENES = sorted((ROOT / "scenes").glob("*.yaml"))
+TETRA_OBJ = "v 0 0 0\nv 0.02 0 0\nv 0 0.02 0\nv 0 0 0.02\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
+"""A 20 mm tetrahedron as an OBJ file: the smallest mesh MuJoCo reads."""
 
 
 @pytest.fixture(params=sorted(MODELS), scope="session")

@@ -23,6 +23,8 @@ from placement.robot.kinematics import ChainKinematics, MujocoKinematics
 from placement.robot.model import Robot, ToolFrame
 from placement.scene.scene import load_scene
 
+from conftest import TETRA_OBJ
+
 DATA = Path(__file__).resolve().parent / "data"
 URDF = DATA / "ur5e.urdf"
 SCENE = DATA / "ur5e_urdf_scene.yaml"
@@ -152,7 +154,6 @@ def test_a_urdf_robot_evaluates_optimizes_and_validates(tmp_path):
 # ------------------------------------------------------- robot files as they come (issue 20)
 
 ARM6 = DATA / "arm6.urdf"
-TETRA_OBJ = "v 0 0 0\nv 0.02 0 0\nv 0 0.02 0\nv 0 0 0.02\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
 LINK1_GEOMETRY = '<cylinder radius="0.05" length="0.12"/>'
 PACKAGE_MESH = '<mesh filename="package://mydesc/meshes/tetra.obj"/>'
 LINK7 = """

@@ -26,6 +26,8 @@ from placement.errors import OutputError, PlacementError, ResultError, SceneErro
 from placement.scene.scene import load_scene
 from placement.scene.writeback import write_outputs
 
+from conftest import TETRA_OBJ
+
 ROOT = Path(__file__).resolve().parents[1]
 CUT = ROOT / "scenes" / "cut_contour_puma560.yaml"
 FAST = ["--method", "ga", "--population", "10", "--generations", "2", "--init", "random"]
@@ -393,7 +395,6 @@ def test_a_result_file_round_trips_through_the_library(two_scenes, tmp_path):
 
 # --- every file the scene reads is an input (meshes, pose files, URDF meshes) ------------
 
-TETRA_OBJ = "v 0 0 0\nv 0.02 0 0\nv 0 0.02 0\nv 0 0 0.02\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
 ARM6 = ROOT / "tests" / "data" / "arm6.urdf"
 
 
