@@ -552,3 +552,16 @@ def test_an_exception_mid_write_leaves_the_old_scene_result_and_mjcf(tmp_path, m
     # The same calls unpatched do write (the failures above were the faults, not the data).
     placement.save_result(tmp_path / "r.json", res)
     assert json.loads((tmp_path / "r.json").read_text())["scene"] == "cut.yaml"
+
+
+def test_export_over_the_scene_s_pose_file_is_refused(tmp_path, capsys, monkeypatch):
+    """`placement export s.yaml -o seam.csv` wrote the joint CSV over the scene's pose
+    file (export listed only the scene and the robot): exit 2, one line, nothing written."""
+    scene = poses_and_mesh_scene(tmp_path)
+    monkeypatch.chdir(tmp_path)
+    before = snapshot(tmp_path)
+    code, out, err = run(["export", scene, "-o", "seam.csv"], capsys)
+    line = one_line(err)
+    assert code == 2 and out == ""
+    assert line.startswith("placement: error: -o: seam.csv is also the scene's path.poses.file")
+    assert snapshot(tmp_path) == before
