@@ -338,7 +338,8 @@ def test_the_commands_report_the_cycle_time(capsys, tmp_path):
     assert report.to_dict()["cycle_time"]["trapezoid"]["time"] == pytest.approx(
         want.trapezoid_time, rel=1e-12
     )
-    res = api.optimize(scene, samples=500, starts=2, seed=0)
+    # The figures of the result file, not the tolerance or the replay: nominal, unvalidated.
+    res = api.optimize(scene, samples=500, starts=2, seed=0, robust="none", validate=False)
     result = result_dict(res)
     best = cycle_time(scene, res.best.evaluation)
     assert result["cycle_time"]["cell"]["trapezoid_time"] == pytest.approx(best.trapezoid_time)
