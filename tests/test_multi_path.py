@@ -92,7 +92,8 @@ def test_the_search_beats_a_brute_force_grid(cell):
     mode = make_mode(cell, "floor", floor=cell.optimizer.floor)
     grid_best = float(mode.fitness(_grid(mode, 9)).max())
     assert grid_best > 0
-    res = api.optimize(cell, samples=1500, starts=4, seed=0, robust="none")  # nominal vs grid
+    # The nominal search against the grid (no replay: the search is what is compared).
+    res = api.optimize(cell, samples=1500, starts=4, seed=0, robust="none", validate=False)
     best = res.best.evaluation
     assert best.feasible and len(best.paths) == 2
     assert best.ammvr >= grid_best - 1e-9
