@@ -298,6 +298,14 @@ class BaseMode(ABC):
         cols = self._axis_cols.get(k)
         return None if cols is None else np.atleast_2d(x)[:, cols]
 
+    def axes(self, x: np.ndarray) -> tuple[np.ndarray | None, ...] | None:
+        """Each path's absolute knot values (P, K) [rad] in rows x (P, d) (None where its
+        axis is not free), or None when no axis is free: the ``axis`` of
+        :class:`~placement.search.tolerance.ShiftScorer`."""
+        if not self.free_axis:
+            return None
+        return tuple(self.axis_of(x, k) for k in range(len(self._free)))
+
     def _relative(self, x: np.ndarray, k: int, scored: list[np.ndarray]) -> np.ndarray | None:
         theta = self.axis_of(x, k)
         return None if theta is None else theta - scored[k]

@@ -113,12 +113,14 @@ def distinct(
     lower: np.ndarray,
     upper: np.ndarray,
     separation: float = SEPARATION,
+    avoid: np.ndarray | None = None,
 ) -> np.ndarray:
     """Indices of up to ``count`` feasible rows of x, best first, pairwise apart.
 
     Greedy: the best feasible row, then the next best whose distance to every one taken
     is at least ``separation`` in the box scaled to [0, 1] per gene (a fixed gene, lower
-    = upper, does not count).
+    = upper, does not count), and as far from every row of ``avoid`` (points (A, d)
+    taken already, e.g. the seeded starts), when given.
 
     Args:
         x: Points (P, d).
@@ -130,12 +132,14 @@ def distinct(
     """
     span = np.where(upper > lower, upper - lower, np.inf)
     z = (x - lower) / span
+    near = np.zeros((0, z.shape[1])) if avoid is None else (np.atleast_2d(avoid) - lower) / span
     order = [i for i in np.argsort(-f, kind="stable") if f[i] > 0]
     taken: list[int] = []
     for i in order:
         if len(taken) == count:
             break
-        if not taken or np.min(np.linalg.norm(z[taken] - z[i], axis=1)) >= separation:
+        seen = np.vstack([near, z[taken]])
+        if not len(seen) or np.min(np.linalg.norm(seen - z[i], axis=1)) >= separation:
             taken.append(i)
     return np.array(taken, dtype=int)
 
@@ -153,6 +157,7 @@ def run_multistart(
     progress: Callable[[GenerationStats], None] | None = None,
     archive: int = ARCHIVE,
     screen: Fitness | None = None,
+    seeds: np.ndarray | None = None,
 ) -> MultistartResult:
     """Maximizes a non-negative batch fitness over a box by multi-start local CMA-ES.
 
@@ -170,6 +175,10 @@ def run_multistart(
         archive: How many best distinct feasible candidates to keep.
         screen: A cheaper fitness with screen(x) >= fitness(x) everywhere, for the
             samples (None: the samples are scored by ``fitness``).
+        seeds: Points (A, d) that become starts before any sample (scored by ``fitness``;
+            the feasible ones, pairwise apart, up to ``starts``): known good answers to
+            refine, e.g. a fixed tool axis's answers in a free-axis search; the samples
+            fill the remaining starts, apart from them.
 
     Returns:
         The runs and the record of the whole search.
@@ -211,12 +220,29 @@ def run_multistart(
     x_all, f_all = np.vstack(xs), np.concatenate(fs)
     feasible = int(np.count_nonzero(f_all > 0))
 
-    # Stage 2: distinct starts (with a screen: confirmed by the real fitness, in rounds).
-    if screen is None:
-        picks = distinct(x_all, f_all, starts, lo, hi)
+    # Stage 2: distinct starts (with a screen: confirmed by the real fitness, in rounds),
+    # the seeds first.
+    first = np.zeros(0, dtype=int)
+    avoid = None
+    if seeds is not None and len(seeds):
+        sx = np.clip(np.atleast_2d(np.asarray(seeds, dtype=float)), lo, hi)
+        sf = checked_fitness(fitness, sx)
+        rec.scored(sx, sf)
+        first = distinct(sx, sf, starts, lo, hi)
+        avoid = sx[first]
+        mask = np.concatenate([np.zeros(len(sx)), np.ones(len(f_all))])  # samples only
+        x_all, f_all = np.vstack([sx, x_all]), np.concatenate([sf, f_all])
+        rest = starts - first.size
     else:
-        f_all = _confirm(fitness, x_all, f_all, starts, lo, hi, rec)
-        picks = distinct(x_all, f_all, starts, lo, hi)
+        rest, mask = starts, np.ones(len(f_all))
+    if screen is None:
+        picks = distinct(x_all, f_all * mask, rest, lo, hi, avoid=avoid) if rest > 0 else first
+    else:
+        f_conf = _confirm(fitness, x_all, f_all * mask, rest, lo, hi, rec, avoid)
+        f_all = np.where(mask > 0, f_conf, f_all)
+        picks = distinct(x_all, f_conf, rest, lo, hi, avoid=avoid) if rest > 0 else first
+    if first.size and rest > 0:
+        picks = np.concatenate([first, picks])
     rec.improve(x_all, f_all, 0)
     rec.record(f_all, 0)
     if picks.size == 0:
@@ -287,6 +313,7 @@ def _confirm(
     lower: np.ndarray,
     upper: np.ndarray,
     rec: SearchRecord,
+    avoid: np.ndarray | None = None,
 ) -> np.ndarray:
     """The real fitness of the samples that would become starts, 0 for the rest.
 
@@ -297,7 +324,8 @@ def _confirm(
     current = screened.copy()
     known = np.zeros(len(x), bool)
     while True:
-        picks = distinct(x, current, starts, lower, upper)
+        picks = distinct(x, current, starts, lower, upper, avoid=avoid) if starts > 0 else []
+        picks = np.asarray(picks, dtype=int)
         todo = picks[~known[picks]]
         if todo.size == 0:
             break

@@ -30,6 +30,7 @@ from placement.errors import OptionError
 from placement.fitness.evaluators import EVALUATORS, PopulationFitness
 from placement.fitness.problem import Problem
 from placement.geometry.pose import Pose
+from placement.search.axis_search import fixed_axis, keep_best, turned_search
 from placement.search.base_modes import BaseMode, make_mode, stored_problem
 from placement.search.config import (
     GA_ONLY,
@@ -291,7 +292,23 @@ def _robustness(
     return assess(
         scorer.problem, Pose.from_quat(ev.base_pos, ev.base_quat), ev.q_start,
         kind_of(cfg.mode), cfg.robust_tolerance or DEFAULT_ROBUST, scorer=scorer, seed=cfg.seed,
+        axis=best.stored.axis_offset,
     )  # fmt: skip
+
+
+def _axis_note(fixed: OptimizationResult, best: Candidate, turned: bool) -> str:
+    """One line on the free tool axis's two stages (search.axis_search)."""
+    a, theta = fixed.best.evaluation.ammvr, best.stored.axis_offset
+    deg = "; ".join(", ".join(f"{np.degrees(v):.2f}" for v in p) for p in theta or ())
+    if not turned:
+        return (
+            f"free tool axis: the fixed-axis search (AMMVR {a:.6f}) first; the turned stage "
+            "found nothing better, so its answer stands at theta = 0"
+        )
+    return (
+        f"free tool axis: the fixed-axis search (AMMVR {a:.6f}) first, then the turned "
+        f"stage from its answers: AMMVR {best.evaluation.ammvr:.6f} at theta {deg} deg"
+    )
 
 
 def optimize(
@@ -337,16 +354,23 @@ def optimize(
             score=PopulationFitness(blind, evaluator),
         )  # fmt: skip
     tolerance = cfg.robust_tolerance
-    if tolerance is not None and base_mode.free_axis:  # ShiftScorer keeps the path's axis
-        tolerance = None
-        notes.append(
-            "free tool axis: the robust search does not turn the axis, the nominal search "
-            "ran; the robustness is assessed at the answer's rotation"
-        )
+    fixed = None  # a free tool axis: the fixed axis's own search first (search.axis_search)
+    fixed_problem = fixed_axis(problem) if base_mode.free_axis else None
+    if fixed_problem is not None:
+        fixed = optimize(
+            fixed_problem, dataclasses.replace(cfg, objective="ammvr"), evaluator=evaluator,
+            progress=progress,
+        )  # fmt: skip
     robust = None if tolerance is None else RobustFitness(base_mode, tolerance, cfg.seed)
     tracked = _BestSoFar(base_mode.fitness if robust is None else robust)
     try:
-        found = _search(base_mode, cfg, progress, screen, tracked)
+        if fixed is None:
+            found = _search(base_mode, cfg, progress, screen, tracked)
+        else:
+            found = turned_search(
+                base_mode, cfg, tracked, fixed.best, fixed.runner_ups, progress=progress,
+                screen=screen,
+            )  # fmt: skip
         runs: tuple[LocalRun, ...] = ()
         if isinstance(found, MultistartResult):
             res, runs = found.search, found.runs
@@ -354,15 +378,23 @@ def optimize(
         else:
             res = found
             pool = res.archive_x
+        worst, turned = None, True
         if robust is None:
             best = _best(base_mode, res)
         else:
-            best, _, tried = verified_candidate(robust, [res.best_x, *pool], cfg.seed)
+            best, worst, tried = verified_candidate(robust, [res.best_x, *pool], cfg.seed)
             nominal_optimum = nominal_polish(robust, cfg.seed)
+        if fixed is not None:  # the turned answer only where it is no worse
+            fixed_worst = None
+            if robust is not None and fixed.robustness is not None:
+                fixed_worst = fixed.robustness.worst_ammvr_within
+            best, turned = keep_best(
+                base_mode, best, fixed.best, turned_worst=worst, fixed_worst=fixed_worst
+            )
+            notes.append(_axis_note(fixed, best, turned))
         robustness = None
-        if best.evaluation.feasible and best.stored.axis_offset is not None:
-            turned = stored_problem(problem, best.stored)  # its own scorer, at the rotation
-            robustness = _robustness(turned, cfg, best, robust, PopulationFitness(turned))
+        if fixed is not None and not turned and fixed.robustness is not None:
+            robustness = fixed.robustness  # the same placement: theta = 0 is the fixed axis
         elif best.evaluation.feasible:
             robustness = _robustness(problem, cfg, best, robust, score)
         if robust is not None and robustness is not None:
@@ -413,13 +445,14 @@ def optimize(
         initial_best=initial,
         candidates=candidates,
         runner_ups=basins[1:],
-        starts=len(runs),
+        starts=len(runs) + (fixed.starts if fixed is not None else 0),
         agreeing=agreeing,
         history=res.history,
         best_generation=res.best_generation,
         generations=res.generations,
-        evaluations=res.evaluations,
-        candidate_evaluations=base_mode.candidate_evaluations,
+        evaluations=res.evaluations + (fixed.evaluations if fixed is not None else 0),
+        candidate_evaluations=base_mode.candidate_evaluations
+        + (fixed.candidate_evaluations if fixed is not None else 0),
         wall_time_s=time.perf_counter() - t0,
         stop_reason=res.stop_reason,
         date=datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),

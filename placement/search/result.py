@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from placement.fitness.evaluation import Evaluation
+from placement.fitness.evaluation import Evaluation, with_axis
 from placement.fitness.problem import Problem
 from placement.search.base_modes import Stored
 from placement.search.config import OptimizerConfig
@@ -37,13 +37,29 @@ class Candidate:
     stored: Stored
 
     def to_dict(self) -> dict[str, Any]:
-        """{ammvr, q_start [rad], base: {pos [m], quat (w, x, y, z)}} for the result file."""
-        return {
+        """{ammvr, q_start [rad], base: {pos [m], quat (w, x, y, z)}, branch} for the result
+        file; with several paths also ``path_branches`` (paths 2..), and with a free tool
+        axis ``axis_offset`` (per path, the knot values [rad] of its rotation), so that
+        the placement can be re-evaluated exactly (:func:`candidate_problem`)."""
+        out = {
             "ammvr": self.evaluation.ammvr,
             "q_start": self.evaluation.q_start.tolist(),
             "base": {"pos": self.stored.pos.tolist(), "quat": self.stored.quat.tolist()},
             "branch": self.stored.branch,
         }
+        if self.stored.path_branches:
+            out["path_branches"] = list(self.stored.path_branches)
+        if self.stored.axis_offset is not None:
+            out["axis_offset"] = [list(p) for p in self.stored.axis_offset]
+        return out
+
+
+def candidate_problem(problem: Problem, entry: dict[str, Any]) -> Problem:
+    """The problem a reported placement (a :meth:`Candidate.to_dict` entry, e.g. a
+    runner-up of the result file) was scored on: its free tool axes at the entry's
+    ``axis_offset`` (the problem itself without one)."""
+    axis = entry.get("axis_offset")
+    return problem if axis is None else with_axis(problem, list(axis))
 
 
 @dataclass(frozen=True, eq=False)

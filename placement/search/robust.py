@@ -109,9 +109,12 @@ class RobustFitness:
         self.ball_candidates = 0
 
     def candidate_values(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Per candidate of x: (robust value or its upper bound, owner row, q_start)."""
+        """Per candidate of x: (robust value or its upper bound, owner row, q_start); a
+        free tool axis at each candidate's own rotation (its theta genes)."""
+        x = np.atleast_2d(x)
         c = self.mode.candidates(x)
-        nominal = self.scorer(c.base, c.q_start)
+        axis = self.mode.axes(x[c.owner])
+        nominal = self.scorer(c.base, c.q_start, axis=axis)
         self.mode.candidate_evaluations += len(c.owner)
         if len(nominal):
             i = int(np.argmax(nominal))
@@ -129,7 +132,7 @@ class RobustFitness:
             if self.blind is not None:
                 stages.insert(0, (self.blind, self.blind_kills))
             for scorer, kills in stages:
-                rows = self._stage(scorer, kills, c.base, c.q_start, rows, value)
+                rows = self._stage(scorer, kills, c.base, c.q_start, rows, value, axis)
                 if not rows.size:
                     break
             if rows.size:
@@ -144,11 +147,13 @@ class RobustFitness:
         q: np.ndarray,
         rows: np.ndarray,
         value: np.ndarray,
+        axis: tuple[np.ndarray | None, ...] | None = None,
     ) -> np.ndarray:
         """Lowers ``value[rows]`` to the worst over the ball by ``scorer``, :data:`GROUP`
         samples at a time, the samples that most often dropped a candidate to the best so
         far first (``kills``, counted per sample over the run; the axis extremes first at
-        the start); a candidate stops at the first group that drops it there.
+        the start); a candidate stops at the first group that drops it there. ``axis``:
+        the candidates' free tool axes (per path (M, K) [rad], absolute), or None.
 
         Returns:
             The rows still above the best.
@@ -156,7 +161,8 @@ class RobustFitness:
         order = np.argsort(-kills, kind="stable")
         for at in range(0, len(order), GROUP):
             part = order[at : at + GROUP]
-            f = scorer.ball(base[rows], q[rows], self.points[part], self.scales)
+            at_rows = None if axis is None else tuple(None if a is None else a[rows] for a in axis)
+            f = scorer.ball(base[rows], q[rows], self.points[part], self.scales, at_rows)
             value[rows] = np.minimum(value[rows], f.min(axis=1))
             dropped = value[rows] <= self.best
             np.add.at(kills, part[np.argmin(f[dropped], axis=1)], 1)
@@ -209,10 +215,11 @@ def robust_candidate(fitness: RobustFitness, x: np.ndarray, *, dense: bool) -> C
         return Candidate(np.array(x), ev, stored)
     base = Pose.from_quat(stored.pos, stored.quat)
     ev = evaluate_with_base(
-        mode.scene, base, branch=branch, dense=dense, checker=mode.score.checker
+        mode.turned(x), base, branch=branch, dense=dense, checker=mode.score.checker
     )
     paths = tuple(e.branch for e in ev.paths[1:])
-    return Candidate(np.array(x), ev, Stored(stored.pos, stored.quat, None, branch, paths))
+    stored = Stored(stored.pos, stored.quat, None, branch, paths, stored.axis_offset)
+    return Candidate(np.array(x), ev, stored)
 
 
 def verified_candidate(
@@ -243,8 +250,9 @@ def verified_candidate(
             continue
         base = Pose.from_quat(c.evaluation.base_pos, c.evaluation.base_quat)
         worst, d = worst_within(
-            fitness.scorer, base, c.evaluation.q_start, fitness.scales, seed=seed
-        )
+            fitness.scorer, base, c.evaluation.q_start, fitness.scales, seed=seed,
+            axis=c.stored.axis_offset,
+        )  # fmt: skip
         if first is None:
             first = (c, worst)
         if worst > 0.0:

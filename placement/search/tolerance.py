@@ -43,6 +43,7 @@ not checked for the shifted ones (the installed robot stands where it stands).
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -50,6 +51,7 @@ import numpy as np
 
 from placement.errors import ArgumentError
 from placement.fitness.batched import BatchedEvaluator
+from placement.fitness.evaluation import axis_offsets
 from placement.fitness.evaluators import PopulationFitness
 from placement.fitness.problem import Placement, Problem
 from placement.geometry.pose import Pose
@@ -60,6 +62,9 @@ from placement.robot.ik import solve_newton_batch, wrap_into
 from placement.robot.kinematics import ChainKinematics
 from placement.search.base_modes import start_candidates
 
+Axes = Sequence[Any]
+"""Free tool axes of placements: per path of the problem, absolute knot values [rad] ((K,)
+for one placement, (M, K) for M) or None (that path's own rotation)."""
 KINDS = ("planar", "full")
 """planar: (dx, dy, yaw) of a base on a mounting plane; full: the whole pose (free base)."""
 MAX_SCALE = 2.0
@@ -293,23 +298,53 @@ class ShiftScorer:
         self.follow = [PopulationFitness(p, self.score.kind) for p in self.others]
         pos, quat = problem.path.pose(0.0)
         self.start = Pose.from_quat(pos, quat)
+        self.own = axis_offsets(problem)  # the paths' own free-axis rotations [rad]
         self.evaluations = 0
         self._moves: dict[bytes, np.ndarray] = {}
         self._moved: tuple[Any, list[Any]] | None = None
 
+    def relative(self, axis: Axes | None, m: int) -> tuple[np.ndarray | None, ...] | None:
+        """Absolute free-axis knot values per path (each (M, K) or (K,) [rad], or None) as
+        rotations (M, K) relative to this scorer's paths (what the evaluators add on top of
+        a path's own law); None when no path is turned."""
+        if axis is None:
+            return None
+        if len(axis) != len(self.own):
+            raise ArgumentError(
+                f"axis: {len(axis)} entries for {len(self.own)} paths; fix: give one per path"
+            )
+        out = []
+        for a, own in zip(axis, self.own, strict=True):
+            if a is None:
+                out.append(None)
+                continue
+            a = np.asarray(a, dtype=float)
+            a = np.broadcast_to(a.reshape(1, -1) if a.ndim < 2 else a, (m, a.shape[-1]))
+            out.append(a - (0.0 if own is None else own))
+        return None if all(a is None or not np.any(a) for a in out) else tuple(out)
+
     def __call__(
-        self, base: Pose, q_ref: np.ndarray, offsets: np.ndarray | None = None
+        self,
+        base: Pose,
+        q_ref: np.ndarray,
+        offsets: np.ndarray | None = None,
+        axis: Axes | None = None,
     ) -> np.ndarray:
         """Fitness (M,) at base poses (M,), path 1 on the branch of q_ref (M, n) [rad],
-        every path moved by ``offsets`` (M, 3) [m] (world frame; None: not moved)."""
+        every path moved by ``offsets`` (M, 3) [m] (world frame; None: not moved), each
+        free tool axis at ``axis`` (per path, absolute knot values (M, K) [rad], as
+        :attr:`~placement.search.base_modes.Stored.axis_offset`; None: the scorer's own)."""
         q_ref = np.atleast_2d(q_ref)
+        rel = self.relative(axis, len(q_ref))
         if offsets is None or not np.any(offsets):
-            return self._here(base, q_ref, self.score, self.follow)
+            return self._here(base, q_ref, self.score, self.follow, rel)
         out = np.zeros(len(q_ref))
         moved = np.flatnonzero(np.any(offsets != 0.0, axis=1))
         still = np.setdiff1d(np.arange(len(q_ref)), moved)
         if still.size:
-            out[still] = self._here(base[still], q_ref[still], self.score, self.follow)
+            out[still] = self._here(
+                base[still], q_ref[still], self.score, self.follow, _rows(rel, still)
+            )
         pos = np.asarray(base.pos)[moved] - offsets[moved]
         rot = np.asarray(base.rot)[moved]
         score, follow = self._moved_evaluators()
@@ -323,7 +358,10 @@ class ShiftScorer:
                     self._moves[k] = offsets[moved[i]]
                     now.append(i)
             now = np.array(now, dtype=int)
-            out[moved[now]] = self._here(Pose(pos[now], rot[now]), q_ref[moved[now]], score, follow)
+            out[moved[now]] = self._here(
+                Pose(pos[now], rot[now]), q_ref[moved[now]], score, follow,
+                _rows(rel, moved[now]),
+            )  # fmt: skip
             todo = np.setdiff1d(todo, now)
         self._moves.clear()
         return out
@@ -337,7 +375,7 @@ class ShiftScorer:
 
                 def moved(problem: Problem, score: PopulationFitness) -> Any:
                     ev = BatchedEvaluator(problem, _MovedPart(score.checker, self._moves))
-                    return lambda q, b: ev.evaluate(q, b).fitness
+                    return lambda q, b, a=None: ev.evaluate(q, b, a).fitness
 
                 self._moved = (
                     moved(self.problem.paths[0], self.score),
@@ -345,15 +383,27 @@ class ShiftScorer:
                 )
         return self._moved
 
-    def _here(self, base: Pose, q_ref: np.ndarray, score: Any, follow: list[Any]) -> np.ndarray:
+    def _here(
+        self,
+        base: Pose,
+        q_ref: np.ndarray,
+        score: Any,
+        follow: list[Any],
+        rel: tuple[np.ndarray | None, ...] | None = None,
+    ) -> np.ndarray:
         """Fitness (M,) at base poses (M,) on the branch of q_ref (M, n), path 1 scored by
-        ``score`` and paths 2.. by ``follow``."""
+        ``score`` and paths 2.. by ``follow``, the free tool axes turned by ``rel`` (per
+        path (M, K) [rad] relative to the scorer's paths, :meth:`relative`)."""
         robot, ik = self.problem.robot, self.problem.closed_form
         m = len(q_ref)
         out = np.zeros(m)
         if m == 0:
             return out
-        target = base.inverse() @ self.start
+        a0 = None if rel is None else rel[0]
+        start = self.start
+        if a0 is not None:  # the turned start X_d(0) Rz(theta(0)), as the search aims at it
+            start = Pose(np.broadcast_to(start.pos, (m, 3)), start.rot @ rot_z(a0[:, 0]))
+        target = base.inverse() @ start
         if ik is not None:
             # the wrap nearest q_ref: a free base's q_s may be a turn off the wrap nearest 0
             q, ok = ik.solve(target, ik.branch_of(q_ref), q_ref)
@@ -362,24 +412,36 @@ class ShiftScorer:
             q = wrap_into(q, q_ref, robot.lower, robot.upper)
         rows = np.flatnonzero(ok & robot.within_limits(q))
         if rows.size:
-            out[rows] = score(q[rows], base[rows])
+            out[rows] = (
+                score(q[rows], base[rows]) if a0 is None else score(q[rows], base[rows], a0[rows])
+            )
             self.evaluations += rows.size
         rows = rows[out[rows] > 0.0]
-        for problem, score in zip(self.others, follow, strict=True):
+        for k, (problem, score) in enumerate(zip(self.others, follow, strict=True), start=1):
             if not rows.size:
                 break
-            c = start_candidates(problem, base[rows], np.arange(rows.size), self.chain)
+            ak = None if rel is None or rel[k] is None else rel[k][rows]
+            c = start_candidates(problem, base[rows], np.arange(rows.size), self.chain, ak)
             best = np.zeros(rows.size)
             if len(c.owner):
-                np.maximum.at(best, c.owner, score(c.q_start, c.base))
+                f = score(c.q_start, c.base) if c.axis is None else score(c.q_start, c.base, c.axis)
+                np.maximum.at(best, c.owner, f)
                 self.evaluations += len(c.owner)
             out[rows] = np.minimum(out[rows], best)
             rows = rows[best > 0.0]
         return out
 
-    def ball(self, base: Pose, q_ref: np.ndarray, d: np.ndarray, scales: np.ndarray) -> np.ndarray:
-        """Fitness (M, S) of M placements (base (M,), q_ref (M, n)) at normalized shifts
-        d (S, k), the path offset in the last :attr:`path_dims` coordinates."""
+    def ball(
+        self,
+        base: Pose,
+        q_ref: np.ndarray,
+        d: np.ndarray,
+        scales: np.ndarray,
+        axis: Axes | None = None,
+    ) -> np.ndarray:
+        """Fitness (M, S) of M placements (base (M,), q_ref (M, n), free tool axes ``axis``
+        per path (M, K) absolute [rad] or None) at normalized shifts d (S, k), the path
+        offset in the last :attr:`path_dims` coordinates."""
         d = np.atleast_2d(d)
         nb = d.shape[1] - self.path_dims
         q_ref = np.atleast_2d(q_ref)
@@ -389,12 +451,37 @@ class ShiftScorer:
         offsets = None
         if self.path_dims:
             offsets = np.tile(d[:, nb:] * scales[nb:], (m, 1))
-        f = self(poses, np.repeat(q_ref, len(d), axis=0), offsets)
+        if axis is not None:  # each placement's rotation for each of its shifts
+            axis = tuple(
+                None if a is None else np.repeat(_knots(a, m), len(d), axis=0) for a in axis
+            )
+        f = self(poses, np.repeat(q_ref, len(d), axis=0), offsets, axis)
         return f.reshape(1 if single else m, len(d))
 
-    def shifted(self, base: Pose, q_ref: np.ndarray, d: np.ndarray, scales: np.ndarray):
-        """Fitness (S,) of one placement (base, q_ref (n,)) at normalized shifts d (S, k)."""
-        return self.ball(base, np.asarray(q_ref)[None], d, scales)[0]
+    def shifted(
+        self,
+        base: Pose,
+        q_ref: np.ndarray,
+        d: np.ndarray,
+        scales: np.ndarray,
+        axis: Axes | None = None,
+    ):
+        """Fitness (S,) of one placement (base, q_ref (n,), its free tool axes ``axis``:
+        per path the knot values (K,) [rad] as ``Stored.axis_offset``, or None) at
+        normalized shifts d (S, k)."""
+        return self.ball(base, np.asarray(q_ref)[None], d, scales, axis)[0]
+
+
+def _knots(a: Any, m: int) -> np.ndarray:
+    """Knot values as (m, K) rows (one row (K,) repeated)."""
+    a = np.asarray(a, dtype=float)
+    return np.broadcast_to(a.reshape(1, -1), (m, a.size)) if a.ndim < 2 else a
+
+
+def _rows(
+    rel: tuple[np.ndarray | None, ...] | None, rows: np.ndarray
+) -> tuple[np.ndarray | None, ...] | None:
+    return None if rel is None else tuple(None if a is None else a[rows] for a in rel)
 
 
 def worst_within(
@@ -409,6 +496,7 @@ def worst_within(
     rounds: int = 6,
     keep: int = 4,
     proposals: int = 8,
+    axis: Axes | None = None,
 ) -> tuple[float, np.ndarray]:
     """The worst fitness over the ball of semi-axes ``scales`` around one placement.
 
@@ -424,6 +512,8 @@ def worst_within(
         q_ref: Its start configuration (n,) [rad] (its branch is kept).
         scales: Semi-axes of the ball (k,) [m, rad] (:meth:`RobustTolerance.scales`).
         seed: Seed of the directions and the local search.
+        axis: Its free tool axes (per path, knot values [rad] as ``Stored.axis_offset``),
+            or None (the scorer's paths as they are).
 
     Returns:
         (worst fitness, 0 when some shift fails; its normalized shift (k,)).
@@ -431,7 +521,7 @@ def worst_within(
     k = len(scales)
     rng = np.random.default_rng([seed, 0xAD5])
     d = ball_points(k, surface, interior, seed, scorer.path_dims)
-    f = scorer.shifted(base, q_ref, d, scales)
+    f = scorer.shifted(base, q_ref, d, scales, axis)
     step = 0.5
     for _ in range(rounds):
         if f.min() <= 0.0:
@@ -440,7 +530,7 @@ def worst_within(
         trial = np.repeat(worst, proposals, axis=0)
         trial = trial + step * rng.standard_normal(trial.shape)
         trial = project(trial, scorer.path_dims)
-        ft = scorer.shifted(base, q_ref, trial, scales)
+        ft = scorer.shifted(base, q_ref, trial, scales, axis)
         d, f = np.vstack([d, trial]), np.concatenate([f, ft])
         step *= 0.6
     i = int(np.argmin(f))
@@ -457,6 +547,7 @@ def survivable_scale(
     at_one: float | None = None,
     bisections: int = BISECTIONS,
     budget: dict[str, int] | None = None,
+    axis: Axes | None = None,
 ) -> float:
     """The largest multiple s of the ball (up to :data:`MAX_SCALE`) within which every
     check passes: doubling from 1 (or halving, down to :data:`MIN_SCALE`, when the unit
@@ -472,19 +563,22 @@ def survivable_scale(
         bisections: Bisection steps (each halves the bracket).
         budget: The adversary of every radius but the unit one (default
             :data:`BISECTION_BUDGET`).
+        axis: Its free tool axes (:func:`worst_within`).
 
     Returns:
         s >= 0; 0 when the nominal placement itself fails.
     """
-    if scorer.shifted(base, q_ref, np.zeros((1, len(scales))), scales)[0] <= 0.0:
+    if scorer.shifted(base, q_ref, np.zeros((1, len(scales))), scales, axis)[0] <= 0.0:
         return 0.0
     light = BISECTION_BUDGET if budget is None else budget
 
     def holds(s: float) -> bool:  # a lighter adversary than at the tolerance itself
-        worst = worst_within(scorer, base, q_ref, s * scales, seed=seed, **light)
+        worst = worst_within(scorer, base, q_ref, s * scales, seed=seed, axis=axis, **light)
         return worst[0] > 0.0
 
-    one = at_one if at_one is not None else worst_within(scorer, base, q_ref, scales, seed=seed)[0]
+    one = at_one
+    if one is None:
+        one = worst_within(scorer, base, q_ref, scales, seed=seed, axis=axis)[0]
     lo, hi = (1.0, None) if one > 0.0 else (0.0, 1.0)
     while lo == 0.0 and hi > MIN_SCALE:  # a fragile placement: halve down to the floor
         if holds(0.5 * hi):
@@ -672,19 +766,22 @@ def margin_of(
     kind: str,
     tolerance: RobustTolerance,
     seed: int = 0,
+    axis: Axes | None = None,
 ) -> Margin:
     """The margin of one placement: the worst fitness within the tolerance by the same
     adversary as the answer's (:func:`worst_within`'s defaults: a runner-up that only a
     strong adversary breaks is not shown as surviving), then the survivable error by the
     lighter adversary of the bisection (:data:`BISECTION_BUDGET`) in 2 bisection steps
     (to 1/4 of its bracket instead of 1/16): a runner-up's figure, about half the cost of
-    :func:`assess`."""
+    :func:`assess`. ``axis``: its free tool axes (:func:`worst_within`)."""
     scales = tolerance.scales(kind)
     q = np.asarray(q_start, dtype=float)
-    nominal = float(scorer.shifted(base, q, np.zeros((1, len(scales))), scales)[0])
-    worst = worst_within(scorer, base, q, scales, seed=seed)[0]
+    nominal = float(scorer.shifted(base, q, np.zeros((1, len(scales))), scales, axis)[0])
+    worst = worst_within(scorer, base, q, scales, seed=seed, axis=axis)[0]
     worst = min(worst, nominal)
-    scale = survivable_scale(scorer, base, q, scales, seed=seed, at_one=worst, bisections=2)
+    scale = survivable_scale(
+        scorer, base, q, scales, seed=seed, at_one=worst, bisections=2, axis=axis
+    )
     return Margin(np.asarray(base.pos, dtype=float), nominal, scale, worst, tolerance)
 
 
@@ -692,13 +789,15 @@ def margins(
     scorer: ShiftScorer, candidates: Any, kind: str, tolerance: RobustTolerance, seed: int = 0
 ) -> tuple[Margin, ...]:
     """:func:`margin_of` for each feasible search candidate (a
-    :class:`~placement.search.result.Candidate`: its evaluation's base and start)."""
+    :class:`~placement.search.result.Candidate`: its evaluation's base and start, and its
+    free tool axes, ``stored.axis_offset``)."""
     out = []
     for c in candidates:
         ev = c.evaluation
         if ev.feasible:
             base = Pose.from_quat(ev.base_pos, ev.base_quat)
-            out.append(margin_of(scorer, base, ev.q_start, kind, tolerance, seed))
+            axis = c.stored.axis_offset
+            out.append(margin_of(scorer, base, ev.q_start, kind, tolerance, seed, axis))
     return tuple(out)
 
 
@@ -716,6 +815,7 @@ def assess(
     *,
     scorer: ShiftScorer | None = None,
     seed: int = 0,
+    axis: Axes | None = None,
 ) -> Robustness:
     """The survivable tolerance and the worst AMMVR within ``tolerance`` of a placement.
 
@@ -727,6 +827,8 @@ def assess(
         tolerance: The ball the worst value is taken over.
         scorer: The run's scorer (default: one with a batched fitness of its own).
         seed: Seed of the adversarial searches.
+        axis: The placement's free tool axes (per path, knot values [rad] as
+            ``Stored.axis_offset``), or None (the problem's own rotations).
 
     Returns:
         The assessment (``robust_search`` False; the search sets it).
@@ -743,9 +845,9 @@ def assess(
     start = scorer.evaluations
     scales = tolerance.scales(kind)
     q = np.asarray(q_start, dtype=float)
-    nominal = float(scorer.shifted(base, q, np.zeros((1, len(scales))), scales)[0])
-    worst, d = worst_within(scorer, base, q, scales, seed=seed)
-    scale = survivable_scale(scorer, base, q, scales, seed=seed, at_one=worst)
+    nominal = float(scorer.shifted(base, q, np.zeros((1, len(scales))), scales, axis)[0])
+    worst, d = worst_within(scorer, base, q, scales, seed=seed, axis=axis)
+    scale = survivable_scale(scorer, base, q, scales, seed=seed, at_one=worst, axis=axis)
     shift = d * scales
     npos, nb = (2, 3) if kind == "planar" else (3, 6)
     shown = np.concatenate(
