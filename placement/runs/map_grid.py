@@ -1,5 +1,6 @@
 """The grid of a placement map: the floor region mapped, the options that size the grid
-(cells, yaw samples, a sub-box) checked up front, the cell centres and the yaw samples.
+(cells, yaw samples, a sub-box, the rotations of a free tool axis) checked up front, the
+cell centres, the yaw samples and the tool-axis rotations.
 """
 
 from __future__ import annotations
@@ -19,8 +20,13 @@ CELLS = 50
 """Default cells along each axis."""
 YAW_SAMPLES = 24
 """Default yaw samples per cell."""
+AXIS_SAMPLES = 4
+"""Default rotations of a free tool axis per cell (a full turn: every 90 deg, 0 among
+them). On the shipped arms the last joint turns about the tool axis, so a rotation is
+mostly undone by it (docs/method.md): a few samples find where its range binds."""
 MAX_CELLS = 1000
 MAX_YAW_SAMPLES = 720
+MAX_AXIS_SAMPLES = 72
 
 
 def _int_option(name: str, v: Any, hi: int, example: str) -> int:
@@ -101,6 +107,32 @@ def yaw_grid(spec: FloorSpec, samples: int) -> np.ndarray:
     if samples == 1:
         return np.array([0.5 * (lo + hi)])
     return np.linspace(lo, hi, samples)
+
+
+def check_axis_samples(samples: Any) -> int:
+    """Validated rotations of a free tool axis per cell.
+
+    Raises:
+        OptionError: Naming ``axis_samples``.
+    """
+    return _int_option("axis_samples", samples, MAX_AXIS_SAMPLES, str(AXIS_SAMPLES))
+
+
+def axis_grid(span: tuple[float, float], samples: int) -> np.ndarray:
+    """Rotations [rad] of a free tool axis over its range ``span`` (``free_axis_deg``),
+    sorted, 0 always among them where the range holds it (the fixed axis: the map of a
+    free axis is then never below the fixed axis's): over a full turn ``samples`` equal
+    steps from 0; over a bounded range both ends and the steps between, and 0."""
+    lo, hi = span
+    if hi - lo >= 2.0 * math.pi - 1e-9:
+        g = 2.0 * math.pi * np.arange(samples) / samples
+        g = np.where(g >= hi, g - 2.0 * math.pi, g)  # into [lo, hi)
+        g = np.where(g < lo, g + 2.0 * math.pi, g)
+    else:
+        g = np.array([0.5 * (lo + hi)]) if samples == 1 else np.linspace(lo, hi, samples)
+        if lo <= 0.0 <= hi:
+            g = np.append(g, 0.0)
+    return np.unique(g)
 
 
 def cell_centres(box: tuple[float, float, float, float], nx: int, ny: int):

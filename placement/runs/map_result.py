@@ -63,6 +63,11 @@ class PlacementMap:
             (:meth:`RobustTolerance.to_dict`), or None.
         time_optimal_time: With ``speed: {type: time_optimal}``, the best cell's
             time-optimal traversal [s] (the sum over the paths), else None.
+        free_axis: Whether some path's tool axis is free (the map then searched its
+            rotation: each cell's value is the best over ``axis`` too).
+        axis: Per path, the rotations [rad] scored at every cell (None: not free), or None.
+        best_axis: Each path's rotation of the best candidate (ny, nx, paths) [rad] (NaN
+            where nothing is feasible or the axis is not free), or None.
     """
 
     scene: str
@@ -89,6 +94,9 @@ class PlacementMap:
     margin_mm: np.ndarray | None = None
     tolerance: dict[str, float] | None = None
     time_optimal_time: float | None = None
+    free_axis: bool = False
+    axis: tuple[np.ndarray | None, ...] | None = None
+    best_axis: np.ndarray | None = None
 
     @property
     def drawn(self) -> np.ndarray:
@@ -151,6 +159,9 @@ class PlacementMap:
             "ammvr": float(self.ammvr[iy, ix]),
             "base_pos": self.base_pos[iy, ix].tolist(),
             "time_optimal_time": self.time_optimal_time,
+            "axis_offset": None
+            if self.best_axis is None
+            else [None if np.isnan(t) else [float(t)] for t in self.best_axis[iy, ix]],
         }
 
     def counts(self) -> dict[str, int]:
@@ -192,6 +203,12 @@ class PlacementMap:
             "margin_mm": self.margin_mm,
             "tolerance": self.tolerance,
             "best_robust": self.best_robust(),
+            "free_axis": self.free_axis,
+            "axis": None if self.axis is None else [a for a in self.axis],
+            "axis_samples": None
+            if self.axis is None
+            else max(len(a) for a in self.axis if a is not None),
+            "best_axis": self.best_axis,
         })  # fmt: skip
 
     def save(self, path: str | Path) -> Path:
@@ -239,4 +256,6 @@ class PlacementMap:
             "value": np.array(self.value),
             "robust": self.robust if self.robust is not None else np.zeros(0),
             "margin_mm": self.margin_mm if self.margin_mm is not None else np.zeros(0),
+            "free_axis": np.array(self.free_axis),
+            "best_axis": self.best_axis if self.best_axis is not None else np.zeros(0),
         }

@@ -77,7 +77,8 @@ def cell_robustness(
     Args:
         scene: The scene.
         mode: Its floor mode.
-        x: (u, v, yaw) of each feasible cell's best candidate (M, 3).
+        x: (u, v, yaw) of each feasible cell's best candidate (M, 3), then its theta
+            genes with a free tool axis (the mode's box).
         branch: Its IK branch index (M,).
         tolerance: The installation tolerance.
         margin: Also climb :data:`LADDER` for the margin.
@@ -95,13 +96,15 @@ def cell_robustness(
     scale = np.zeros(len(x)) if margin else None
     base, q, rows = best_candidates(scene, mode, x, branch)
 
+    axes = mode.axes(x[rows])  # a free tool axis: each cell's best rotation
+
     def worst(cells: np.ndarray, s: float) -> np.ndarray:
         out = np.empty(len(cells))
         for at in range(0, len(cells), CELLS_PER_CALL):
             part = cells[at : at + CELLS_PER_CALL]
-            out[at : at + len(part)] = scorer.ball(base[part], q[part], points, s * scales).min(
-                axis=1
-            )
+            axis = None if axes is None else tuple(None if a is None else a[part] for a in axes)
+            f = scorer.ball(base[part], q[part], points, s * scales, axis)
+            out[at : at + len(part)] = f.min(axis=1)
         return out
 
     alive = np.arange(len(rows))

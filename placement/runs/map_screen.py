@@ -106,6 +106,7 @@ class _Batch:
     path: np.ndarray
     candidates: int
     screened: int
+    axis: np.ndarray | None = None  # per cell and path, the best's first knot [rad] (rel.)
 
 
 UNKNOWN, CLEAR, DEAD = range(3)
@@ -127,6 +128,7 @@ class _PathCandidates:
     value: np.ndarray  # blind AMMVR, -inf where infeasible
     status: np.ndarray
     s_hit: np.ndarray  # where a screened candidate collides [m]
+    axis: np.ndarray | None = None  # the free tool axis's rotation (relative), (M, K) [rad]
 
 
 class PathScorer:
@@ -142,18 +144,30 @@ class PathScorer:
 
 
 def _blind(
-    paths: Sequence[PathScorer], bases: Pose, chain: ChainKinematics, records: list[tuple]
+    paths: Sequence[PathScorer],
+    bases: Pose,
+    chain: ChainKinematics,
+    records: list[tuple],
+    axes: Sequence[np.ndarray | None] | None = None,
 ) -> tuple[list[_PathCandidates], int]:
     """Each path's candidates, from the poses that passed the paths before it, scored
     collision-blind; the failures go to ``records`` (pose, path, stage, s, reason). Also
-    the count of candidates."""
+    the count of candidates. A path with a free tool axis (``axes[i]``: its rotations
+    (A, K) [rad], relative to the path's own law) has every branch at every rotation, as
+    it has every branch: the pose's best is taken over both."""
     npose = len(bases.pos)
     alive = np.ones(npose, bool)
     per_path: list[_PathCandidates] = []
     total = 0
     for i, scorer in enumerate(paths):
         rows = np.flatnonzero(alive)
-        c = start_candidates(scorer.problem, bases[rows], rows, chain)
+        turns = None if axes is None else axes[i]
+        if turns is None:
+            c = start_candidates(scorer.problem, bases[rows], rows, chain)
+        else:
+            rep = np.repeat(rows, len(turns))
+            axis = np.tile(turns, (len(rows), 1))
+            c = start_candidates(scorer.problem, bases[rep], rep, chain, axis)
         total += len(c.owner)
         started = np.zeros(npose, bool)
         started[c.owner] = True
@@ -165,13 +179,14 @@ def _blind(
         value = np.full(len(c.owner), -np.inf)
         status = np.full(len(c.owner), DEAD)
         if len(c.owner):
-            r = scorer.blind.evaluate(c.q_start, c.base)
+            r = scorer.blind.evaluate(c.q_start, c.base, c.axis)
             value[r.feasible] = r.fitness[r.feasible]
             status[r.feasible] = UNKNOWN if scorer.aware is not None else CLEAR
             bad = np.flatnonzero(~r.feasible)
             stage = np.where(r.reason[bad] == CHECKS.index("collision"), COLLIDED, ALONG_PATH)
             records.append((c.owner[bad], i, stage, r.s_fail[bad], r.reason[bad]))
-        pc = _PathCandidates(c.owner, c.q_start, c.base, value, status, np.full(len(value), np.nan))
+        s_hit = np.full(len(value), np.nan)
+        pc = _PathCandidates(c.owner, c.q_start, c.base, value, status, s_hit, c.axis)
         per_path.append(pc)
         best = np.full(npose, -np.inf)
         np.maximum.at(best, pc.owner, pc.value)
@@ -222,7 +237,8 @@ class _LazyScreen:
         idx = idx[pc.status[idx] == UNKNOWN]
         if not idx.size:
             return
-        r = self.paths[path].aware.evaluate(pc.q[idx], pc.base[idx])
+        axis = None if pc.axis is None else pc.axis[idx]
+        r = self.paths[path].aware.evaluate(pc.q[idx], pc.base[idx], axis)
         self.screened += len(idx)
         pc.status[idx] = np.where(r.feasible, CLEAR, DEAD)
         pc.s_hit[idx] = r.s_fail
@@ -299,10 +315,12 @@ def score_batch(
     nyaw: int,
     chain: ChainKinematics,
     span: float,
+    axes: Sequence[np.ndarray | None] | None = None,
 ) -> _Batch:
     """Scores the bases (cells x yaws, cell-major) on every path (each path from the bases
     that passed the paths before it: the smallest AMMVR over the paths, each on its best
-    branch), collisions screened lazily.
+    branch and, with a free tool axis, at its best of the rotations ``axes[i]`` (A, K)
+    [rad], relative to the path's own law), collisions screened lazily.
 
     Every candidate is scored collision-blind first (a collision only removes candidates:
     a clear candidate's AMMVR is its blind one). Then, per cell, the pose with the highest
@@ -317,7 +335,7 @@ def score_batch(
     ncell = npose // nyaw
     cell_of = np.arange(npose) // nyaw
     records: list[tuple] = []  # (pose, path, stage, s, reason), filtered at the end
-    per_path, total = _blind(paths, bases, chain, records)
+    per_path, total = _blind(paths, bases, chain, records, axes)
     lazy = _LazyScreen(paths, per_path, cell_of, ncell)
     bound, tops, top_pose = lazy.run()
     good = top_pose >= 0
@@ -332,7 +350,13 @@ def score_batch(
         out_branch[good] = ik.branch_of(per_path[0].q[j])
     reason, path = fails.pick(ncell)
     reason[good], path[good] = FEASIBLE, -1
-    return _Batch(out_value, top_pose, out_branch, reason, path, total, lazy.screened)
+    out_axis = None
+    if axes is not None:  # each path's rotation at the cell's best pose
+        out_axis = np.full((ncell, len(per_path)), np.nan)
+        for i, pc in enumerate(per_path):
+            if pc.axis is not None and good.any():
+                out_axis[good, i] = pc.axis[tops[i][top_pose[good]], 0]
+    return _Batch(out_value, top_pose, out_branch, reason, path, total, lazy.screened, out_axis)
 
 
 def _first_max(group: np.ndarray, value: np.ndarray, groups: int) -> np.ndarray:

@@ -14,6 +14,13 @@ candidate is scored collision-blind, and only those that can set a cell's value 
 scored with collisions (:func:`placement.runs.map_screen.score_batch`); the map is the one
 of scoring every candidate with collisions.
 
+A path with a free tool axis (``orientation: {..., free_axis: true}``, beyond the paper)
+is scored at every rotation of a small grid over its ``free_axis_deg`` range
+(:func:`~placement.runs.map_grid.axis_grid`: ``axis_samples`` of a full turn, 0 among
+them, so a free-axis map is never below the fixed axis's), each rotation like one more
+branch of that path: a cell's value is the best over yaws, branches and rotations, and the
+map keeps each path's rotation of the best (``best_axis``; ``free_axis: true`` in its file).
+
 A cell keeps its best candidate (AMMVR, yaw, branch). With several paths (a scene's
 ``paths:``, :attr:`Problem.other_paths`) a base's value is, as in the search, the smallest
 AMMVR over the paths, each on its best branch from that base, each path scored from the
@@ -45,14 +52,18 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from placement.errors import ArgumentError, OptionError
-from placement.fitness.evaluation import evaluate_with_base
+from placement.fitness.evaluation import evaluate_with_base, with_axis
 from placement.fitness.problem import Problem
 from placement.fitness.time_optimal import TimeOptimalSpeed
+from placement.path.orientation import free_axis
 from placement.robot.kinematics import ChainKinematics
 from placement.runs.map_grid import (
+    AXIS_SAMPLES,
     CELLS,
     YAW_SAMPLES,
+    axis_grid,
     cell_centres,
+    check_axis_samples,
     check_map_options,
     floor_spec,
     yaw_grid,
@@ -80,6 +91,7 @@ def placement_map(
     progress: Callable[[int, int], None] | None = None,
     value: str = "ammvr",
     tolerance: RobustTolerance | None = None,
+    axis_samples: int = AXIS_SAMPLES,
 ) -> PlacementMap:
     """The best AMMVR (or the reason nothing is feasible) over a grid of floor positions.
 
@@ -97,6 +109,8 @@ def placement_map(
             or 'margin' (also its survivable error), :mod:`placement.runs.map_robust`.
         tolerance: The installation tolerance of 'robust' and 'margin' (default: the
             scene's ``optimizer.robust``, or 5 mm / 0.5 deg where that is none).
+        axis_samples: Rotations per cell of each free tool axis, in [1, 72] (a path
+            without ``free_axis`` has none).
 
     Returns:
         The :class:`PlacementMap`.
@@ -124,6 +138,18 @@ def placement_map(
     (nx, ny), nyaw, box = check_map_options(
         spec, cells=cells, yaw_samples=yaw_samples, region=region
     )
+    naxis = check_axis_samples(axis_samples)
+    spans = [free_axis(p.path.orientation) for p in scene.paths]
+    grids = [None if a is None else axis_grid(a, naxis) for a in spans]
+    laws = [p.path.orientation for p in scene.paths]
+    own = [None if a is None else law.offset for law, a in zip(laws, spans, strict=True)]
+    # the rotations relative to each path's own law (a constant over the knots)
+    axes = None
+    if any(g is not None for g in grids):
+        axes = [
+            None if g is None else g[:, None] - o[None, :] for g, o in zip(grids, own, strict=True)
+        ]
+
     t0 = time.perf_counter()
     mode = FloorBase(scene, spec)
     chain = ChainKinematics(scene.robot)
@@ -139,13 +165,14 @@ def placement_map(
     best_branch = np.full(ncell, -1)
     reason = np.full(ncell, OUTSIDE)
     failed_path = np.full(ncell, -1)
+    best_axis = None if axes is None else np.full((ncell, len(scene.paths)), np.nan)
     inside = np.flatnonzero(mode.inside(np.column_stack([centres, np.zeros(ncell)])))
     total = screened = 0
     per_batch = max(1, POSES_PER_BATCH // nyaw)
     for start in range(0, len(inside), per_batch):
         cell = inside[start : start + per_batch]
         x = np.column_stack([np.repeat(centres[cell], nyaw, axis=0), np.tile(yaws, len(cell))])
-        b = score_batch(paths, mode.row_bases(x), nyaw, chain, span)
+        b = score_batch(paths, mode.row_bases(x), nyaw, chain, span, axes)
         total += b.candidates
         screened += b.screened
         good = b.reason == FEASIBLE
@@ -154,6 +181,8 @@ def placement_map(
         best_branch[cell] = b.branch
         reason[cell] = b.reason
         failed_path[cell] = b.path
+        if best_axis is not None and b.axis is not None:  # back to absolute rotations
+            best_axis[cell] = b.axis + np.array([np.nan if o is None else o[0] for o in own])
         if progress is not None:
             progress(min(start + per_batch, len(inside)), len(inside))
     pos, _ = mode.poses(np.column_stack([centres, np.zeros(ncell)]))
@@ -164,6 +193,8 @@ def placement_map(
         tol = tolerance or (cfg.robust_tolerance if cfg is not None else None) or DEFAULT
         good = np.flatnonzero(reason == FEASIBLE)
         x = np.column_stack([centres[good], best_yaw[good]])
+        if best_axis is not None:  # the theta genes of the mode: each knot at the constant
+            x = np.column_stack([x, _theta_genes(mode, best_axis[good])])
         seed = cfg.seed if cfg is not None else 0
         r, m, shifted = cell_robustness(
             scene, mode, x, best_branch[good], tol, margin=value == "margin", seed=seed
@@ -182,8 +213,10 @@ def placement_map(
         k = int(np.nanargmax(ammvr))  # the best cell, as PlacementMap.best_cell
         base = mode.row_bases(np.array([[*centres[k], best_yaw[k]]]))[0]
         name = scene.branches[best_branch[k]] if best_branch[k] >= 0 and scene.branches else None
-        ev = evaluate_with_base(scene, base, branch=name, dense=False)
-        best_time = cycle_time_of(scene, ev)
+        turns = None if best_axis is None else _turns(best_axis[k], own)
+        timed_scene = scene if turns is None else with_axis(scene, turns)
+        ev = evaluate_with_base(timed_scene, base, branch=name, dense=False)
+        best_time = cycle_time_of(timed_scene, ev)
     return PlacementMap(
         scene=scene.name,
         scene_file=str(scene.file),
@@ -209,4 +242,22 @@ def placement_map(
         margin_mm=margin,
         tolerance=None if tol is None else tol.to_dict(),
         time_optimal_time=best_time,
+        free_axis=best_axis is not None,
+        axis=None if best_axis is None else tuple(grids),
+        best_axis=None if best_axis is None else best_axis.reshape(ny, nx, len(scene.paths)),
     )
+
+
+def _turns(theta: np.ndarray, own: list[np.ndarray | None]) -> list[np.ndarray | None]:
+    """Each path's knot values at its constant rotation ``theta[i]`` [rad] (None: not free)."""
+    return [None if o is None else np.full(o.size, t) for t, o in zip(theta, own, strict=True)]
+
+
+def _theta_genes(mode: FloorBase, theta: np.ndarray) -> np.ndarray:
+    """The theta genes (M, d - 3) of the floor mode for per-path constants theta (M, P)."""
+    cols = []
+    for i in range(theta.shape[1]):
+        x = mode.axis_of(np.zeros((1, len(mode.lower))), i)
+        if x is not None:
+            cols.append(np.repeat(theta[:, i : i + 1], x.shape[1], axis=1))
+    return np.hstack(cols)
