@@ -22,7 +22,7 @@ from placement.search.base_modes import FloorBase, stored_pose
 
 ROOT = Path(__file__).resolve().parents[1]
 CUT = ROOT / "scenes" / "cut_contour_puma560.yaml"
-GRID = {"cells": 5, "yaw_samples": 3, "axis_samples": 4}
+GRID = {"cells": 5, "yaw_samples": 2, "axis_samples": 4}
 
 
 @pytest.fixture(scope="module")

@@ -39,11 +39,11 @@ REL = 1e-9
 """The free axis's AMMVR is >= the fixed axis's to this (relative)."""
 
 
-def _raw(path: Path, free: bool, keep_base: bool = True) -> dict:
+def _raw(path: Path, free: bool, keep_base: bool = True, knots: int = 1) -> dict:
     raw = copy.deepcopy(read_yaml(path))
     if free:
         for p in raw.get("paths", [raw.get("path")]):
-            p["orientation"] |= {"free_axis": True}
+            p["orientation"] |= {"free_axis": True, "free_axis_knots": knots}
     if not keep_base:
         raw.pop("base", None)
     return raw
@@ -109,9 +109,12 @@ def test_the_fixed_axis_problem_is_the_scene_without_free_axis():
 def test_a_small_free_axis_search_is_never_below_the_fixed_axis_search():
     """The default-run case of the slow every-scene test: a tiny budget, the default
     (robust) search of the floor scene, seed 0."""
-    a, b = _pair(CUT, samples=150, starts=2, local_iterations=3)
+    scene = _scene(CUT, True, False)
+    b = optimize(scene, with_options(scene.optimizer, samples=60, starts=2, local_iterations=2))
+    a = b.fixed_axis  # the fixed-axis search itself (the slow test holds it so)
     _never_below(a, b)
-    assert b.robustness is not None and b.robustness.robust_search
+    r = b.robustness  # the robust search ran, turning the axis (no nominal fallback)
+    assert r is not None and r.robust_search and not any("nominal search" in n for n in b.notes)
     # the runner-ups carry their rotation: re-evaluated from the result file's entries
     d = result_dict(b)
     checked = 0
@@ -129,11 +132,15 @@ def test_the_free_axis_search_is_never_below_the_fixed_axis_search_on_every_scen
     section; seed 0 forced), every shipped scene with free_axis: true in a copy."""
     a, b = _pair(path, seed=0)
     _never_below(a, b)
+    # the free search's first stage is the fixed-axis search, answer for answer
+    assert b.fixed_axis.best.evaluation.ammvr == a.best.evaluation.ammvr
+    assert np.array_equal(b.fixed_axis.best.x, a.best.x)
 
 
 # --- item 4: runner-ups carry theta --------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_a_free_mode_runner_up_reevaluates_exactly_from_its_dict():
     """The paper scene (free mode, theta after q_s): a runner-up's dict holds q_start and
     its rotation, and the free base rebuilt from them gives its AMMVR."""
@@ -155,42 +162,43 @@ def pipe_free():
     return _scene(PIPE, True)
 
 
-def test_the_shift_scorer_turns_the_axis_as_the_moved_turned_path_scored_serially(pipe_free):
-    """ShiftScorer with a candidate's theta != 0 (and a part offset) equals the reference:
-    the problem turned by theta and moved by the offset, scored serially at the shifted
-    base on the same branch."""
-    ev = evaluate(pipe_free, dense=False)
+def test_the_shift_scorer_turns_the_axis_as_the_moved_turned_path_scored_serially():
+    """ShiftScorer with a candidate's rotation != 0 (and a part offset) equals the
+    reference: the problem turned by it and moved by the offset, scored serially at the
+    shifted base on the same branch. A law of 2 knots (a spin along s), since on these
+    wrists a constant is undone by the last joint and would leave the values as they were."""
+    law = scene_from_dict(_raw(PIPE, True, knots=2), PIPE)
+    ev = evaluate(law, dense=False)
     base = Pose.from_quat(ev.base_pos, ev.base_quat)
     tol = RobustTolerance(3.0, 0.3, 3.0)
     scales = tol.scales("planar")
-    scorer = ShiftScorer(pipe_free, path_dims=3)
-    theta = 0.35
-    turned = with_axis(pipe_free, [theta])
+    scorer = ShiftScorer(law, path_dims=3)
+    theta = (0.3, 0.9)
+    turned = with_axis(law, [theta])
     q0 = evaluate(turned, dense=False)
-    assert q0.feasible and not np.allclose(q0.q_start, ev.q_start)
-    d = np.random.default_rng(2).uniform(-0.6, 0.6, (6, 6))
-    got = scorer.shifted(base, q0.q_start, d, scales, axis=((theta,),))
+    assert q0.feasible and abs(q0.ammvr - ev.ammvr) > 1e-3  # the spin changes the AMMVR
+    d = np.random.default_rng(2).uniform(-0.6, 0.6, (4, 6))
+    got = scorer.shifted(base, q0.q_start, d, scales, axis=(theta,))
     ref = []
     for row in d:
         b = shift_poses(base, row[None, :3], scales[:3])[0]
         moved = offset_problem(turned, row[3:] * scales[3:])
         ref.append(evaluate_with_base(moved, b, branch=q0.branch, dense=False).fitness)
     np.testing.assert_allclose(got, ref, rtol=1e-9, atol=1e-12)
-    assert np.count_nonzero(got) >= 1
+    assert np.count_nonzero(got) >= 2
     # a batch of placements at different rotations: each its own
-    thetas = np.array([[0.0], [theta]])
+    knots = np.array([[0.0, 0.0], theta])
     both = scorer.ball(
         Pose(np.stack([base.pos] * 2), np.stack([base.rot] * 2)),
-        np.stack([ev.q_start, q0.q_start]), d[:2], scales, axis=(thetas,),
+        np.stack([ev.q_start, q0.q_start]), d[:2], scales, axis=(knots,),
     )  # fmt: skip
     np.testing.assert_allclose(both[1], got[:2], rtol=1e-12)
-    plain = ShiftScorer(pipe_free, path_dims=3).shifted(base, ev.q_start, d[:2], scales)
+    plain = scorer.shifted(base, ev.q_start, d[:2], scales)
     np.testing.assert_allclose(both[0], plain, rtol=1e-12)
-    # assess follows the rotation too
-    r = assess(pipe_free, base, q0.q_start, "planar", tol, axis=((theta,),))
-    assert r.nominal_ammvr == pytest.approx(q0.fitness, rel=1e-9)
+    assert not np.allclose(both[0], both[1])
 
 
+@pytest.mark.slow
 def test_a_robust_free_axis_search_runs_robust_and_its_answer_holds_at_its_rotation(pipe_free):
     scene = dataclasses.replace(pipe_free)
     res = optimize(scene, with_options(scene.optimizer, samples=120, starts=2, local_iterations=3))

@@ -460,6 +460,7 @@ def optimize(
         population=population,
         samples=found.samples if isinstance(found, MultistartResult) else 0,
         robustness=robustness,
+        fixed_axis=fixed,
     )
     note = budget_note(out, int(np.count_nonzero(base_mode.lower < base_mode.upper)))
     out = dataclasses.replace(out, notes=(*out.notes, note)) if note else out

@@ -102,6 +102,9 @@ class OptimizationResult:
         robustness: The installation tolerance ``best`` survives and its worst AMMVR
             within the tolerance (:class:`placement.search.tolerance.Robustness`; None
             when not assessed). Written to the result file's ``robustness`` field.
+        fixed_axis: A free-axis scene's fixed-axis search (the same search on the scene
+            with each free law at theta = 0, :mod:`placement.search.axis_search`: its
+            first stage, whose answer ``best`` is never below), else None.
     """
 
     scene: Problem = field(repr=False)
@@ -127,6 +130,7 @@ class OptimizationResult:
     validation: Any = field(default=None, repr=False)
     objective: dict[str, Any] | None = None
     robustness: Any = field(default=None, repr=False)
+    fixed_axis: OptimizationResult | None = field(default=None, repr=False)
 
     @property
     def feasible(self) -> bool:
