@@ -796,7 +796,7 @@ def margins(
         ev = c.evaluation
         if ev.feasible:
             base = Pose.from_quat(ev.base_pos, ev.base_quat)
-            axis = c.stored.axis_offset
+            axis = getattr(getattr(c, "stored", None), "axis_offset", None)
             out.append(margin_of(scorer, base, ev.q_start, kind, tolerance, seed, axis))
     return tuple(out)
 
