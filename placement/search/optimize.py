@@ -458,7 +458,8 @@ def optimize(
         date=datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         notes=tuple(notes),
         population=population,
-        samples=found.samples if isinstance(found, MultistartResult) else 0,
+        samples=(found.samples if isinstance(found, MultistartResult) else 0)
+        + (fixed.samples if fixed is not None else 0),
         robustness=robustness,
         fixed_axis=fixed,
     )
