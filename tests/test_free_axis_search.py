@@ -19,7 +19,7 @@ from placement.robot.kinematics import MujocoKinematics
 from placement.scene.result import result_dict
 from placement.scene.scene import scene_from_dict
 from placement.scene.yaml_file import read_yaml
-from placement.search.axis_search import fixed_axis, lifted
+from placement.search.axis_search import fixed_axis, keep_best, lifted
 from placement.search.base_modes import make_mode
 from placement.search.optimize import optimize, with_options
 from placement.search.result import candidate_problem
@@ -106,15 +106,17 @@ def test_the_fixed_axis_problem_is_the_scene_without_free_axis():
 # --- item 1/2: never below the fixed axis's search --------------------------------------
 
 
-def test_a_small_free_axis_search_is_never_below_the_fixed_axis_search():
-    """The default-run case of the slow every-scene test: a tiny budget, the default
-    (robust) search of the floor scene, seed 0."""
+@pytest.mark.parametrize("robust", ["none", pytest.param("auto", marks=pytest.mark.slow)])
+def test_a_small_free_axis_search_is_never_below_the_fixed_axis_search(robust):
+    """The default-run case of the slow every-scene test: a tiny budget on the floor
+    scene, seed 0; nominal in the default run, the default robust search slow."""
     scene = _scene(CUT, True, False)
-    b = optimize(scene, with_options(scene.optimizer, samples=60, starts=2, local_iterations=2))
+    opts = {"samples": 60, "starts": 2, "local_iterations": 2, "robust": robust}
+    b = optimize(scene, with_options(scene.optimizer, **opts))
     a = b.fixed_axis  # the fixed-axis search itself (the slow test holds it so)
     _never_below(a, b)
-    r = b.robustness  # the robust search ran, turning the axis (no nominal fallback)
-    assert r is not None and r.robust_search and not any("nominal search" in n for n in b.notes)
+    r = b.robustness  # robust: the robust search ran, turning the axis (no nominal fallback)
+    assert r is not None and r.robust_search == (robust == "auto")
     # the runner-ups carry their rotation: re-evaluated from the result file's entries
     d = result_dict(b)
     checked = 0
@@ -123,6 +125,20 @@ def test_a_small_free_axis_search_is_never_below_the_fixed_axis_search():
         assert _again(b, entry) == pytest.approx(entry["ammvr"], rel=REL)
         checked += 1
     assert checked == len(b.runner_ups) >= 1
+    # step 3's rule: a turned answer worse on either figure gives way to the fixed one
+    mode = make_mode(scene, "floor", floor=scene.optimizer.floor)
+    low = dataclasses.replace(b.best.evaluation, ammvr=0.9 * a.best.evaluation.ammvr)
+    worse = dataclasses.replace(b.best, evaluation=low)
+    for turned, worst, fixed_worst in ((worse, None, None), (b.best, 0.1, 0.2)):
+        kept, is_turned = keep_best(
+            mode, turned, a.best, turned_worst=worst, fixed_worst=fixed_worst
+        )
+        assert not is_turned and kept.stored.axis_offset == ((0.0,),) and kept.x[-1] == 0.0
+        assert kept.evaluation.ammvr == pytest.approx(a.best.evaluation.ammvr, rel=1e-12)
+        assert kept.stored.branch == a.best.stored.branch
+    assert keep_best(mode, b.best, a.best, turned_worst=0.2, fixed_worst=0.2)[1] is (
+        b.best.evaluation.ammvr >= a.best.evaluation.ammvr
+    )
 
 
 @pytest.mark.slow
