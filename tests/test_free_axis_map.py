@@ -10,7 +10,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import scene_copy
 
+from placement.cli.main import main
 from placement.errors import OptionError
 from placement.fitness.evaluation import evaluate_at, start_configurations, with_axis
 from placement.robot.kinematics import MujocoKinematics
@@ -110,3 +112,22 @@ def test_axis_samples_is_checked(maps):
     free, _, _ = maps
     with pytest.raises(OptionError, match="axis_samples"):
         placement_map(free, cells=2, yaw_samples=1, axis_samples=0)
+
+
+def test_the_map_command_takes_axis_samples_and_prints_the_rotation(tmp_path, capsys):
+    orientation = read_yaml(CUT)["path"]["orientation"] | {"free_axis": True}
+    path = read_yaml(CUT)["path"] | {"orientation": orientation}
+    scene = scene_copy(tmp_path, CUT, "cut_free", path=path)
+    png = tmp_path / "m.png"
+    bad = main(["map", str(scene), "-o", str(png), "--cells", "2", "--axis-samples", "0"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert bad == 2 and len(err) == 1 and "--axis-samples" in err[0], err
+    assert not png.exists()
+    args = ["map", str(scene), "-o", str(png), "--cells", "3", "--yaw-samples", "2"]
+    code = main([*args, "--axis-samples", "2", "--quiet"])
+    out = capsys.readouterr().out
+    assert code == 0 and png.exists()
+    (line,) = [ln for ln in out.splitlines() if ln.startswith("tool axis")]
+    assert "deg about the free tool z axis" in line
+    saved = json.loads(png.with_suffix(".json").read_text())
+    assert saved["axis_samples"] == 2

@@ -26,7 +26,12 @@ from pathlib import Path
 from placement.cli.progress import Progress
 from placement.errors import OptionError, UsageError
 
-FLAGS = {"cells": "--cells", "yaw_samples": "--yaw-samples", "region": "--region"}
+FLAGS = {
+    "cells": "--cells",
+    "yaw_samples": "--yaw-samples",
+    "region": "--region",
+    "axis_samples": "--axis-samples",
+}
 
 
 def _outputs(args: argparse.Namespace, name: str) -> tuple[Path, list[Path]]:
@@ -56,7 +61,14 @@ def _cells(values: list[int] | None) -> int | tuple[int, int] | None:
 
 def cmd_map(args: argparse.Namespace) -> int:
     """``placement map``: compute, draw and write the placement map of a floor-mode scene."""
-    from placement.runs.map_grid import CELLS, YAW_SAMPLES, check_map_options, floor_spec
+    from placement.runs.map_grid import (
+        AXIS_SAMPLES,
+        CELLS,
+        YAW_SAMPLES,
+        check_axis_samples,
+        check_map_options,
+        floor_spec,
+    )
     from placement.runs.map_picture import write_map_png
     from placement.runs.placement_map import placement_map
     from placement.scene.scene import load_scene
@@ -72,8 +84,10 @@ def cmd_map(args: argparse.Namespace) -> int:
         "yaw_samples": YAW_SAMPLES if args.yaw_samples is None else args.yaw_samples,
         "region": args.region,
     }
+    axis_samples = AXIS_SAMPLES if args.axis_samples is None else args.axis_samples
     try:
         (nx, ny), _, _ = check_map_options(spec, **options)
+        check_axis_samples(axis_samples)
     except OptionError as exc:
         raise UsageError(f"{FLAGS[exc.option]}: {exc.problem}; fix: {exc.fix}") from None
     t0 = time.perf_counter()
@@ -83,7 +97,9 @@ def cmd_map(args: argparse.Namespace) -> int:
             bar.total = total
             bar.update(done, f"{done / max(time.perf_counter() - t0, 1e-9):.0f} cells/s")
 
-        pmap = placement_map(scene, progress=progress, value=args.value, **options)
+        pmap = placement_map(
+            scene, progress=progress, value=args.value, axis_samples=axis_samples, **options
+        )
     write_map_png(scene, pmap, png)
     for g in grids:
         pmap.save(g)
@@ -101,6 +117,11 @@ def cmd_map(args: argparse.Namespace) -> int:
             f"best        AMMVR {best['ammvr']:.6f} at x {best['x']:.4f} m, y {best['y']:.4f} m, "
             f"yaw {math.degrees(best['yaw']):.1f} deg, branch {best['branch']}"
         )
+        if best["axis_offset"] is not None:  # free tool axes: each path's chosen rotation
+            turns = ", ".join(
+                "fixed" if t is None else f"{math.degrees(t[0]):.1f}" for t in best["axis_offset"]
+            )
+            print(f"tool axis   rotation [{turns}] deg about the free tool z axis")
     rb = pmap.best_robust()
     if rb is not None:
         t = pmap.tolerance
@@ -143,6 +164,13 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--cells", type=int, nargs="+", metavar="N", help="cells per axis: N, or NX NY (default 50)"
     )
     p.add_argument("--yaw-samples", type=int, metavar="K", help="yaw samples per cell (default 24)")
+    p.add_argument(
+        "--axis-samples",
+        type=int,
+        metavar="K",
+        help="rotations per cell about each free tool axis, 0 among them (default 4; "
+        "scenes with orientation.free_axis only)",
+    )
     p.add_argument(
         "--region",
         type=float,
