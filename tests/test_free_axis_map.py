@@ -10,7 +10,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import scene_copy
 
 from placement.cli.main import main
 from placement.errors import OptionError
@@ -21,6 +20,8 @@ from placement.runs.placement_map import placement_map
 from placement.scene.scene import load_scene, scene_from_dict
 from placement.scene.yaml_file import read_yaml
 from placement.search.base_modes import FloorBase, stored_pose
+
+from conftest import scene_copy
 
 ROOT = Path(__file__).resolve().parents[1]
 CUT = ROOT / "scenes" / "cut_contour_puma560.yaml"
