@@ -123,6 +123,8 @@ class _Verdicts:
     def kill(self, c: np.ndarray, code: int | np.ndarray, s: np.ndarray | float = np.nan) -> None:
         """Marks candidates c dead (those alive keep the first reason given)."""
         c = np.asarray(c, dtype=int)
+        if not c.size:
+            return
         code = np.broadcast_to(code, c.shape)
         s = np.broadcast_to(np.asarray(s, dtype=float), c.shape)
         # The first failure per candidate: in c order, and only while alive.
@@ -215,6 +217,15 @@ class BatchedEvaluator:
         pos, rot, _, _ = self.cache.lookup(s)
         return inv @ Pose(pos, rot if knots is None else rot @ self._turn(s, knots)[0])
 
+    def _targets_rows(self, inv_rows, c: np.ndarray, s: np.ndarray, knots) -> Pose:
+        """:meth:`_targets` by :func:`placement.fitness.kernels.relative_rows`, the
+        world -> base poses inv_rows (pos (P, 3), rot (P, 3, 3)) indexed by candidate c."""
+        pos, rot, _, _ = self.cache.lookup(s)
+        if knots is not None:
+            rot = rot @ self._turn(s, knots)[0]
+        return Pose(*kernels.relative_rows(c, inv_rows[0], inv_rows[1], pos,
+                                           np.ascontiguousarray(rot)))  # fmt: skip
+
     def _hermite(self, h, q0, q1, d0, d1, t):
         """:func:`placement.fitness.approximation.hermite_segments` (compiled where the
         evaluator is)."""
@@ -273,6 +284,90 @@ class BatchedEvaluator:
             mat_angle(rot, actual.rot) <= tol.orientation * margin
         )
 
+    def _deviation(self, q, dq_chk, seg, base: Pose, tc) -> np.ndarray:
+        """Steps 4-5 for the segments ``seg`` (numpy): split (S,), True where a check
+        point deviates (Eq. 20-21) or the MVR dips (``mvr_tolerance``). Staged: the middle
+        check point first, then the others only for the segments it passes (same verdict
+        as testing all, far fewer FK rows). q, dq_chk: the Hermite at the check points
+        (S, m, n); base, tc: per segment."""
+        t = self.t_check
+        m, mid = len(t), self.opt.mid_check()
+        h = seg["sb"] - seg["sa"]
+        split = ~self._within(q[:, mid], seg["sa"] + t[mid] * h, base, tc)
+        rest = np.nonzero(~split)[0]
+        if len(rest) and m > 1:
+            others = np.delete(np.arange(m), mid)
+            s_o = seg["sa"][rest, None] + t[None, others] * h[rest, None]
+            ok = self._within(
+                q[rest][:, others].reshape(len(rest) * (m - 1), -1),
+                s_o.reshape(-1),
+                base[np.repeat(rest, m - 1)],
+                None if tc is None else tc[np.repeat(rest, m - 1)],
+            )
+            split[rest] = ~ok.reshape(-1, m - 1).all(axis=1)
+        if self.opt.mvr_tolerance is not None and not split.all():
+            split |= self._mvr_dips(~split, q[:, mid], dq_chk[:, mid], base, seg)
+        return split
+
+    def _deviation_compiled(self, q, dq_chk, seg, rows, knots, cp_min) -> np.ndarray:
+        """:meth:`_deviation` by :func:`placement.fitness.kernels.within_mvr_rows`: the
+        MVR at the check points comes from the deviation test's own kinematics, so the
+        ``mvr_tolerance`` split needs no second pass, and the check points of the
+        segments accepted here (final: a segment not split is never split later) lower
+        ``cp_min`` (P,), the check-point AMMVR, without one either.
+
+        Args:
+            q, dq_chk: The Hermite at the check points (S, m, n).
+            seg: The segments; rows: (bpos, brot) of the whole population.
+            knots: Free tool axis knots of the population (P, K) or None.
+            cp_min: Per candidate, the smallest MVR over the check points of its accepted
+                segments (lowered in place).
+        """
+        t = self.t_check
+        m, mid = len(t), self.opt.mid_check()
+        c, sa = seg["c"], seg["sa"]
+        h = seg["sb"] - sa
+        r_pts = np.empty((len(c), m))
+        ok, r_pts[:, mid] = self._within_mvr(
+            q[:, mid], dq_chk[:, mid], sa + t[mid] * h, c, rows, knots
+        )
+        split = ~ok
+        rest = np.nonzero(ok)[0]
+        if len(rest) and m > 1:
+            others = np.delete(np.arange(m), mid)
+            s_o = sa[rest, None] + t[None, others] * h[rest, None]
+            n = q.shape[-1]
+            ok, r_o = self._within_mvr(
+                q[rest][:, others].reshape(-1, n),
+                dq_chk[rest][:, others].reshape(-1, n),
+                s_o.reshape(-1),
+                np.repeat(c[rest], m - 1),
+                rows,
+                knots,
+            )
+            split[rest] = ~ok.reshape(-1, m - 1).all(axis=1)
+            r_pts[rest[:, None], others[None, :]] = r_o.reshape(-1, m - 1)
+        if self.opt.mvr_tolerance is not None and not split.all():
+            ends = (1.0 - self.opt.mvr_tolerance) * np.minimum(seg["ra"], seg["rb"])
+            split |= ~split & (r_pts[:, mid] < ends)
+        final = np.nonzero(~split)[0]
+        if len(final) and self.opt.ammvr_check_points:
+            kernels.min_at(cp_min, c[final], r_pts[final].min(axis=1))
+        return split
+
+    def _within_mvr(self, q, dq, s, c, rows, knots):
+        """ok and MVR (:func:`placement.fitness.kernels.within_mvr_rows`) of check points
+        q (M, n), dq/ds (M, n) at s (M,) of candidates c (M,)."""
+        tol, margin = self.opt.tolerance, self.opt.deviation_margin
+        pos, rot, _, _ = self.cache.lookup(s)
+        if knots is not None:
+            rot = rot @ self._turn(s, knots[c])[0]
+        return kernels.within_mvr_rows(
+            np.ascontiguousarray(q), np.ascontiguousarray(dq), c, rows[0], rows[1], pos,
+            np.ascontiguousarray(rot), tol.position * margin, tol.orientation * margin,
+            self._sx, self._sq, self.kin.ops,
+        )  # fmt: skip
+
     def _mvr_dips(self, accepted, q_mid, dq_mid, base: Pose, seg) -> np.ndarray:
         """Per segment: accepted, yet the MVR at the middle check point falls more than
         ``mvr_tolerance`` below its end nodes' (see ApproximationOptions)."""
@@ -303,19 +398,25 @@ class BatchedEvaluator:
             dx[:, 3:] += self._turn(s, knots)[1][:, None] * rot[:, :, 2]
         return dx, speed
 
-    def _node_checks_compiled(self, q, s, base: Pose, knots: np.ndarray | None = None):
-        """:meth:`_node_checks` by :func:`placement.fitness.kernels.node_rows`."""
+    def _node_checks_compiled(
+        self, q, s, base: Pose, knots: np.ndarray | None = None, bidx=None, rows=None
+    ):
+        """:meth:`_node_checks` by :func:`placement.fitness.kernels.node_rows`; with bidx
+        (M,), row i has the base pose base[bidx[i]] (rows: its contiguous (pos, rot))."""
         r = self.robot
         dx, speed = self._rates(s, knots)
         dx = np.ascontiguousarray(dx)
-        bidx, bpos, brot = _rows(base)
+        if bidx is None:
+            bidx, bpos, brot = _rows(base)
+        else:
+            bpos, brot = rows
         q = np.ascontiguousarray(q)
         args = (r.lower, r.upper, r.speed_limits, self.opt.sigma_min, self._sx, self._sq)
         force = np.zeros(len(q), dtype=np.int64)
         code, rv, dq = kernels.node_rows(q, bidx, bpos, brot, dx, speed, *args, force, self.kin.ops)
         unsure = np.nonzero(code < 0)[0]
         if len(unsure):  # the bounds cannot decide: the SVD, then the rest of the checks
-            _, jac = self.kin.forward_jacobian(q[unsure], base[unsure])
+            _, jac = self.kin.forward_jacobian(q[unsure], base[bidx[unsure]])
             good = np.linalg.svd(jac, compute_uv=False)[:, -1] > self.opt.sigma_min
             force = np.where(good, 1, 2).astype(np.int64)
             c2, r2, d2 = kernels.node_rows(
@@ -450,27 +551,20 @@ class BatchedEvaluator:
         }  # fmt: skip
         seg = _take(seg, alive[c])
         t = self.t_check
-        m, mid = len(t), self.opt.mid_check()
+        if self.compiled:  # the kernels index the population's base poses by candidate
+            rows = _rows(base)[1:]
+            inv_rows = _rows(inv)[1:]
+            cp_min = np.full(npop, np.inf)
         while len(seg["c"]):
             c, h = seg["c"], seg["sb"] - seg["sa"]
             q, dq_chk = self._hermite(h, seg["qa"], seg["qb"], seg["da"], seg["db"], t)
             # Step 4-5, staged: the middle check point first, then the others only for
             # the segments it passes (same verdict as testing all, far fewer FK rows).
             tc = None if knots is None else knots[c]
-            split = ~self._within(q[:, mid], seg["sa"] + t[mid] * h, base[c], tc)
-            rest = np.nonzero(~split)[0]
-            if len(rest) and m > 1:
-                others = np.delete(np.arange(m), mid)
-                s_o = seg["sa"][rest, None] + t[None, others] * h[rest, None]
-                ok = self._within(
-                    q[rest][:, others].reshape(len(rest) * (m - 1), -1),
-                    s_o.reshape(-1),
-                    base[np.repeat(c[rest], m - 1)],
-                    None if knots is None else knots[np.repeat(c[rest], m - 1)],
-                )
-                split[rest] = ~ok.reshape(-1, m - 1).all(axis=1)
-            if self.opt.mvr_tolerance is not None and not split.all():
-                split |= self._mvr_dips(~split, q[:, mid], dq_chk[:, mid], base[c], seg)
+            if self.compiled:
+                split = self._deviation_compiled(q, dq_chk, seg, rows, knots, cp_min)
+            else:
+                split = self._deviation(q, dq_chk, seg, base[c], tc)
             seg = _take(seg, split)
             if not len(seg["c"]):
                 break
@@ -488,12 +582,20 @@ class BatchedEvaluator:
             sm = 0.5 * (seg["sa"] + seg["sb"])
             q_pred = self._hermite(h, seg["qa"], seg["qb"], seg["da"], seg["db"], np.array([0.5]))
             kc = None if knots is None else knots[c]
-            qm, ok = self._solve(self._targets(inv[c], sm, kc), branch[c], q_pred[0][:, 0])
-            okn, rvm, dm, code = self._node_checks(qm, sm, base[c], kc)
+            if self.compiled:
+                qm, ok = self._solve(self._targets_rows(inv_rows, c, sm, kc), branch[c],
+                                     q_pred[0][:, 0])  # fmt: skip
+                okn, rvm, dm, code = self._node_checks_compiled(qm, sm, base, kc, c, rows)
+            else:
+                qm, ok = self._solve(self._targets(inv[c], sm, kc), branch[c], q_pred[0][:, 0])
+                okn, rvm, dm, code = self._node_checks(qm, sm, base[c], kc)
             code = np.where(ok, code, _CODE["unreachable"])
             ok &= okn
             verdict.kill(c[~ok], code[~ok], sm[~ok])
-            np.minimum.at(ammvr, c, np.where(ok, rvm, np.inf))
+            if self.compiled:
+                kernels.min_at(ammvr, c[ok], rvm[ok])
+            else:
+                np.minimum.at(ammvr, c, np.where(ok, rvm, np.inf))
             if keep:
                 kept.append((c[ok], sm[ok], qm[ok], dm[ok]))
             live = alive[c]
@@ -514,7 +616,9 @@ class BatchedEvaluator:
                 self._reject_collisions(verdict, base, kept)
             if self.opt.spline_limits:
                 self._reject_torques(verdict, base, failure, points)
-            if self.opt.ammvr_check_points:
+            if self.opt.ammvr_check_points and self.compiled:
+                np.minimum(ammvr, cp_min, out=ammvr)  # from the deviation tests
+            elif self.opt.ammvr_check_points:
                 self._check_point_mvr(ammvr, alive, base, sp)
         fitness = np.where(alive, ammvr, 0.0)
         return BatchedResult(

@@ -10,6 +10,10 @@ Each kernel does, one row at a time and without temporaries, what a piece of
   bound cannot decide), joint speeds, dq/ds = J^-1 dX_d/ds;
 - :func:`mvr_rows`: the MVR at spline points (Eq. 6, 22) for the check-point AMMVR and
   the ``mvr_tolerance`` split;
+- :func:`within_mvr_rows`: the deviation test and, where it passes, the MVR at the same
+  check point from the same forward kinematics (the check points of the segments the test
+  accepts are where the check-point AMMVR and the ``mvr_tolerance`` split look);
+- :func:`min_at`: ``np.minimum.at`` (a per-candidate minimum);
 - :func:`rne_rows`: the recursive Newton-Euler torques of
   :class:`placement.fitness.dynamics.InverseDynamics`.
 
@@ -251,6 +255,103 @@ def mvr_rows(q, bidx, bpos, brot, dq, sx, sq, ops):
             ny += y[a] * y[a]
         out[i] = 1.0 / np.sqrt(ny)
     return out
+
+
+@njit(inline="always")
+def _mvr_of(jac, dq, sx, sq, jv, u, y, gj):
+    """MVR (Eq. 6, 22) of one row from its Jacobian jac (6, n) and dq/ds (n,): the code
+    of :func:`mvr_rows` (0 where J is singular)."""
+    n = jac.shape[1]
+    nu = 0.0
+    for a in range(6):
+        acc = 0.0
+        for c in range(n):
+            acc += jac[a, c] * dq[c]
+            jv[a, c] = sx[a] * jac[a, c] / sq[c]
+        u[a] = sx[a] * acc
+        nu += u[a] * u[a]
+    nu = np.sqrt(nu)
+    for a in range(6):
+        u[a] /= nu
+    if not _solve(jv, u, y, gj):
+        return 0.0
+    ny = 0.0
+    for a in range(6):
+        ny += y[a] * y[a]
+    return 1.0 / np.sqrt(ny)
+
+
+@njit()
+def within_mvr_rows(q, dq, bidx, bpos, brot, tpos, trot, tol_pos, tol_rot, sx, sq, ops):
+    """:func:`within_rows` and, where the row passes, :func:`mvr_rows` at the same q from
+    the same forward kinematics.
+
+    Args:
+        q, dq: Check-point configurations (M, n) [rad] and dq/ds there (M, n) [rad/m].
+        bidx, bpos, brot, tpos, trot, tol_pos, tol_rot: As :func:`within_rows`.
+        sx, sq: As :func:`node_rows`.
+        ops: The chain.
+
+    Returns:
+        ok (M,) and the MVR (M,) (NaN where not ok).
+    """
+    nrow, n = q.shape
+    out = np.empty(nrow, dtype=np.bool_)
+    rv = np.full(nrow, np.nan)
+    pos, rot, jac, work = np.empty(3), np.empty((3, 3)), np.zeros((6, n)), scratch(n)
+    r = np.empty((3, 3))
+    jv, gj = np.empty((6, n)), np.empty((6, 7))
+    u, y = np.empty(6), np.empty(6)
+    for i in range(nrow):
+        b = bidx[i]
+        fk_row(q[i], bpos[b], brot[b], ops, pos, rot, jac, True, work)
+        d0, d1, d2 = pos[0] - tpos[i, 0], pos[1] - tpos[i, 1], pos[2] - tpos[i, 2]
+        if not np.sqrt(d0 * d0 + d1 * d1 + d2 * d2) <= tol_pos:
+            out[i] = False
+            continue
+        ta = trot[i]
+        for a in range(3):
+            for c in range(3):
+                r[a, c] = ta[0, a] * rot[0, c] + ta[1, a] * rot[1, c] + ta[2, a] * rot[2, c]
+        v0, v1, v2 = r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]
+        angle = np.arctan2(np.sqrt(v0 * v0 + v1 * v1 + v2 * v2), r[0, 0] + r[1, 1] + r[2, 2] - 1.0)
+        out[i] = angle <= tol_rot
+        if out[i]:
+            rv[i] = _mvr_of(jac, dq[i], sx, sq, jv, u, y, gj)
+    return out, rv
+
+
+@njit()
+def relative_rows(bidx, bpos, brot, pos, rot):
+    """Poses (pos (M, 3), rot (M, 3, 3)) in the world seen from the frames
+    (bpos, brot)[bidx] (M,): the product ``Pose(bpos, brot)[bidx] @ Pose(pos, rot)``
+    (:class:`placement.geometry.pose.Pose`), e.g. a path target in a candidate's base frame
+    with (bpos, brot) the inverse base poses."""
+    m = len(bidx)
+    out_p = np.empty((m, 3))
+    out_r = np.empty((m, 3, 3))
+    for i in range(m):
+        b = bidx[i]
+        br = brot[b]
+        for a in range(3):
+            out_p[i, a] = (
+                bpos[b, a] + br[a, 0] * pos[i, 0] + br[a, 1] * pos[i, 1] + br[a, 2] * pos[i, 2]
+            )
+            for c in range(3):
+                out_r[i, a, c] = (
+                    br[a, 0] * rot[i, 0, c] + br[a, 1] * rot[i, 1, c] + br[a, 2] * rot[i, 2, c]
+                )
+    return out_p, out_r
+
+
+@njit()
+def min_at(out, idx, values):
+    """out[idx[i]] = min(out[idx[i]], values[i]) for every i (``np.minimum.at``; NaN
+    values are skipped, as a NaN never lowers a minimum here)."""
+    for i in range(len(idx)):
+        v = values[i]
+        if v < out[idx[i]]:
+            out[idx[i]] = v
 
 
 @njit(inline="always")

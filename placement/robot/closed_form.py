@@ -113,6 +113,8 @@ class ClosedFormIK(ABC):
     branches: ClassVar[tuple[str, ...]]
     lower: np.ndarray
     upper: np.ndarray
+    _REF_JOINT: ClassVar[int] = 3
+    """The joint a degenerate wrist keeps from the reference (passed to the kernel)."""
 
     @abstractmethod
     def solve_wrapped(
@@ -140,8 +142,9 @@ class ClosedFormIK(ABC):
         self, pos: np.ndarray, rot: np.ndarray, signs: np.ndarray, q_ref4: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray] | None:
         """:meth:`solve_wrapped` of rows pos (M, 3), rot (M, 3, 3), branch signs (M, 3),
-        reference q4 (M,) by a compiled kernel (:mod:`placement.robot.ik_kernels`), or None
-        where the family has none (the numpy code runs)."""
+        the reference of the joint :attr:`_REF_JOINT` (M,) by a compiled kernel
+        (:mod:`placement.robot.ik_kernels`), or None where the family has none (the numpy
+        code runs)."""
         return None
 
     def _solve_raw(self, pos, rot, br, ref, compiled: bool | None):
@@ -153,7 +156,7 @@ class ClosedFormIK(ABC):
                 np.ascontiguousarray(pos.reshape(-1, 3)),
                 np.ascontiguousarray(rot.reshape(-1, 3, 3)),
                 signs,
-                np.ascontiguousarray(ref[..., 3].reshape(-1), dtype=float),
+                np.ascontiguousarray(ref[..., self._REF_JOINT].reshape(-1), dtype=float),
             )
             if rows is not None:
                 return rows[0].reshape(*shape, -1), rows[1].reshape(shape)

@@ -1,9 +1,10 @@
-"""Compiled closed-form IK of the PUMA 560 and OPW families, row by row (numba).
+"""Compiled closed-form IK of the PUMA 560, OPW and Universal Robots families, row by row
+(numba).
 
 The same formulas, in the same order, as the numpy ``solve_wrapped`` of
-:class:`placement.robot.puma.Puma560IK` and :class:`placement.robot.opw.OpwIK` (the
-reference; tests/test_compiled.py holds them equal to 1e-9), and the continuity wraps of
-:meth:`placement.robot.closed_form.ClosedFormIK.march`.
+:class:`placement.robot.puma.Puma560IK`, :class:`placement.robot.opw.OpwIK` and
+:class:`placement.robot.ur.UrIK` (the reference; tests/test_compiled.py holds them equal
+to 1e-9), and the continuity wraps of :meth:`placement.robot.closed_form.ClosedFormIK.march`.
 """
 
 from __future__ import annotations
@@ -148,6 +149,76 @@ def opw_rows(pos, rot, signs, q_ref4, tool_pos, tool_rot, lengths, offsets, jsig
         _zyz(rce, s_wrist, t4_ref, theta, 3)
         for j in range(6):
             q[i, j] = _wrap(jsigns[j] * (theta[j] + offsets[j]))
+        ok[i] = good
+    return q, ok
+
+
+@njit()
+def ur_rows(pos, rot, signs, q_ref6, tool_pos, tool_rot, dh, slack, degenerate):
+    """The Universal Robots branch solution per row (``UrIK.solve_wrapped``, Hawkins 2013).
+
+    Args:
+        pos, rot, signs: As :func:`puma_rows` ((shoulder, elbow, wrist) signs).
+        q_ref6: Reference q6 per row for a singular wrist (M,) [rad].
+        tool_pos, tool_rot: The TCP in the flange frame (3,), (3, 3).
+        dh: d1 a2 a3 d4 d5 d6 (6,) [m].
+        slack: Relative slack of the reach tests; degenerate: |sin q5| of a singular wrist.
+
+    Returns:
+        q (M, 6) wrapped to (-pi, pi] and ok (M,).
+    """
+    d1, a2, a3, d4, d5, d6 = dh[0], dh[1], dh[2], dh[3], dh[4], dh[5]
+    m = pos.shape[0]
+    q = np.empty((m, 6))
+    ok = np.empty(m, dtype=np.bool_)
+    r06 = np.empty((3, 3))
+    for i in range(m):
+        s_sh, s_el, s_wr = signs[i, 0], signs[i, 1], signs[i, 2]
+        r = rot[i]
+        for a in range(3):  # R06 = R Rt^T
+            for c in range(3):
+                r06[a, c] = (
+                    r[a, 0] * tool_rot[c, 0] + r[a, 1] * tool_rot[c, 1] + r[a, 2] * tool_rot[c, 2]
+                )
+        p6 = np.empty(3)
+        for a in range(3):
+            p6[a] = pos[i, a] - (
+                r06[a, 0] * tool_pos[0] + r06[a, 1] * tool_pos[1] + r06[a, 2] * tool_pos[2]
+            )
+        px, py, pz = p6[0] - d6 * r06[0, 2], p6[1] - d6 * r06[1, 2], p6[2] - d6 * r06[2, 2]
+        rr = np.hypot(px, py)
+        good = rr >= d4 * (1.0 - slack)
+        h = np.sqrt(max((rr - d4) * (rr + d4), 0.0))
+        q1 = np.arctan2(py, px) + np.arctan2(d4, s_sh * h)
+        c1, s1 = np.cos(q1), np.sin(q1)
+        row00 = c1 * r06[0, 0] + s1 * r06[1, 0]
+        row01 = c1 * r06[0, 1] + s1 * r06[1, 1]
+        row10, row11 = r06[2, 0], r06[2, 1]
+        row20 = s1 * r06[0, 0] - c1 * r06[1, 0]
+        row21 = s1 * r06[0, 1] - c1 * r06[1, 1]
+        row22 = s1 * r06[0, 2] - c1 * r06[1, 2]
+        s_b = -s_wr
+        singular = np.hypot(row20, row21) < degenerate
+        q6 = q_ref6[i] if singular else np.arctan2(s_b * row21, -s_b * row20)
+        c6, s6 = np.cos(q6), np.sin(q6)
+        m01 = row00 * s6 + row01 * c6
+        m11 = row10 * s6 + row11 * c6
+        m20 = row20 * c6 - row21 * s6
+        q234 = np.arctan2(-m01, m11)
+        b = np.arctan2(-m20, row22)
+        if singular:
+            b = s_b * abs(b)
+        q5 = -b
+        s234, c234 = np.sin(q234), np.cos(q234)
+        x = c1 * px + s1 * py - d5 * s234
+        y = pz - d1 + d5 * c234
+        k = (x * x + y * y - a2**2 - a3**2) / (2.0 * a2 * a3)
+        good = good and abs(k) <= 1.0 + slack
+        q3 = -s_el * s_sh * np.arccos(min(max(k, -1.0), 1.0))
+        q2 = np.arctan2(y, x) - np.arctan2(a3 * np.sin(q3), a2 + a3 * np.cos(q3))
+        q4 = q234 - q2 - q3
+        q[i, 0], q[i, 1], q[i, 2] = _wrap(q1), _wrap(q2), _wrap(q3)
+        q[i, 3], q[i, 4], q[i, 5] = _wrap(q4), _wrap(q5), _wrap(q6)
         ok[i] = good
     return q, ok
 

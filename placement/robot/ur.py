@@ -58,6 +58,7 @@ from typing import ClassVar
 import numpy as np
 
 from placement.errors import RobotModelError
+from placement.robot import ik_kernels
 from placement.robot.closed_form import FLANGE_SITE, ClosedFormIK, site_offset, wrap
 from placement.robot.model import Robot
 
@@ -150,6 +151,20 @@ class UrIK(ClosedFormIK):
             robot.lower,
             robot.upper,
         )
+
+    _SIGNS: ClassVar[np.ndarray] = _SIGNS
+    _REF_JOINT: ClassVar[int] = 5  # a singular wrist keeps q6
+
+    def solve_rows_compiled(self, pos, rot, signs, q_ref4):
+        """:meth:`solve_wrapped` by :func:`placement.robot.ik_kernels.ur_rows` (q_ref4: the
+        reference q6 here, see ``_REF_JOINT``)."""
+        dh = np.array([self.d1, self.a2, self.a3, self.d4, self.d5, self.d6], dtype=float)
+        return ik_kernels.ur_rows(
+            pos, rot, signs, q_ref4,
+            np.ascontiguousarray(self.tool_pos, dtype=float),
+            np.ascontiguousarray(self.tool_rot, dtype=float),
+            dh, _SLACK, _DEGENERATE,
+        )  # fmt: skip
 
     def branch_signs(self, q: np.ndarray) -> np.ndarray:
         """(shoulder, elbow, wrist) signs (+1 right/up/up, -1 left/down/down) of q (..., 6)."""
