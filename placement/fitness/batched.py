@@ -55,31 +55,47 @@ from placement.robot.kinematics import ChainKinematics
 
 
 class PathCache:
-    """Poses and dX/ds of the path at arc lengths seen before (world frame)."""
+    """Poses and dX/ds of the path at arc lengths seen before (world frame).
+
+    The arc lengths are kept sorted (``_keys``, with the row of each in ``_order``), so a
+    lookup is one binary search for every s and the path is evaluated only at s values
+    not seen before.
+    """
 
     def __init__(self, path, speed_law):
         self.path, self.law = path, speed_law
-        self._index: dict[float, int] = {}
+        self._keys = np.zeros(0)
+        self._order = np.zeros(0, dtype=np.int64)
         self._pos = np.zeros((0, 3))
         self._rot = np.zeros((0, 3, 3))
         self._dx = np.zeros((0, 6))
         self._speed = np.zeros(0)
 
+    def _find(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Index into ``_keys`` of each s (clipped) and whether it is there."""
+        i = np.minimum(np.searchsorted(self._keys, s), max(len(self._keys) - 1, 0))
+        if not len(self._keys):
+            return i, np.zeros(s.shape, dtype=bool)
+        return i, self._keys[i] == s
+
     def lookup(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """pos (M, 3), rot (M, 3, 3), dX/ds (M, 6), s_dot (M,) at s (M,)."""
-        uniq, inverse = np.unique(s, return_inverse=True)
-        missing = [u for u in uniq.tolist() if u not in self._index]
-        if missing:
-            m = np.array(missing)
+        s = np.asarray(s, dtype=float)
+        i, hit = self._find(s)
+        if not hit.all():
+            m = np.unique(s[~hit])
             pos, quat = self.path.pose(m)
-            start = len(self._index)
+            start = len(self._pos)
             self._pos = np.concatenate([self._pos, pos])
             self._rot = np.concatenate([self._rot, quat_to_mat(quat)])
             self._dx = np.concatenate([self._dx, self.path.dpose_ds(m)])
             self._speed = np.concatenate([self._speed, self.law.speed(m, self.path.length)])
-            for k, u in enumerate(missing):
-                self._index[u] = start + k
-        rows = np.array([self._index[u] for u in uniq.tolist()], dtype=int)[inverse]
+            keys = np.concatenate([self._keys, m])
+            order = np.concatenate([self._order, start + np.arange(len(m))])
+            sort = np.argsort(keys, kind="stable")
+            self._keys, self._order = keys[sort], order[sort]
+            i, _ = self._find(s)
+        rows = self._order[i]
         return self._pos[rows], self._rot[rows], self._dx[rows], self._speed[rows]
 
 
@@ -498,10 +514,13 @@ class BatchedEvaluator:
         if knots is not None:  # X_d(s) Rz(theta(s)), (P, K) rows
             B = axis_basis(self.s_march[1:], self.length, knots.shape[1])[0]
             rot = rot[None] @ rot_z(knots @ B.T)
+            pos = np.broadcast_to(pos, (*rot.shape[:-2], 3))
+            targets = inv[:, None] @ Pose(pos, rot)  # (P, K)
+        elif self.compiled:  # the same product, one kernel
+            inv_pos, inv_rot = _rows(inv)[1:]
+            targets = Pose(*kernels.relative_grid(inv_pos, inv_rot, pos, rot))
         else:
-            rot = rot[None]
-        pos = np.broadcast_to(pos, (*rot.shape[:-2], 3))
-        targets = inv[:, None] @ Pose(pos, rot)  # (P, K)
+            targets = inv[:, None] @ Pose(np.broadcast_to(pos, (1, *pos.shape)), rot[None])
         if isinstance(self.ik, NewtonIK):  # loose between the nodes, as the serial march
             qm, ok = self.ik.march(targets, branch, q_start, exact=self.is_node[1:])
         else:

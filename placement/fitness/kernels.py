@@ -345,6 +345,28 @@ def relative_rows(bidx, bpos, brot, pos, rot):
 
 
 @njit()
+def relative_grid(bpos, brot, pos, rot):
+    """``Pose(bpos, brot)[:, None] @ Pose(pos, rot)[None]``: the K world poses (K, 3),
+    (K, 3, 3) seen from each of P frames (P, 3), (P, 3, 3) -> pos (P, K, 3), rot
+    (P, K, 3, 3) (the march targets of every candidate)."""
+    p, k = bpos.shape[0], pos.shape[0]
+    out_p = np.empty((p, k, 3))
+    out_r = np.empty((p, k, 3, 3))
+    for c in range(p):
+        br = brot[c]
+        for i in range(k):
+            for a in range(3):
+                out_p[c, i, a] = (
+                    bpos[c, a] + br[a, 0] * pos[i, 0] + br[a, 1] * pos[i, 1] + br[a, 2] * pos[i, 2]
+                )
+                for e in range(3):
+                    out_r[c, i, a, e] = (
+                        br[a, 0] * rot[i, 0, e] + br[a, 1] * rot[i, 1, e] + br[a, 2] * rot[i, 2, e]
+                    )
+    return out_p, out_r
+
+
+@njit()
 def min_at(out, idx, values):
     """out[idx[i]] = min(out[idx[i]], values[i]) for every i (``np.minimum.at``; NaN
     values are skipped, as a NaN never lowers a minimum here)."""
