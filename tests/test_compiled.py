@@ -96,6 +96,96 @@ def test_closed_form_ik(scene):
     assert np.abs(ma - mb).max() < TOL
 
 
+def test_ur_singular_wrist():
+    """The compiled UR closed form at and near q5 = 0 and pi (q6 kept from the reference)
+    equals numpy's, and the pose it reaches is the target's."""
+    scene = load_scene(ROOT / "scenes" / "ur5e_dispense.yaml").paths[0]
+    ik, robot = scene.closed_form, scene.robot
+    rng = np.random.default_rng(9)
+    q = rng.uniform(robot.lower, robot.upper, (300, robot.n))
+    q[:100, 4] = 0.0
+    q[100:150, 4] = np.pi
+    q[150:200, 4] = rng.normal(scale=1e-13, size=50)
+    kin = ChainKinematics(robot, compiled=False)
+    pose = kin.forward(q)
+    branch = ik.branch_of(q)
+    qa, oka = ik.solve(pose, branch, q, compiled=False)
+    qb, okb = ik.solve(pose, branch, q, compiled=True)
+    assert np.array_equal(oka, okb) and oka.sum() >= 290
+    assert np.abs(qa - qb).max() < TOL
+    back = kin.forward(qb[okb])
+    assert np.abs(back.pos - pose.pos[okb]).max() < 1e-9
+
+
+def test_fused_kernels(scene):
+    """within_mvr_rows equals the numpy deviation test and MVR on the same rows; the pose
+    products and the minimum equal numpy's."""
+    from placement.fitness import kernels
+    from placement.fitness.mvr import mvr
+    from placement.geometry.rotations import mat_angle
+
+    rng = np.random.default_rng(10)
+    robot = scene.robot
+    ref_kin = ChainKinematics(robot, compiled=False)
+    ops = ChainKinematics(robot, compiled=True).ops
+    q = rng.uniform(robot.lower, robot.upper, (400, robot.n))
+    dq = rng.normal(size=q.shape)
+    base = _random_bases(rng, 7)
+    bidx = rng.integers(0, 7, len(q))
+    bpos, brot = np.ascontiguousarray(base.pos), np.ascontiguousarray(base.rot)
+    actual, jac = ref_kin.forward_jacobian(q, base[bidx])
+    # Targets near the actual poses: some rows pass, some fail either test.
+    tpos = actual.pos + rng.normal(scale=1e-3, size=(len(q), 3))
+    turn = np.zeros((len(q), 4))
+    turn[:, 0], turn[:, 3] = 1.0, rng.uniform(0.0, 1e-3, len(q))  # up to 2e-3 rad about z
+    trot = np.ascontiguousarray(actual.rot @ quat_to_mat(turn))
+    w = scene.weights
+    sx, sq = np.sqrt(np.asarray(w.wx, float)), np.sqrt(np.asarray(w.wq, float))
+    ok, rv = kernels.within_mvr_rows(
+        q, dq, bidx, bpos, brot, tpos, trot, 1.2e-3, 1.5e-3, sx, sq, ops
+    )
+    ref_ok = (np.linalg.norm(actual.pos - tpos, axis=1) <= 1.2e-3) & (
+        mat_angle(trot, actual.rot) <= 1.5e-3
+    )
+    ref_rv = mvr(jac, np.einsum("kij,kj->ki", jac, dq), w)
+    assert np.array_equal(ok, ref_ok) and 50 < ok.sum() < 350
+    assert np.abs(rv[ok] - ref_rv[ok]).max() < TOL and np.isnan(rv[~ok]).all()
+    world = Pose(tpos, trot)
+    p, r = kernels.relative_rows(bidx, bpos, brot, tpos, trot)
+    ref = base[bidx] @ world
+    assert np.abs(p - ref.pos).max() < TOL and np.abs(r - ref.rot).max() < TOL
+    p, r = kernels.relative_grid(bpos, brot, tpos[:5], trot[:5])
+    ref = base[:, None] @ Pose(tpos[None, :5], trot[None, :5])
+    assert p.shape == (7, 5, 3)
+    assert np.abs(p - ref.pos).max() < TOL and np.abs(r - ref.rot).max() < TOL
+    out, ref_min = np.full(7, np.inf), np.full(7, np.inf)
+    kernels.min_at(out, bidx, rv)
+    np.minimum.at(ref_min, bidx[ok], rv[ok])
+    assert np.array_equal(out, ref_min) and np.isfinite(out).sum() >= 5
+
+
+def test_path_cache():
+    """The path cache returns the path's own values at s, seen before or not, in any
+    order and with repeats."""
+    from placement.fitness.batched import PathCache
+
+    scene = load_scene(ROOT / "scenes" / "paper_puma560.yaml").paths[0]
+    cache = PathCache(scene.path, scene.speed_law)
+    length = scene.path.length
+    rng = np.random.default_rng(11)
+    seen = 0
+    for size in (5, 40, 40):
+        s = rng.choice(np.linspace(0.0, length, 33), size)
+        pos, rot, dx, speed = cache.lookup(s)
+        p_ref, quat = scene.path.pose(s)
+        assert np.abs(pos - p_ref).max() < 1e-12
+        assert np.abs(rot - quat_to_mat(quat)).max() < 1e-12
+        assert np.abs(dx - scene.path.dpose_ds(s)).max() < 1e-12
+        assert np.abs(speed - scene.speed_law.speed(s, length)).max() < 1e-12
+        seen += len(s)
+    assert seen == 85 and len(cache._keys) == len(np.unique(cache._keys)) <= 33
+
+
 def test_inverse_dynamics(scene):
     robot = scene.robot
     rng = np.random.default_rng(3)

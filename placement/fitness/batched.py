@@ -288,12 +288,6 @@ class BatchedEvaluator:
         tol, margin = self.opt.tolerance, self.opt.deviation_margin
         pos, rot, _, _ = self.cache.lookup(s)
         rot = rot if knots is None else rot @ self._turn(s, knots)[0]
-        if self.compiled:
-            bidx, bpos, brot = _rows(base)
-            return kernels.within_rows(
-                np.ascontiguousarray(q), bidx, bpos, brot, pos, np.ascontiguousarray(rot),
-                tol.position * margin, tol.orientation * margin, self.kin.ops,
-            )  # fmt: skip
         actual = self.kin.forward(q, base)
         dp = np.linalg.norm(actual.pos - pos, axis=1)
         return (dp <= tol.position * margin) & (
@@ -396,12 +390,6 @@ class BatchedEvaluator:
 
     def _mvr_at(self, q: np.ndarray, dq: np.ndarray, base: Pose) -> np.ndarray:
         """MVR (Eq. 22) at configurations q (M, n) moving as dq/ds (M, n), base (M,)."""
-        if self.compiled:
-            bidx, bpos, brot = _rows(base)
-            return kernels.mvr_rows(
-                np.ascontiguousarray(q), bidx, bpos, brot, np.ascontiguousarray(dq),
-                self._sx, self._sq, self.kin.ops,
-            )  # fmt: skip
         _, jac = self.kin.forward_jacobian(q, base)
         return mvr(jac, np.einsum("kij,kj->ki", jac, dq), self.scene.weights)
 

@@ -3,16 +3,15 @@
 Each kernel does, one row at a time and without temporaries, what a piece of
 :class:`placement.fitness.batched.BatchedEvaluator` does in numpy over the whole batch:
 
-- :func:`within_rows`: forward kinematics and the deviation test of a check point
-  (Eq. 20-21) against its already formed target pose;
 - :func:`node_rows`: the node checks of Step 2 (Eq. 14-16) and the node MVR (Eq. 22):
   joint ranges, the singularity bound by |J^-1|_F (an SVD left to the caller where the
   bound cannot decide), joint speeds, dq/ds = J^-1 dX_d/ds;
-- :func:`mvr_rows`: the MVR at spline points (Eq. 6, 22) for the check-point AMMVR and
-  the ``mvr_tolerance`` split;
-- :func:`within_mvr_rows`: the deviation test and, where it passes, the MVR at the same
-  check point from the same forward kinematics (the check points of the segments the test
-  accepts are where the check-point AMMVR and the ``mvr_tolerance`` split look);
+- :func:`within_mvr_rows`: forward kinematics and the deviation test of a check point
+  (Eq. 20-21) against its already formed target pose and, where it passes, the MVR
+  (Eq. 6, 22) at the same point from the same kinematics (the check points of the
+  segments the test accepts are where the check-point AMMVR and the ``mvr_tolerance``
+  split look);
+- :func:`relative_rows`, :func:`relative_grid`: pose products (targets in base frames);
 - :func:`min_at`: ``np.minimum.at`` (a per-candidate minimum);
 - :func:`rne_rows`: the recursive Newton-Euler torques of
   :class:`placement.fitness.dynamics.InverseDynamics`.
@@ -105,46 +104,12 @@ def _solve(a, b, out, work):
 
 
 @njit()
-def within_rows(q, bidx, bpos, brot, tpos, trot, tol_pos, tol_rot, ops):
-    """dP <= tol_pos and dO <= tol_rot (Eq. 20-21) per row.
-
-    Args:
-        q: Configurations (M, n) [rad].
-        bidx: Row of each configuration's base pose in bpos, brot (M,).
-        bpos, brot: Base poses (B, 3), (B, 3, 3).
-        tpos, trot: Target TCP poses in the world (M, 3), (M, 3, 3).
-        tol_pos, tol_rot: The bounds [m], [rad] (tolerance times the margin).
-        ops: The chain (:class:`placement.robot.chain_kernels.ChainOps`).
-    """
-    nrow, n = q.shape
-    out = np.empty(nrow, dtype=np.bool_)
-    pos, rot, jac, work = np.empty(3), np.empty((3, 3)), np.empty((6, n)), scratch(n)
-    r = np.empty((3, 3))
-    for i in range(nrow):
-        b = bidx[i]
-        fk_row(q[i], bpos[b], brot[b], ops, pos, rot, jac, False, work)
-        d0, d1, d2 = pos[0] - tpos[i, 0], pos[1] - tpos[i, 1], pos[2] - tpos[i, 2]
-        if not np.sqrt(d0 * d0 + d1 * d1 + d2 * d2) <= tol_pos:
-            out[i] = False
-            continue
-        # mat_angle(target, actual): R = target^T actual, atan2(|vee(R - R^T)|, tr R - 1).
-        ta = trot[i]
-        for a in range(3):
-            for c in range(3):
-                r[a, c] = ta[0, a] * rot[0, c] + ta[1, a] * rot[1, c] + ta[2, a] * rot[2, c]
-        v0, v1, v2 = r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]
-        angle = np.arctan2(np.sqrt(v0 * v0 + v1 * v1 + v2 * v2), r[0, 0] + r[1, 1] + r[2, 2] - 1.0)
-        out[i] = angle <= tol_rot
-    return out
-
-
-@njit()
 def node_rows(q, bidx, bpos, brot, dx, speed, lower, upper, vmax, sigma, sx, sq, force, ops):
     """The node checks of Step 2 (Eq. 14-16) and the node MVR (Eq. 22) per row.
 
     Args:
         q: Node configurations (M, n) [rad].
-        bidx, bpos, brot: As :func:`within_rows`.
+        bidx, bpos, brot: As :func:`within_mvr_rows`.
         dx: dX_d/ds of the path at each node (M, 6), world frame.
         speed: s_dot at each node (M,) [m/s].
         lower, upper, vmax: Joint ranges [rad] and speed limits [rad/s] (n,).
@@ -223,44 +188,12 @@ def node_rows(q, bidx, bpos, brot, dx, speed, lower, upper, vmax, sigma, sx, sq,
     return code, rv, dq
 
 
-@njit()
-def mvr_rows(q, bidx, bpos, brot, dq, sx, sq, ops):
-    """MVR (Eq. 6, 22) at configurations q (M, n) moving as dq/ds (M, n) (the twist
-    J dq/ds): 1 / |J_v^-1 u| with J_v = W_x^1/2 J W_q^-1/2, u = unit(W_x^1/2 J dq/ds);
-    0 where J is singular (as :func:`placement.fitness.mvr.mvr`)."""
-    nrow, n = q.shape
-    out = np.empty(nrow)
-    pos, rot, jac, work = np.empty(3), np.empty((3, 3)), np.zeros((6, n)), scratch(n)
-    jv, gj = np.empty((6, n)), np.empty((6, 7))
-    u, y = np.empty(6), np.empty(6)
-    for i in range(nrow):
-        b = bidx[i]
-        fk_row(q[i], bpos[b], brot[b], ops, pos, rot, jac, True, work)
-        nu = 0.0
-        for a in range(6):
-            acc = 0.0
-            for c in range(n):
-                acc += jac[a, c] * dq[i, c]
-                jv[a, c] = sx[a] * jac[a, c] / sq[c]
-            u[a] = sx[a] * acc
-            nu += u[a] * u[a]
-        nu = np.sqrt(nu)
-        for a in range(6):
-            u[a] /= nu
-        if not _solve(jv, u, y, gj):
-            out[i] = 0.0
-            continue
-        ny = 0.0
-        for a in range(6):
-            ny += y[a] * y[a]
-        out[i] = 1.0 / np.sqrt(ny)
-    return out
-
-
 @njit(inline="always")
 def _mvr_of(jac, dq, sx, sq, jv, u, y, gj):
-    """MVR (Eq. 6, 22) of one row from its Jacobian jac (6, n) and dq/ds (n,): the code
-    of :func:`mvr_rows` (0 where J is singular)."""
+    """MVR (Eq. 6, 22) at a configuration with Jacobian jac (6, n) moving as dq/ds (n,)
+    (the twist J dq/ds): 1 / |J_v^-1 u| with J_v = W_x^1/2 J W_q^-1/2,
+    u = unit(W_x^1/2 J dq/ds); 0 where J is singular (as :func:`placement.fitness.mvr.mvr`);
+    jv, u, y, gj: work buffers."""
     n = jac.shape[1]
     nu = 0.0
     for a in range(6):
@@ -283,14 +216,17 @@ def _mvr_of(jac, dq, sx, sq, jv, u, y, gj):
 
 @njit()
 def within_mvr_rows(q, dq, bidx, bpos, brot, tpos, trot, tol_pos, tol_rot, sx, sq, ops):
-    """:func:`within_rows` and, where the row passes, :func:`mvr_rows` at the same q from
-    the same forward kinematics.
+    """dP <= tol_pos and dO <= tol_rot (Eq. 20-21) per row and, where both hold, the MVR
+    (:func:`_mvr_of`) at the same q from the same forward kinematics.
 
     Args:
         q, dq: Check-point configurations (M, n) [rad] and dq/ds there (M, n) [rad/m].
-        bidx, bpos, brot, tpos, trot, tol_pos, tol_rot: As :func:`within_rows`.
-        sx, sq: As :func:`node_rows`.
-        ops: The chain.
+        bidx: Row of each configuration's base pose in bpos, brot (M,).
+        bpos, brot: Base poses (B, 3), (B, 3, 3).
+        tpos, trot: Target TCP poses in the world (M, 3), (M, 3, 3).
+        tol_pos, tol_rot: The bounds [m], [rad] (tolerance times the margin).
+        sx, sq: sqrt of the MVR weights W_x (6,) and W_q (n,).
+        ops: The chain (:class:`placement.robot.chain_kernels.ChainOps`).
 
     Returns:
         ok (M,) and the MVR (M,) (NaN where not ok).
@@ -309,6 +245,7 @@ def within_mvr_rows(q, dq, bidx, bpos, brot, tpos, trot, tol_pos, tol_rot, sx, s
         if not np.sqrt(d0 * d0 + d1 * d1 + d2 * d2) <= tol_pos:
             out[i] = False
             continue
+        # mat_angle(target, actual): R = target^T actual, atan2(|vee(R - R^T)|, tr R - 1).
         ta = trot[i]
         for a in range(3):
             for c in range(3):
