@@ -27,6 +27,11 @@ import numpy as np
 from placement.robot.chain_kernels import fk_row, scratch
 from placement.robot.jit import njit
 
+CHAIN_REVISION = 2
+"""Bump with every change of :func:`placement.robot.chain_kernels.fk_row`: numba's disk
+cache keys these kernels on this file's text only, and they inline fk_row, so without an
+edit here they would load builds of the old fk_row."""
+
 
 @njit(inline="always")
 def _pivot(m, col, width):

@@ -3,9 +3,12 @@
 The same chain, in the same order of operations, as the numpy
 :meth:`placement.robot.kinematics.ChainKinematics._run` (the reference), one configuration
 per loop iteration and no temporaries. The chain is a list of *ops* (:class:`ChainOps`):
-a fixed body offset, a joint about a body axis through the body origin (the fast path), or
+a fixed body offset (a translation alone where its rotation is the identity), a joint
+about a body axis through the body origin (the fast path), or
 a joint about a general axis through an anchor. The row functions (``fk_row``) are called
-by the fitness kernels (:mod:`placement.fitness.kernels`) too.
+by the fitness kernels (:mod:`placement.fitness.kernels`) too: numba's disk cache keys
+those on their own module's text, so a change of ``fk_row`` must bump
+``placement.fitness.kernels.CHAIN_REVISION``.
 """
 
 from __future__ import annotations
@@ -16,15 +19,16 @@ import numpy as np
 
 from placement.robot.jit import njit
 
-FIXED, FAST, GENERAL = 0, 1, 2
+FIXED, FAST, GENERAL, TRANSLATE = 0, 1, 2, 3
 
 
 class ChainOps(NamedTuple):
     """A serial chain as arrays (S ops).
 
     Attributes:
-        kind: FIXED, FAST or GENERAL (S,).
-        vec: Offset position (FIXED) or joint anchor (GENERAL) (S, 3) [m].
+        kind: FIXED, FAST, GENERAL or TRANSLATE (a FIXED offset whose rotation is the
+            identity: the rotation product is skipped, with the same result) (S,).
+        vec: Offset position (FIXED, TRANSLATE) or joint anchor (GENERAL) (S, 3) [m].
         mat: Offset rotation (FIXED) or the axis's cross matrix K (GENERAL) (S, 3, 3).
         axis: Joint axis in the body frame (S, 3).
         joint: Index of the joint in q (-1 for FIXED) (S,).
@@ -84,6 +88,11 @@ def fk_row(q, bpos, brot, ops, pos, rot, jac, with_jac, work):
             r[i, j] = brot[i, j]
     col = 0
     for s in range(len(kind)):
+        if kind[s] == TRANSLATE:
+            mat_vec3(r, vec[s], tmp)
+            for i in range(3):
+                p[i] += tmp[i]
+            continue
         if kind[s] == FIXED:
             mat_vec3(r, vec[s], tmp)
             for i in range(3):

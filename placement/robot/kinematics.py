@@ -172,7 +172,8 @@ class ChainKinematics(_Batched):
         """The chain as the compiled kernel's ops (the same steps as :meth:`_run`)."""
         kind, vec, mat, axis, joint, kk, sign = [], [], [], [], [], [], []
         for off_pos, off_rot, joints in self._steps:
-            kind.append(chain_kernels.FIXED)
+            pure = np.array_equal(off_rot, np.eye(3))  # R I = R exactly: skip the product
+            kind.append(chain_kernels.TRANSLATE if pure else chain_kernels.FIXED)
             vec.append(off_pos), mat.append(off_rot), axis.append(np.zeros(3))
             joint.append(-1), kk.append(0), sign.append(0.0)
             for i, anchor, ax in joints:
