@@ -50,7 +50,7 @@ from placement.geometry.pose import Pose
 from placement.geometry.rotations import mat_angle, quat_to_mat, rot_z
 from placement.path.orientation import axis_basis
 from placement.robot.ik import NewtonIK
-from placement.robot.jit import use_compiled
+from placement.robot.jit import contiguous, use_compiled
 from placement.robot.kinematics import ChainKinematics
 
 
@@ -164,8 +164,8 @@ def _inv_or_nan(jac: np.ndarray) -> np.ndarray:
 def _rows(base: Pose) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A batch of base poses (M,) as the kernels take them: row indices and contiguous
     pos (M, 3), rot (M, 3, 3)."""
-    pos = np.ascontiguousarray(base.pos, dtype=float)
-    rot = np.ascontiguousarray(base.rot, dtype=float)
+    pos = contiguous(base.pos, dtype=float)
+    rot = contiguous(base.rot, dtype=float)
     return np.arange(len(pos)), pos, rot
 
 
@@ -240,7 +240,7 @@ class BatchedEvaluator:
         if knots is not None:
             rot = rot @ self._turn(s, knots)[0]
         return Pose(*kernels.relative_rows(c, inv_rows[0], inv_rows[1], pos,
-                                           np.ascontiguousarray(rot)))  # fmt: skip
+                                           contiguous(rot)))  # fmt: skip
 
     def _hermite(self, h, q0, q1, d0, d1, t):
         """:func:`placement.fitness.approximation.hermite_segments` (compiled where the
@@ -248,7 +248,7 @@ class BatchedEvaluator:
         if not self.compiled:
             return hermite_segments(h, q0, q1, d0, d1, t)
         t = np.broadcast_to(np.asarray(t, dtype=float), (len(h), np.shape(t)[-1]))
-        c = np.ascontiguousarray
+        c = contiguous
         return kernels.hermite_rows(c(h, dtype=float), c(q0), c(q1), c(d0), c(d1), c(t))
 
     def _solve(self, targets: Pose, branch: np.ndarray, q_ref: np.ndarray):
@@ -373,8 +373,8 @@ class BatchedEvaluator:
         if knots is not None:
             rot = rot @ self._turn(s, knots[c])[0]
         return kernels.within_mvr_rows(
-            np.ascontiguousarray(q), np.ascontiguousarray(dq), c, rows[0], rows[1], pos,
-            np.ascontiguousarray(rot), tol.position * margin, tol.orientation * margin,
+            contiguous(q), contiguous(dq), c, rows[0], rows[1], pos,
+            contiguous(rot), tol.position * margin, tol.orientation * margin,
             self._sx, self._sq, self.kin.ops,
         )  # fmt: skip
 
@@ -409,12 +409,12 @@ class BatchedEvaluator:
         (M,), row i has the base pose base[bidx[i]] (rows: its contiguous (pos, rot))."""
         r = self.robot
         dx, speed = self._rates(s, knots)
-        dx = np.ascontiguousarray(dx)
+        dx = contiguous(dx)
         if bidx is None:
             bidx, bpos, brot = _rows(base)
         else:
             bpos, brot = rows
-        q = np.ascontiguousarray(q)
+        q = contiguous(q)
         args = (r.lower, r.upper, r.speed_limits, self.opt.sigma_min, self._sx, self._sq)
         force = np.zeros(len(q), dtype=np.int64)
         code, rv, dq = kernels.node_rows(q, bidx, bpos, brot, dx, speed, *args, force, self.kin.ops)
@@ -727,7 +727,7 @@ class MemoizedFitness:
     def __call__(
         self, q_start: np.ndarray, base: Pose | None = None, axis: np.ndarray | None = None
     ) -> np.ndarray:
-        q_start = np.ascontiguousarray(np.atleast_2d(q_start), dtype=float)
+        q_start = contiguous(np.atleast_2d(q_start), dtype=float)
         keys = [
             q_start[i].tobytes()
             if base is None

@@ -18,7 +18,7 @@ import numpy as np
 from placement.errors import RobotModelError
 from placement.geometry.pose import Pose
 from placement.robot import ik_kernels
-from placement.robot.jit import use_compiled
+from placement.robot.jit import contiguous, use_compiled
 from placement.robot.model import Robot
 
 FLANGE_SITE = "attachment_site"
@@ -153,10 +153,10 @@ class ClosedFormIK(ABC):
             shape = pos.shape[:-1]
             signs = self._SIGNS[np.asarray(br).reshape(-1)].astype(float)
             rows = self.solve_rows_compiled(
-                np.ascontiguousarray(pos.reshape(-1, 3)),
-                np.ascontiguousarray(rot.reshape(-1, 3, 3)),
+                contiguous(pos.reshape(-1, 3)),
+                contiguous(rot.reshape(-1, 3, 3)),
                 signs,
-                np.ascontiguousarray(ref[..., self._REF_JOINT].reshape(-1), dtype=float),
+                contiguous(ref[..., self._REF_JOINT].reshape(-1), dtype=float),
             )
             if rows is not None:
                 return rows[0].reshape(*shape, -1), rows[1].reshape(shape)
@@ -235,7 +235,7 @@ class ClosedFormIK(ABC):
             compiled,
         )  # fmt: skip
         if use_compiled(compiled) and raw.ndim == 3:
-            return ik_kernels.march_wraps(np.ascontiguousarray(raw), np.ascontiguousarray(prev)), ok
+            return ik_kernels.march_wraps(contiguous(raw), contiguous(prev)), ok
         q = np.empty_like(raw)
         for i in range(k):
             prev = q[..., i, :] = wrap_nearest(raw[..., i, :], prev)

@@ -13,6 +13,8 @@ from __future__ import annotations
 import os
 import warnings
 
+import numpy as np
+
 try:
     import numba
 except ImportError:  # pragma: no cover - numba has wheels for the supported platforms
@@ -26,6 +28,13 @@ def njit(**options):
     if numba is None:
         return lambda f: None
     return numba.njit(cache=True, nogil=True, **options)
+
+
+def contiguous(a, dtype=None) -> np.ndarray:
+    """``a`` as a C-contiguous, writeable array (a copy only where needed): the kernels'
+    builds are for such arrays, and a read-only one (a broadcast, say) would make numba
+    compile a second build of the kernel in the middle of a run."""
+    return np.require(a, dtype=dtype, requirements=("C", "W"))
 
 
 def use_compiled(requested: bool | None = None) -> bool:

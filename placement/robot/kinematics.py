@@ -25,7 +25,7 @@ import numpy as np
 from placement.geometry.pose import Pose
 from placement.geometry.rotations import quat_to_mat
 from placement.robot import chain_kernels
-from placement.robot.jit import use_compiled
+from placement.robot.jit import contiguous, use_compiled
 from placement.robot.model import Robot
 
 
@@ -54,8 +54,8 @@ def _base_rows(base: Pose | None, nrow: int) -> tuple[np.ndarray, np.ndarray]:
     """Base positions (N, 3) and rotations (N, 3, 3), contiguous (identity for None)."""
     if base is None:
         return np.zeros((nrow, 3)), np.broadcast_to(np.eye(3), (nrow, 3, 3)).copy()
-    pos = np.ascontiguousarray(np.broadcast_to(base.pos, (nrow, 3)), dtype=float)
-    rot = np.ascontiguousarray(np.broadcast_to(base.rot, (nrow, 3, 3)), dtype=float)
+    pos = contiguous(np.broadcast_to(base.pos, (nrow, 3)), dtype=float)
+    rot = contiguous(np.broadcast_to(base.rot, (nrow, 3, 3)), dtype=float)
     return pos, rot
 
 
@@ -191,8 +191,8 @@ class ChainKinematics(_Batched):
             np.array(joint, dtype=np.int64),
             np.array(kk, dtype=np.int64),
             np.array(sign, dtype=float),
-            np.ascontiguousarray(self._site_pos, dtype=float),
-            np.ascontiguousarray(self._site_rot, dtype=float),
+            contiguous(self._site_pos, dtype=float),
+            contiguous(self._site_rot, dtype=float),
         )
 
     def _batch(self, q: np.ndarray, base: Pose | None, with_jac: bool):
@@ -205,7 +205,7 @@ class ChainKinematics(_Batched):
             or (base is not None and base.pos.size not in (3, 3 * rows))
         ):
             return super()._batch(q, base, with_jac)  # numpy broadcasts the other shapes
-        qq = np.ascontiguousarray(q[None] if single else q)
+        qq = contiguous(q[None] if single else q)
         bpos, brot = _base_rows(base, len(qq))
         pos, rot, jac = chain_kernels.fk_batch(qq, bpos, brot, self.ops, with_jac)
         if single:

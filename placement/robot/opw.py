@@ -51,6 +51,7 @@ from placement.errors import RobotModelError
 from placement.geometry.pose import Pose
 from placement.robot import ik_kernels
 from placement.robot.closed_form import FLANGE_SITE, ClosedFormIK, site_offset, wrap, zyz_wrist
+from placement.robot.jit import contiguous
 from placement.robot.model import Robot
 
 OPW_BRANCHES: tuple[str, ...] = tuple(
@@ -221,8 +222,8 @@ class OpwIK(ClosedFormIK):
         lengths = np.array([p.a1, p.a2, p.b, p.c1, p.c2, p.c3, p.c4], dtype=float)
         return ik_kernels.opw_rows(
             pos, rot, signs, q_ref4,
-            np.ascontiguousarray(self.tool.pos, dtype=float),
-            np.ascontiguousarray(self.tool.rot, dtype=float),
+            contiguous(self.tool.pos, dtype=float),
+            contiguous(self.tool.rot, dtype=float),
             lengths, np.asarray(p.offsets, dtype=float), np.asarray(p.signs, dtype=float),
         )  # fmt: skip
 

@@ -60,6 +60,7 @@ import numpy as np
 from placement.errors import RobotModelError
 from placement.robot import ik_kernels
 from placement.robot.closed_form import FLANGE_SITE, ClosedFormIK, site_offset, wrap
+from placement.robot.jit import contiguous
 from placement.robot.model import Robot
 
 UR_DH_NUMERIC = "ur_dh"
@@ -161,8 +162,8 @@ class UrIK(ClosedFormIK):
         dh = np.array([self.d1, self.a2, self.a3, self.d4, self.d5, self.d6], dtype=float)
         return ik_kernels.ur_rows(
             pos, rot, signs, q_ref4,
-            np.ascontiguousarray(self.tool_pos, dtype=float),
-            np.ascontiguousarray(self.tool_rot, dtype=float),
+            contiguous(self.tool_pos, dtype=float),
+            contiguous(self.tool_rot, dtype=float),
             dh, _SLACK, _DEGENERATE,
         )  # fmt: skip
 
