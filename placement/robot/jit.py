@@ -34,7 +34,11 @@ def contiguous(a, dtype=None) -> np.ndarray:
     """``a`` as a C-contiguous, writeable array (a copy only where needed): the kernels'
     builds are for such arrays, and a read-only one (a broadcast, say) would make numba
     compile a second build of the kernel in the middle of a run."""
-    return np.require(a, dtype=dtype, requirements=("C", "W"))
+    a = np.asarray(a, dtype=dtype)
+    flags = a.flags
+    if flags.c_contiguous and flags.writeable:
+        return a
+    return np.array(a, order="C")  # np.require costs ~20 us a call: this ~1 us
 
 
 def use_compiled(requested: bool | None = None) -> bool:
