@@ -118,8 +118,9 @@ def test_ur_singular_wrist():
 
 
 def test_fused_kernels(scene):
-    """within_mvr_rows equals the numpy deviation test and MVR on the same rows; the pose
-    products and the minimum equal numpy's."""
+    """within_mvr_segments equals the numpy deviation test and MVR on the same rows (one
+    point per segment), stops a segment at its first failing point (three per segment);
+    the pose products and the minimum equal numpy's."""
     from placement.fitness import kernels
     from placement.fitness.mvr import mvr
     from placement.geometry.rotations import mat_angle
@@ -131,7 +132,7 @@ def test_fused_kernels(scene):
     q = rng.uniform(robot.lower, robot.upper, (400, robot.n))
     dq = rng.normal(size=q.shape)
     base = _random_bases(rng, 7)
-    bidx = rng.integers(0, 7, len(q))
+    bidx = np.repeat(rng.integers(0, 7, len(q)), 3)[: len(q)]  # triples share a base
     bpos, brot = np.ascontiguousarray(base.pos), np.ascontiguousarray(base.rot)
     actual, jac = ref_kin.forward_jacobian(q, base[bidx])
     # Targets near the actual poses: some rows pass, some fail either test.
@@ -141,15 +142,44 @@ def test_fused_kernels(scene):
     trot = np.ascontiguousarray(actual.rot @ quat_to_mat(turn))
     w = scene.weights
     sx, sq = np.sqrt(np.asarray(w.wx, float)), np.sqrt(np.asarray(w.wq, float))
-    ok, rv = kernels.within_mvr_rows(
-        q, dq, bidx, bpos, brot, tpos, trot, 1.2e-3, 1.5e-3, sx, sq, ops
-    )
+    args = (1.2e-3, 1.5e-3, sx, sq, ops)
+    ok, rv = kernels.within_mvr_segments(
+        q[:, None], dq[:, None], bidx, bpos, brot, tpos[:, None], trot[:, None],
+        np.zeros(1, dtype=np.int64), *args,
+    )  # fmt: skip
+    rv = rv[:, 0]
     ref_ok = (np.linalg.norm(actual.pos - tpos, axis=1) <= 1.2e-3) & (
         mat_angle(trot, actual.rot) <= 1.5e-3
     )
     ref_rv = mvr(jac, np.einsum("kij,kj->ki", jac, dq), w)
     assert np.array_equal(ok, ref_ok) and 50 < ok.sum() < 350
     assert np.abs(rv[ok] - ref_rv[ok]).max() < TOL and np.isnan(rv[~ok]).all()
+    # Segments of 3 points (rows 3i, 3i + 1, 3i + 2), tested in the order 1, 0, 2.
+    cut = 3 * (len(q) // 3)
+    seg = np.arange(cut).reshape(-1, 3)
+    order = np.array([1, 0, 2], dtype=np.int64)
+    wide = (2.5e-3, 2.5e-3, sx, sq, ops)  # looser bounds: some segments pass whole
+    sok, srv = kernels.within_mvr_segments(
+        q[seg], dq[seg], bidx[seg[:, 0]], bpos, brot, tpos[seg], trot[seg], order, *wide
+    )
+    rows = seg.reshape(-1)
+    a_ok, _ = kernels.within_mvr_segments(
+        q[rows][:, None], dq[rows][:, None], bidx[rows], bpos, brot, tpos[rows][:, None],
+        trot[rows][:, None], np.zeros(1, dtype=np.int64), *wide,
+    )  # fmt: skip
+    row_ok = a_ok.reshape(-1, 3)
+    assert np.array_equal(sok, row_ok.all(axis=1)) and 0 < sok.sum() < len(seg)
+    tested = 0
+    for i in range(len(seg)):
+        for k in order:  # passed points have their MVR, none after the first failure
+            tested += 1
+            if not row_ok[i, k]:
+                assert np.isnan(srv[i, k])
+                break
+            assert np.isfinite(srv[i, k])
+        else:
+            assert np.isfinite(srv[i]).all()
+    assert tested > len(seg)
     world = Pose(tpos, trot)
     p, r = kernels.relative_rows(bidx, bpos, brot, tpos, trot)
     ref = base[bidx] @ world

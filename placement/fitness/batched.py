@@ -320,7 +320,7 @@ class BatchedEvaluator:
         return split
 
     def _deviation_compiled(self, q, dq_chk, seg, rows, knots, cp_min) -> np.ndarray:
-        """:meth:`_deviation` by :func:`placement.fitness.kernels.within_mvr_rows`: the
+        """:meth:`_deviation` by :func:`placement.fitness.kernels.within_mvr_segments`: the
         MVR at the check points comes from the deviation test's own kinematics, so the
         ``mvr_tolerance`` split needs no second pass, and the check points of the
         segments accepted here (final: a segment not split is never split later) lower
@@ -337,26 +337,18 @@ class BatchedEvaluator:
         m, mid = len(t), self.opt.mid_check()
         c, sa = seg["c"], seg["sa"]
         h = seg["sb"] - sa
-        r_pts = np.empty((len(c), m))
-        ok, r_pts[:, mid] = self._within_mvr(
-            q[:, mid], dq_chk[:, mid], sa + t[mid] * h, c, rows, knots
-        )
+        s_pts = (sa[:, None] + t[None, :] * h[:, None]).reshape(-1)
+        tol, margin = self.opt.tolerance, self.opt.deviation_margin
+        pos, rot, _, _ = self.cache.lookup(s_pts)
+        if knots is not None:
+            rot = rot @ self._turn(s_pts, knots[np.repeat(c, m)])[0]
+        order = np.r_[mid, np.delete(np.arange(m), mid)].astype(np.int64)
+        ok, r_pts = kernels.within_mvr_segments(
+            contiguous(q), contiguous(dq_chk), contiguous(c, dtype=np.int64), rows[0], rows[1],
+            pos.reshape(len(c), m, 3), contiguous(rot).reshape(len(c), m, 3, 3), order,
+            tol.position * margin, tol.orientation * margin, self._sx, self._sq, self.kin.ops,
+        )  # fmt: skip
         split = ~ok
-        rest = np.nonzero(ok)[0]
-        if len(rest) and m > 1:
-            others = np.delete(np.arange(m), mid)
-            s_o = sa[rest, None] + t[None, others] * h[rest, None]
-            n = q.shape[-1]
-            ok, r_o = self._within_mvr(
-                q[rest][:, others].reshape(-1, n),
-                dq_chk[rest][:, others].reshape(-1, n),
-                s_o.reshape(-1),
-                np.repeat(c[rest], m - 1),
-                rows,
-                knots,
-            )
-            split[rest] = ~ok.reshape(-1, m - 1).all(axis=1)
-            r_pts[rest[:, None], others[None, :]] = r_o.reshape(-1, m - 1)
         if self.opt.mvr_tolerance is not None and not split.all():
             ends = (1.0 - self.opt.mvr_tolerance) * np.minimum(seg["ra"], seg["rb"])
             split |= ~split & (r_pts[:, mid] < ends)
@@ -364,19 +356,6 @@ class BatchedEvaluator:
         if len(final) and self.opt.ammvr_check_points:
             kernels.min_at(cp_min, c[final], r_pts[final].min(axis=1))
         return split
-
-    def _within_mvr(self, q, dq, s, c, rows, knots):
-        """ok and MVR (:func:`placement.fitness.kernels.within_mvr_rows`) of check points
-        q (M, n), dq/ds (M, n) at s (M,) of candidates c (M,)."""
-        tol, margin = self.opt.tolerance, self.opt.deviation_margin
-        pos, rot, _, _ = self.cache.lookup(s)
-        if knots is not None:
-            rot = rot @ self._turn(s, knots[c])[0]
-        return kernels.within_mvr_rows(
-            contiguous(q), contiguous(dq), c, rows[0], rows[1], pos,
-            contiguous(rot), tol.position * margin, tol.orientation * margin,
-            self._sx, self._sq, self.kin.ops,
-        )  # fmt: skip
 
     def _mvr_dips(self, accepted, q_mid, dq_mid, base: Pose, seg) -> np.ndarray:
         """Per segment: accepted, yet the MVR at the middle check point falls more than

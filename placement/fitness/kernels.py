@@ -6,11 +6,11 @@ Each kernel does, one row at a time and without temporaries, what a piece of
 - :func:`node_rows`: the node checks of Step 2 (Eq. 14-16) and the node MVR (Eq. 22):
   joint ranges, the singularity bound by |J^-1|_F (an SVD left to the caller where the
   bound cannot decide), joint speeds, dq/ds = J^-1 dX_d/ds;
-- :func:`within_mvr_rows`: forward kinematics and the deviation test of a check point
-  (Eq. 20-21) against its already formed target pose and, where it passes, the MVR
-  (Eq. 6, 22) at the same point from the same kinematics (the check points of the
-  segments the test accepts are where the check-point AMMVR and the ``mvr_tolerance``
-  split look);
+- :func:`within_mvr_segments`: forward kinematics and the deviation test (Eq. 20-21) at
+  the check points of whole segments against their already formed target poses, staged
+  (the middle point first, stopping at the first failure) and, where a point passes, the
+  MVR (Eq. 6, 22) there from the same kinematics (the check points of the segments the
+  test accepts are where the check-point AMMVR and the ``mvr_tolerance`` split look);
 - :func:`relative_rows`, :func:`relative_grid`: pose products (targets in base frames);
 - :func:`min_at`: ``np.minimum.at`` (a per-candidate minimum);
 - :func:`rne_rows`: the recursive Newton-Euler torques of
@@ -114,7 +114,8 @@ def node_rows(q, bidx, bpos, brot, dx, speed, lower, upper, vmax, sigma, sx, sq,
 
     Args:
         q: Node configurations (M, n) [rad].
-        bidx, bpos, brot: As :func:`within_mvr_rows`.
+        bidx: Row of each configuration's base pose in bpos, brot (M,).
+        bpos, brot: Base poses (B, 3), (B, 3, 3).
         dx: dX_d/ds of the path at each node (M, 6), world frame.
         speed: s_dot at each node (M,) [m/s].
         lower, upper, vmax: Joint ranges [rad] and speed limits [rad/s] (n,).
@@ -220,47 +221,57 @@ def _mvr_of(jac, dq, sx, sq, jv, u, y, gj):
 
 
 @njit()
-def within_mvr_rows(q, dq, bidx, bpos, brot, tpos, trot, tol_pos, tol_rot, sx, sq, ops):
-    """dP <= tol_pos and dO <= tol_rot (Eq. 20-21) per row and, where both hold, the MVR
-    (:func:`_mvr_of`) at the same q from the same forward kinematics.
+def within_mvr_segments(q, dq, c, bpos, brot, tpos, trot, order, tol_pos, tol_rot, sx, sq, ops):
+    """dP <= tol_pos and dO <= tol_rot (Eq. 20-21) at the check points of whole segments
+    and, where a point passes, the MVR (:func:`_mvr_of`) there from the same forward
+    kinematics. Staged: per segment the points in ``order`` (the middle one first),
+    stopping at the first that fails (the segment is split whichever fails: the verdict
+    of testing all of them).
 
     Args:
-        q, dq: Check-point configurations (M, n) [rad] and dq/ds there (M, n) [rad/m].
-        bidx: Row of each configuration's base pose in bpos, brot (M,).
-        bpos, brot: Base poses (B, 3), (B, 3, 3).
-        tpos, trot: Target TCP poses in the world (M, 3), (M, 3, 3).
+        q, dq: The Hermite at the check points (S, m, n) [rad], [rad/m].
+        c: Candidate of each segment, its row in bpos, brot (S,).
+        bpos, brot: Base poses (P, 3), (P, 3, 3).
+        tpos, trot: Targets in the world at the check points (S, m, 3), (S, m, 3, 3).
+        order: The order the m points are tested in (m,).
         tol_pos, tol_rot: The bounds [m], [rad] (tolerance times the margin).
         sx, sq: sqrt of the MVR weights W_x (6,) and W_q (n,).
         ops: The chain (:class:`placement.robot.chain_kernels.ChainOps`).
 
     Returns:
-        ok (M,) and the MVR (M,) (NaN where not ok).
+        ok (S,): every point within the tolerances; the MVR (S, m) at the points tested
+        and passed (NaN elsewhere).
     """
-    nrow, n = q.shape
-    out = np.empty(nrow, dtype=np.bool_)
-    rv = np.full(nrow, np.nan)
+    nseg, m, n = q.shape
+    ok = np.ones(nseg, dtype=np.bool_)
+    rv = np.full((nseg, m), np.nan)
     pos, rot, jac, work = np.empty(3), np.empty((3, 3)), np.zeros((6, n)), scratch(n)
     r = np.empty((3, 3))
     jv, gj = np.empty((6, n)), np.empty((6, 7))
     u, y = np.empty(6), np.empty(6)
-    for i in range(nrow):
-        b = bidx[i]
-        fk_row(q[i], bpos[b], brot[b], ops, pos, rot, jac, True, work)
-        d0, d1, d2 = pos[0] - tpos[i, 0], pos[1] - tpos[i, 1], pos[2] - tpos[i, 2]
-        if not np.sqrt(d0 * d0 + d1 * d1 + d2 * d2) <= tol_pos:
-            out[i] = False
-            continue
-        # mat_angle(target, actual): R = target^T actual, atan2(|vee(R - R^T)|, tr R - 1).
-        ta = trot[i]
-        for a in range(3):
-            for c in range(3):
-                r[a, c] = ta[0, a] * rot[0, c] + ta[1, a] * rot[1, c] + ta[2, a] * rot[2, c]
-        v0, v1, v2 = r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]
-        angle = np.arctan2(np.sqrt(v0 * v0 + v1 * v1 + v2 * v2), r[0, 0] + r[1, 1] + r[2, 2] - 1.0)
-        out[i] = angle <= tol_rot
-        if out[i]:
-            rv[i] = _mvr_of(jac, dq[i], sx, sq, jv, u, y, gj)
-    return out, rv
+    for i in range(nseg):
+        b = c[i]
+        for kk in range(m):
+            k = order[kk]
+            fk_row(q[i, k], bpos[b], brot[b], ops, pos, rot, jac, True, work)
+            d0, d1, d2 = pos[0] - tpos[i, k, 0], pos[1] - tpos[i, k, 1], pos[2] - tpos[i, k, 2]
+            if not np.sqrt(d0 * d0 + d1 * d1 + d2 * d2) <= tol_pos:
+                ok[i] = False
+                break
+            # mat_angle(target, actual): R = target^T actual, atan2(|vee(R - R^T)|, tr R - 1).
+            ta = trot[i, k]
+            for a in range(3):
+                for e in range(3):
+                    r[a, e] = ta[0, a] * rot[0, e] + ta[1, a] * rot[1, e] + ta[2, a] * rot[2, e]
+            v0, v1, v2 = r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]
+            angle = np.arctan2(
+                np.sqrt(v0 * v0 + v1 * v1 + v2 * v2), r[0, 0] + r[1, 1] + r[2, 2] - 1.0
+            )
+            if not angle <= tol_rot:
+                ok[i] = False
+                break
+            rv[i, k] = _mvr_of(jac, dq[i, k], sx, sq, jv, u, y, gj)
+    return ok, rv
 
 
 @njit()
