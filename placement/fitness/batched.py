@@ -50,36 +50,52 @@ from placement.geometry.pose import Pose
 from placement.geometry.rotations import mat_angle, quat_to_mat, rot_z
 from placement.path.orientation import axis_basis
 from placement.robot.ik import NewtonIK
-from placement.robot.jit import use_compiled
+from placement.robot.jit import contiguous, use_compiled
 from placement.robot.kinematics import ChainKinematics
 
 
 class PathCache:
-    """Poses and dX/ds of the path at arc lengths seen before (world frame)."""
+    """Poses and dX/ds of the path at arc lengths seen before (world frame).
+
+    The arc lengths are kept sorted (``_keys``, with the row of each in ``_order``), so a
+    lookup is one binary search for every s and the path is evaluated only at s values
+    not seen before.
+    """
 
     def __init__(self, path, speed_law):
         self.path, self.law = path, speed_law
-        self._index: dict[float, int] = {}
+        self._keys = np.zeros(0)
+        self._order = np.zeros(0, dtype=np.int64)
         self._pos = np.zeros((0, 3))
         self._rot = np.zeros((0, 3, 3))
         self._dx = np.zeros((0, 6))
         self._speed = np.zeros(0)
 
+    def _find(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Index into ``_keys`` of each s (clipped) and whether it is there."""
+        i = np.minimum(np.searchsorted(self._keys, s), max(len(self._keys) - 1, 0))
+        if not len(self._keys):
+            return i, np.zeros(s.shape, dtype=bool)
+        return i, self._keys[i] == s
+
     def lookup(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """pos (M, 3), rot (M, 3, 3), dX/ds (M, 6), s_dot (M,) at s (M,)."""
-        uniq, inverse = np.unique(s, return_inverse=True)
-        missing = [u for u in uniq.tolist() if u not in self._index]
-        if missing:
-            m = np.array(missing)
+        s = np.asarray(s, dtype=float)
+        i, hit = self._find(s)
+        if not hit.all():
+            m = np.unique(s[~hit])
             pos, quat = self.path.pose(m)
-            start = len(self._index)
+            start = len(self._pos)
             self._pos = np.concatenate([self._pos, pos])
             self._rot = np.concatenate([self._rot, quat_to_mat(quat)])
             self._dx = np.concatenate([self._dx, self.path.dpose_ds(m)])
             self._speed = np.concatenate([self._speed, self.law.speed(m, self.path.length)])
-            for k, u in enumerate(missing):
-                self._index[u] = start + k
-        rows = np.array([self._index[u] for u in uniq.tolist()], dtype=int)[inverse]
+            keys = np.concatenate([self._keys, m])
+            order = np.concatenate([self._order, start + np.arange(len(m))])
+            sort = np.argsort(keys, kind="stable")
+            self._keys, self._order = keys[sort], order[sort]
+            i, _ = self._find(s)
+        rows = self._order[i]
         return self._pos[rows], self._rot[rows], self._dx[rows], self._speed[rows]
 
 
@@ -123,6 +139,8 @@ class _Verdicts:
     def kill(self, c: np.ndarray, code: int | np.ndarray, s: np.ndarray | float = np.nan) -> None:
         """Marks candidates c dead (those alive keep the first reason given)."""
         c = np.asarray(c, dtype=int)
+        if not c.size:
+            return
         code = np.broadcast_to(code, c.shape)
         s = np.broadcast_to(np.asarray(s, dtype=float), c.shape)
         # The first failure per candidate: in c order, and only while alive.
@@ -146,8 +164,8 @@ def _inv_or_nan(jac: np.ndarray) -> np.ndarray:
 def _rows(base: Pose) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A batch of base poses (M,) as the kernels take them: row indices and contiguous
     pos (M, 3), rot (M, 3, 3)."""
-    pos = np.ascontiguousarray(base.pos, dtype=float)
-    rot = np.ascontiguousarray(base.rot, dtype=float)
+    pos = contiguous(base.pos, dtype=float)
+    rot = contiguous(base.rot, dtype=float)
     return np.arange(len(pos)), pos, rot
 
 
@@ -215,13 +233,22 @@ class BatchedEvaluator:
         pos, rot, _, _ = self.cache.lookup(s)
         return inv @ Pose(pos, rot if knots is None else rot @ self._turn(s, knots)[0])
 
+    def _targets_rows(self, inv_rows, c: np.ndarray, s: np.ndarray, knots) -> Pose:
+        """:meth:`_targets` by :func:`placement.fitness.kernels.relative_rows`, the
+        world -> base poses inv_rows (pos (P, 3), rot (P, 3, 3)) indexed by candidate c."""
+        pos, rot, _, _ = self.cache.lookup(s)
+        if knots is not None:
+            rot = rot @ self._turn(s, knots)[0]
+        return Pose(*kernels.relative_rows(c, inv_rows[0], inv_rows[1], pos,
+                                           contiguous(rot)))  # fmt: skip
+
     def _hermite(self, h, q0, q1, d0, d1, t):
         """:func:`placement.fitness.approximation.hermite_segments` (compiled where the
         evaluator is)."""
         if not self.compiled:
             return hermite_segments(h, q0, q1, d0, d1, t)
         t = np.broadcast_to(np.asarray(t, dtype=float), (len(h), np.shape(t)[-1]))
-        c = np.ascontiguousarray
+        c = contiguous
         return kernels.hermite_rows(c(h, dtype=float), c(q0), c(q1), c(d0), c(d1), c(t))
 
     def _solve(self, targets: Pose, branch: np.ndarray, q_ref: np.ndarray):
@@ -261,17 +288,74 @@ class BatchedEvaluator:
         tol, margin = self.opt.tolerance, self.opt.deviation_margin
         pos, rot, _, _ = self.cache.lookup(s)
         rot = rot if knots is None else rot @ self._turn(s, knots)[0]
-        if self.compiled:
-            bidx, bpos, brot = _rows(base)
-            return kernels.within_rows(
-                np.ascontiguousarray(q), bidx, bpos, brot, pos, np.ascontiguousarray(rot),
-                tol.position * margin, tol.orientation * margin, self.kin.ops,
-            )  # fmt: skip
         actual = self.kin.forward(q, base)
         dp = np.linalg.norm(actual.pos - pos, axis=1)
         return (dp <= tol.position * margin) & (
             mat_angle(rot, actual.rot) <= tol.orientation * margin
         )
+
+    def _deviation(self, q, dq_chk, seg, base: Pose, tc) -> np.ndarray:
+        """Steps 4-5 for the segments ``seg`` (numpy): split (S,), True where a check
+        point deviates (Eq. 20-21) or the MVR dips (``mvr_tolerance``). Staged: the middle
+        check point first, then the others only for the segments it passes (same verdict
+        as testing all, far fewer FK rows). q, dq_chk: the Hermite at the check points
+        (S, m, n); base, tc: per segment."""
+        t = self.t_check
+        m, mid = len(t), self.opt.mid_check()
+        h = seg["sb"] - seg["sa"]
+        split = ~self._within(q[:, mid], seg["sa"] + t[mid] * h, base, tc)
+        rest = np.nonzero(~split)[0]
+        if len(rest) and m > 1:
+            others = np.delete(np.arange(m), mid)
+            s_o = seg["sa"][rest, None] + t[None, others] * h[rest, None]
+            ok = self._within(
+                q[rest][:, others].reshape(len(rest) * (m - 1), -1),
+                s_o.reshape(-1),
+                base[np.repeat(rest, m - 1)],
+                None if tc is None else tc[np.repeat(rest, m - 1)],
+            )
+            split[rest] = ~ok.reshape(-1, m - 1).all(axis=1)
+        if self.opt.mvr_tolerance is not None and not split.all():
+            split |= self._mvr_dips(~split, q[:, mid], dq_chk[:, mid], base, seg)
+        return split
+
+    def _deviation_compiled(self, q, dq_chk, seg, rows, knots, cp_min) -> np.ndarray:
+        """:meth:`_deviation` by :func:`placement.fitness.kernels.within_mvr_segments`: the
+        MVR at the check points comes from the deviation test's own kinematics, so the
+        ``mvr_tolerance`` split needs no second pass, and the check points of the
+        segments accepted here (final: a segment not split is never split later) lower
+        ``cp_min`` (P,), the check-point AMMVR, without one either.
+
+        Args:
+            q, dq_chk: The Hermite at the check points (S, m, n).
+            seg: The segments; rows: (bpos, brot) of the whole population.
+            knots: Free tool axis knots of the population (P, K) or None.
+            cp_min: Per candidate, the smallest MVR over the check points of its accepted
+                segments (lowered in place).
+        """
+        t = self.t_check
+        m, mid = len(t), self.opt.mid_check()
+        c, sa = seg["c"], seg["sa"]
+        h = seg["sb"] - sa
+        s_pts = (sa[:, None] + t[None, :] * h[:, None]).reshape(-1)
+        tol, margin = self.opt.tolerance, self.opt.deviation_margin
+        pos, rot, _, _ = self.cache.lookup(s_pts)
+        if knots is not None:
+            rot = rot @ self._turn(s_pts, knots[np.repeat(c, m)])[0]
+        order = np.r_[mid, np.delete(np.arange(m), mid)].astype(np.int64)
+        ok, r_pts = kernels.within_mvr_segments(
+            contiguous(q), contiguous(dq_chk), contiguous(c, dtype=np.int64), rows[0], rows[1],
+            pos.reshape(len(c), m, 3), contiguous(rot).reshape(len(c), m, 3, 3), order,
+            tol.position * margin, tol.orientation * margin, self._sx, self._sq, self.kin.ops,
+        )  # fmt: skip
+        split = ~ok
+        if self.opt.mvr_tolerance is not None and not split.all():
+            ends = (1.0 - self.opt.mvr_tolerance) * np.minimum(seg["ra"], seg["rb"])
+            split |= ~split & (r_pts[:, mid] < ends)
+        final = np.nonzero(~split)[0]
+        if len(final) and self.opt.ammvr_check_points:
+            kernels.min_at(cp_min, c[final], r_pts[final].min(axis=1))
+        return split
 
     def _mvr_dips(self, accepted, q_mid, dq_mid, base: Pose, seg) -> np.ndarray:
         """Per segment: accepted, yet the MVR at the middle check point falls more than
@@ -285,12 +369,6 @@ class BatchedEvaluator:
 
     def _mvr_at(self, q: np.ndarray, dq: np.ndarray, base: Pose) -> np.ndarray:
         """MVR (Eq. 22) at configurations q (M, n) moving as dq/ds (M, n), base (M,)."""
-        if self.compiled:
-            bidx, bpos, brot = _rows(base)
-            return kernels.mvr_rows(
-                np.ascontiguousarray(q), bidx, bpos, brot, np.ascontiguousarray(dq),
-                self._sx, self._sq, self.kin.ops,
-            )  # fmt: skip
         _, jac = self.kin.forward_jacobian(q, base)
         return mvr(jac, np.einsum("kij,kj->ki", jac, dq), self.scene.weights)
 
@@ -303,19 +381,25 @@ class BatchedEvaluator:
             dx[:, 3:] += self._turn(s, knots)[1][:, None] * rot[:, :, 2]
         return dx, speed
 
-    def _node_checks_compiled(self, q, s, base: Pose, knots: np.ndarray | None = None):
-        """:meth:`_node_checks` by :func:`placement.fitness.kernels.node_rows`."""
+    def _node_checks_compiled(
+        self, q, s, base: Pose, knots: np.ndarray | None = None, bidx=None, rows=None
+    ):
+        """:meth:`_node_checks` by :func:`placement.fitness.kernels.node_rows`; with bidx
+        (M,), row i has the base pose base[bidx[i]] (rows: its contiguous (pos, rot))."""
         r = self.robot
         dx, speed = self._rates(s, knots)
-        dx = np.ascontiguousarray(dx)
-        bidx, bpos, brot = _rows(base)
-        q = np.ascontiguousarray(q)
+        dx = contiguous(dx)
+        if bidx is None:
+            bidx, bpos, brot = _rows(base)
+        else:
+            bpos, brot = rows
+        q = contiguous(q)
         args = (r.lower, r.upper, r.speed_limits, self.opt.sigma_min, self._sx, self._sq)
         force = np.zeros(len(q), dtype=np.int64)
         code, rv, dq = kernels.node_rows(q, bidx, bpos, brot, dx, speed, *args, force, self.kin.ops)
         unsure = np.nonzero(code < 0)[0]
         if len(unsure):  # the bounds cannot decide: the SVD, then the rest of the checks
-            _, jac = self.kin.forward_jacobian(q[unsure], base[unsure])
+            _, jac = self.kin.forward_jacobian(q[unsure], base[bidx[unsure]])
             good = np.linalg.svd(jac, compute_uv=False)[:, -1] > self.opt.sigma_min
             force = np.where(good, 1, 2).astype(np.int64)
             c2, r2, d2 = kernels.node_rows(
@@ -397,10 +481,13 @@ class BatchedEvaluator:
         if knots is not None:  # X_d(s) Rz(theta(s)), (P, K) rows
             B = axis_basis(self.s_march[1:], self.length, knots.shape[1])[0]
             rot = rot[None] @ rot_z(knots @ B.T)
+            pos = np.broadcast_to(pos, (*rot.shape[:-2], 3))
+            targets = inv[:, None] @ Pose(pos, rot)  # (P, K)
+        elif self.compiled:  # the same product, one kernel
+            inv_pos, inv_rot = _rows(inv)[1:]
+            targets = Pose(*kernels.relative_grid(inv_pos, inv_rot, pos, rot))
         else:
-            rot = rot[None]
-        pos = np.broadcast_to(pos, (*rot.shape[:-2], 3))
-        targets = inv[:, None] @ Pose(pos, rot)  # (P, K)
+            targets = inv[:, None] @ Pose(np.broadcast_to(pos, (1, *pos.shape)), rot[None])
         if isinstance(self.ik, NewtonIK):  # loose between the nodes, as the serial march
             qm, ok = self.ik.march(targets, branch, q_start, exact=self.is_node[1:])
         else:
@@ -450,27 +537,20 @@ class BatchedEvaluator:
         }  # fmt: skip
         seg = _take(seg, alive[c])
         t = self.t_check
-        m, mid = len(t), self.opt.mid_check()
+        if self.compiled:  # the kernels index the population's base poses by candidate
+            rows = _rows(base)[1:]
+            inv_rows = _rows(inv)[1:]
+            cp_min = np.full(npop, np.inf)
         while len(seg["c"]):
             c, h = seg["c"], seg["sb"] - seg["sa"]
             q, dq_chk = self._hermite(h, seg["qa"], seg["qb"], seg["da"], seg["db"], t)
             # Step 4-5, staged: the middle check point first, then the others only for
             # the segments it passes (same verdict as testing all, far fewer FK rows).
             tc = None if knots is None else knots[c]
-            split = ~self._within(q[:, mid], seg["sa"] + t[mid] * h, base[c], tc)
-            rest = np.nonzero(~split)[0]
-            if len(rest) and m > 1:
-                others = np.delete(np.arange(m), mid)
-                s_o = seg["sa"][rest, None] + t[None, others] * h[rest, None]
-                ok = self._within(
-                    q[rest][:, others].reshape(len(rest) * (m - 1), -1),
-                    s_o.reshape(-1),
-                    base[np.repeat(c[rest], m - 1)],
-                    None if knots is None else knots[np.repeat(c[rest], m - 1)],
-                )
-                split[rest] = ~ok.reshape(-1, m - 1).all(axis=1)
-            if self.opt.mvr_tolerance is not None and not split.all():
-                split |= self._mvr_dips(~split, q[:, mid], dq_chk[:, mid], base[c], seg)
+            if self.compiled:
+                split = self._deviation_compiled(q, dq_chk, seg, rows, knots, cp_min)
+            else:
+                split = self._deviation(q, dq_chk, seg, base[c], tc)
             seg = _take(seg, split)
             if not len(seg["c"]):
                 break
@@ -488,12 +568,20 @@ class BatchedEvaluator:
             sm = 0.5 * (seg["sa"] + seg["sb"])
             q_pred = self._hermite(h, seg["qa"], seg["qb"], seg["da"], seg["db"], np.array([0.5]))
             kc = None if knots is None else knots[c]
-            qm, ok = self._solve(self._targets(inv[c], sm, kc), branch[c], q_pred[0][:, 0])
-            okn, rvm, dm, code = self._node_checks(qm, sm, base[c], kc)
+            if self.compiled:
+                qm, ok = self._solve(self._targets_rows(inv_rows, c, sm, kc), branch[c],
+                                     q_pred[0][:, 0])  # fmt: skip
+                okn, rvm, dm, code = self._node_checks_compiled(qm, sm, base, kc, c, rows)
+            else:
+                qm, ok = self._solve(self._targets(inv[c], sm, kc), branch[c], q_pred[0][:, 0])
+                okn, rvm, dm, code = self._node_checks(qm, sm, base[c], kc)
             code = np.where(ok, code, _CODE["unreachable"])
             ok &= okn
             verdict.kill(c[~ok], code[~ok], sm[~ok])
-            np.minimum.at(ammvr, c, np.where(ok, rvm, np.inf))
+            if self.compiled:
+                kernels.min_at(ammvr, c[ok], rvm[ok])
+            else:
+                np.minimum.at(ammvr, c, np.where(ok, rvm, np.inf))
             if keep:
                 kept.append((c[ok], sm[ok], qm[ok], dm[ok]))
             live = alive[c]
@@ -514,7 +602,9 @@ class BatchedEvaluator:
                 self._reject_collisions(verdict, base, kept)
             if self.opt.spline_limits:
                 self._reject_torques(verdict, base, failure, points)
-            if self.opt.ammvr_check_points:
+            if self.opt.ammvr_check_points and self.compiled:
+                np.minimum(ammvr, cp_min, out=ammvr)  # from the deviation tests
+            elif self.opt.ammvr_check_points:
                 self._check_point_mvr(ammvr, alive, base, sp)
         fitness = np.where(alive, ammvr, 0.0)
         return BatchedResult(
@@ -616,7 +706,7 @@ class MemoizedFitness:
     def __call__(
         self, q_start: np.ndarray, base: Pose | None = None, axis: np.ndarray | None = None
     ) -> np.ndarray:
-        q_start = np.ascontiguousarray(np.atleast_2d(q_start), dtype=float)
+        q_start = contiguous(np.atleast_2d(q_start), dtype=float)
         keys = [
             q_start[i].tobytes()
             if base is None

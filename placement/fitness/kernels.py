@@ -3,13 +3,16 @@
 Each kernel does, one row at a time and without temporaries, what a piece of
 :class:`placement.fitness.batched.BatchedEvaluator` does in numpy over the whole batch:
 
-- :func:`within_rows`: forward kinematics and the deviation test of a check point
-  (Eq. 20-21) against its already formed target pose;
 - :func:`node_rows`: the node checks of Step 2 (Eq. 14-16) and the node MVR (Eq. 22):
   joint ranges, the singularity bound by |J^-1|_F (an SVD left to the caller where the
   bound cannot decide), joint speeds, dq/ds = J^-1 dX_d/ds;
-- :func:`mvr_rows`: the MVR at spline points (Eq. 6, 22) for the check-point AMMVR and
-  the ``mvr_tolerance`` split;
+- :func:`within_mvr_segments`: forward kinematics and the deviation test (Eq. 20-21) at
+  the check points of whole segments against their already formed target poses, staged
+  (the middle point first, stopping at the first failure) and, where a point passes, the
+  MVR (Eq. 6, 22) there from the same kinematics (the check points of the segments the
+  test accepts are where the check-point AMMVR and the ``mvr_tolerance`` split look);
+- :func:`relative_rows`, :func:`relative_grid`: pose products (targets in base frames);
+- :func:`min_at`: ``np.minimum.at`` (a per-candidate minimum);
 - :func:`rne_rows`: the recursive Newton-Euler torques of
   :class:`placement.fitness.dynamics.InverseDynamics`.
 
@@ -23,6 +26,11 @@ import numpy as np
 
 from placement.robot.chain_kernels import fk_row, scratch
 from placement.robot.jit import njit
+
+CHAIN_REVISION = 2
+"""Bump with every change of :func:`placement.robot.chain_kernels.fk_row`: numba's disk
+cache keys these kernels on this file's text only, and they inline fk_row, so without an
+edit here they would load builds of the old fk_row."""
 
 
 @njit(inline="always")
@@ -101,46 +109,13 @@ def _solve(a, b, out, work):
 
 
 @njit()
-def within_rows(q, bidx, bpos, brot, tpos, trot, tol_pos, tol_rot, ops):
-    """dP <= tol_pos and dO <= tol_rot (Eq. 20-21) per row.
-
-    Args:
-        q: Configurations (M, n) [rad].
-        bidx: Row of each configuration's base pose in bpos, brot (M,).
-        bpos, brot: Base poses (B, 3), (B, 3, 3).
-        tpos, trot: Target TCP poses in the world (M, 3), (M, 3, 3).
-        tol_pos, tol_rot: The bounds [m], [rad] (tolerance times the margin).
-        ops: The chain (:class:`placement.robot.chain_kernels.ChainOps`).
-    """
-    nrow, n = q.shape
-    out = np.empty(nrow, dtype=np.bool_)
-    pos, rot, jac, work = np.empty(3), np.empty((3, 3)), np.empty((6, n)), scratch(n)
-    r = np.empty((3, 3))
-    for i in range(nrow):
-        b = bidx[i]
-        fk_row(q[i], bpos[b], brot[b], ops, pos, rot, jac, False, work)
-        d0, d1, d2 = pos[0] - tpos[i, 0], pos[1] - tpos[i, 1], pos[2] - tpos[i, 2]
-        if not np.sqrt(d0 * d0 + d1 * d1 + d2 * d2) <= tol_pos:
-            out[i] = False
-            continue
-        # mat_angle(target, actual): R = target^T actual, atan2(|vee(R - R^T)|, tr R - 1).
-        ta = trot[i]
-        for a in range(3):
-            for c in range(3):
-                r[a, c] = ta[0, a] * rot[0, c] + ta[1, a] * rot[1, c] + ta[2, a] * rot[2, c]
-        v0, v1, v2 = r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]
-        angle = np.arctan2(np.sqrt(v0 * v0 + v1 * v1 + v2 * v2), r[0, 0] + r[1, 1] + r[2, 2] - 1.0)
-        out[i] = angle <= tol_rot
-    return out
-
-
-@njit()
 def node_rows(q, bidx, bpos, brot, dx, speed, lower, upper, vmax, sigma, sx, sq, force, ops):
     """The node checks of Step 2 (Eq. 14-16) and the node MVR (Eq. 22) per row.
 
     Args:
         q: Node configurations (M, n) [rad].
-        bidx, bpos, brot: As :func:`within_rows`.
+        bidx: Row of each configuration's base pose in bpos, brot (M,).
+        bpos, brot: Base poses (B, 3), (B, 3, 3).
         dx: dX_d/ds of the path at each node (M, 6), world frame.
         speed: s_dot at each node (M,) [m/s].
         lower, upper, vmax: Joint ranges [rad] and speed limits [rad/s] (n,).
@@ -219,38 +194,139 @@ def node_rows(q, bidx, bpos, brot, dx, speed, lower, upper, vmax, sigma, sx, sq,
     return code, rv, dq
 
 
+@njit(inline="always")
+def _mvr_of(jac, dq, sx, sq, jv, u, y, gj):
+    """MVR (Eq. 6, 22) at a configuration with Jacobian jac (6, n) moving as dq/ds (n,)
+    (the twist J dq/ds): 1 / |J_v^-1 u| with J_v = W_x^1/2 J W_q^-1/2,
+    u = unit(W_x^1/2 J dq/ds); 0 where J is singular (as :func:`placement.fitness.mvr.mvr`);
+    jv, u, y, gj: work buffers."""
+    n = jac.shape[1]
+    nu = 0.0
+    for a in range(6):
+        acc = 0.0
+        for c in range(n):
+            acc += jac[a, c] * dq[c]
+            jv[a, c] = sx[a] * jac[a, c] / sq[c]
+        u[a] = sx[a] * acc
+        nu += u[a] * u[a]
+    nu = np.sqrt(nu)
+    for a in range(6):
+        u[a] /= nu
+    if not _solve(jv, u, y, gj):
+        return 0.0
+    ny = 0.0
+    for a in range(6):
+        ny += y[a] * y[a]
+    return 1.0 / np.sqrt(ny)
+
+
 @njit()
-def mvr_rows(q, bidx, bpos, brot, dq, sx, sq, ops):
-    """MVR (Eq. 6, 22) at configurations q (M, n) moving as dq/ds (M, n) (the twist
-    J dq/ds): 1 / |J_v^-1 u| with J_v = W_x^1/2 J W_q^-1/2, u = unit(W_x^1/2 J dq/ds);
-    0 where J is singular (as :func:`placement.fitness.mvr.mvr`)."""
-    nrow, n = q.shape
-    out = np.empty(nrow)
+def within_mvr_segments(q, dq, c, bpos, brot, tpos, trot, order, tol_pos, tol_rot, sx, sq, ops):
+    """dP <= tol_pos and dO <= tol_rot (Eq. 20-21) at the check points of whole segments
+    and, where a point passes, the MVR (:func:`_mvr_of`) there from the same forward
+    kinematics. Staged: per segment the points in ``order`` (the middle one first),
+    stopping at the first that fails (the segment is split whichever fails: the verdict
+    of testing all of them).
+
+    Args:
+        q, dq: The Hermite at the check points (S, m, n) [rad], [rad/m].
+        c: Candidate of each segment, its row in bpos, brot (S,).
+        bpos, brot: Base poses (P, 3), (P, 3, 3).
+        tpos, trot: Targets in the world at the check points (S, m, 3), (S, m, 3, 3).
+        order: The order the m points are tested in (m,).
+        tol_pos, tol_rot: The bounds [m], [rad] (tolerance times the margin).
+        sx, sq: sqrt of the MVR weights W_x (6,) and W_q (n,).
+        ops: The chain (:class:`placement.robot.chain_kernels.ChainOps`).
+
+    Returns:
+        ok (S,): every point within the tolerances; the MVR (S, m) at the points tested
+        and passed (NaN elsewhere).
+    """
+    nseg, m, n = q.shape
+    ok = np.ones(nseg, dtype=np.bool_)
+    rv = np.full((nseg, m), np.nan)
     pos, rot, jac, work = np.empty(3), np.empty((3, 3)), np.zeros((6, n)), scratch(n)
+    r = np.empty((3, 3))
     jv, gj = np.empty((6, n)), np.empty((6, 7))
     u, y = np.empty(6), np.empty(6)
-    for i in range(nrow):
+    for i in range(nseg):
+        b = c[i]
+        for kk in range(m):
+            k = order[kk]
+            fk_row(q[i, k], bpos[b], brot[b], ops, pos, rot, jac, True, work)
+            d0, d1, d2 = pos[0] - tpos[i, k, 0], pos[1] - tpos[i, k, 1], pos[2] - tpos[i, k, 2]
+            if not np.sqrt(d0 * d0 + d1 * d1 + d2 * d2) <= tol_pos:
+                ok[i] = False
+                break
+            # mat_angle(target, actual): R = target^T actual, atan2(|vee(R - R^T)|, tr R - 1).
+            ta = trot[i, k]
+            for a in range(3):
+                for e in range(3):
+                    r[a, e] = ta[0, a] * rot[0, e] + ta[1, a] * rot[1, e] + ta[2, a] * rot[2, e]
+            v0, v1, v2 = r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]
+            angle = np.arctan2(
+                np.sqrt(v0 * v0 + v1 * v1 + v2 * v2), r[0, 0] + r[1, 1] + r[2, 2] - 1.0
+            )
+            if not angle <= tol_rot:
+                ok[i] = False
+                break
+            rv[i, k] = _mvr_of(jac, dq[i, k], sx, sq, jv, u, y, gj)
+    return ok, rv
+
+
+@njit()
+def relative_rows(bidx, bpos, brot, pos, rot):
+    """Poses (pos (M, 3), rot (M, 3, 3)) in the world seen from the frames
+    (bpos, brot)[bidx] (M,): the product ``Pose(bpos, brot)[bidx] @ Pose(pos, rot)``
+    (:class:`placement.geometry.pose.Pose`), e.g. a path target in a candidate's base frame
+    with (bpos, brot) the inverse base poses."""
+    m = len(bidx)
+    out_p = np.empty((m, 3))
+    out_r = np.empty((m, 3, 3))
+    for i in range(m):
         b = bidx[i]
-        fk_row(q[i], bpos[b], brot[b], ops, pos, rot, jac, True, work)
-        nu = 0.0
-        for a in range(6):
-            acc = 0.0
-            for c in range(n):
-                acc += jac[a, c] * dq[i, c]
-                jv[a, c] = sx[a] * jac[a, c] / sq[c]
-            u[a] = sx[a] * acc
-            nu += u[a] * u[a]
-        nu = np.sqrt(nu)
-        for a in range(6):
-            u[a] /= nu
-        if not _solve(jv, u, y, gj):
-            out[i] = 0.0
-            continue
-        ny = 0.0
-        for a in range(6):
-            ny += y[a] * y[a]
-        out[i] = 1.0 / np.sqrt(ny)
-    return out
+        br = brot[b]
+        for a in range(3):
+            out_p[i, a] = (
+                bpos[b, a] + br[a, 0] * pos[i, 0] + br[a, 1] * pos[i, 1] + br[a, 2] * pos[i, 2]
+            )
+            for c in range(3):
+                out_r[i, a, c] = (
+                    br[a, 0] * rot[i, 0, c] + br[a, 1] * rot[i, 1, c] + br[a, 2] * rot[i, 2, c]
+                )
+    return out_p, out_r
+
+
+@njit()
+def relative_grid(bpos, brot, pos, rot):
+    """``Pose(bpos, brot)[:, None] @ Pose(pos, rot)[None]``: the K world poses (K, 3),
+    (K, 3, 3) seen from each of P frames (P, 3), (P, 3, 3) -> pos (P, K, 3), rot
+    (P, K, 3, 3) (the march targets of every candidate)."""
+    p, k = bpos.shape[0], pos.shape[0]
+    out_p = np.empty((p, k, 3))
+    out_r = np.empty((p, k, 3, 3))
+    for c in range(p):
+        br = brot[c]
+        for i in range(k):
+            for a in range(3):
+                out_p[c, i, a] = (
+                    bpos[c, a] + br[a, 0] * pos[i, 0] + br[a, 1] * pos[i, 1] + br[a, 2] * pos[i, 2]
+                )
+                for e in range(3):
+                    out_r[c, i, a, e] = (
+                        br[a, 0] * rot[i, 0, e] + br[a, 1] * rot[i, 1, e] + br[a, 2] * rot[i, 2, e]
+                    )
+    return out_p, out_r
+
+
+@njit()
+def min_at(out, idx, values):
+    """out[idx[i]] = min(out[idx[i]], values[i]) for every i (``np.minimum.at``; NaN
+    values are skipped, as a NaN never lowers a minimum here)."""
+    for i in range(len(idx)):
+        v = values[i]
+        if v < out[idx[i]]:
+            out[idx[i]] = v
 
 
 @njit(inline="always")
