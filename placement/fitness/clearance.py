@@ -31,16 +31,9 @@ import mujoco
 import numpy as np
 
 from placement.fitness.clearance_kernel import bound_kernel
+from placement.fitness.clearance_pairs import corners, pair_lower, plane_lower
 from placement.fitness.distance_grid import distance_grid, geom_distance
-from placement.fitness.spheres import SphereSet
-
-_PLANE = int(mujoco.mjtGeom.mjGEOM_PLANE)
-_SPHERE = int(mujoco.mjtGeom.mjGEOM_SPHERE)
-_CAPSULE = int(mujoco.mjtGeom.mjGEOM_CAPSULE)
-_CYLINDER = int(mujoco.mjtGeom.mjGEOM_CYLINDER)
-_BOX = int(mujoco.mjtGeom.mjGEOM_BOX)
-_HINGE = int(mujoco.mjtJoint.mjJNT_HINGE)
-_SLIDE = int(mujoco.mjtJoint.mjJNT_SLIDE)
+from placement.fitness.spheres import BOX, HINGE, PLANE, PRIMITIVES, SLIDE, SphereSet
 
 FINE_EXCESS = 0.003
 """How far the spheres that face the cell may reach beyond their capsule or cylinder
@@ -107,7 +100,7 @@ class Clearance:
             joints = []
             for j in range(m.body_jntadr[b], m.body_jntadr[b] + m.body_jntnum[b]):
                 kind = int(m.jnt_type[j])
-                if kind not in (_HINGE, _SLIDE):
+                if kind not in (HINGE, SLIDE):
                     raise ValueError(f"joint {j}: only hinges and slides are bounded")
                 adr = int(m.jnt_qposadr[j])
                 joints.append(
@@ -122,24 +115,18 @@ class Clearance:
             [g for g in range(m.ngeom) if collides[g] and m.geom_bodyid[g] in self.bodies],
             dtype=int,
         )
-        # Coarse spheres for the robot's own pairs (their count multiplies), fine ones
-        # (FINE_EXCESS) against the cell (their count adds): one set, coarse first.
-        coarse = SphereSet.fit(m, moving)
-        self._coarse = len(coarse.radius)
-        self.spheres = SphereSet.concat(coarse, SphereSet.fit(m, moving, FINE_EXCESS))
         body_row = {b: i for i, b in enumerate(self.bodies)}
-        self._sphere_body = np.array([body_row[b] for b in self.spheres.body], dtype=int)
-        # Joints that move each sphere, base to tip: (sphere, chain position) masks.
+        # Joints that move each body, base to tip: (body, chain position) masks.
         self._joint_list = [
             (i, k) for i, (_, _, _, _, js) in enumerate(self._chain) for k in range(len(js))
         ]
         ancestors = {}
         for i, (_, parent, *_rest) in enumerate(self._chain):
             ancestors[i] = [*ancestors.get(body_row.get(parent, -1), []), i]
-        self._moves = np.zeros((len(self.spheres.radius), len(self._joint_list)), dtype=bool)
-        for s, row in enumerate(self._sphere_body):
-            for jj, (i, _) in enumerate(self._joint_list):
-                self._moves[s, jj] = i in ancestors[row]
+        self._moves = np.array(
+            [[i in ancestors[row] for i, _ in self._joint_list] for row in range(len(self._chain))],
+            dtype=bool,
+        ).reshape(len(self._chain), len(self._joint_list))
         # The geom pairs MuJoCo tests (its filter: welded groups, parent-child,
         # exclusions, contype/conaffinity), plus the explicit pairs.
         excluded = {int(x) for x in m.exclude_signature}
@@ -181,45 +168,84 @@ class Clearance:
             for g in others
             if not robot_geom[g] and (tested(int(a), int(g)) or (min(a, g), max(a, g)) in explicit)
         ]
-        # Robot geoms welded to the base (its pedestal) hold fixed spheres in the base
-        # frame, for the pairs with moving links.
-        base_geoms = sorted({b for _, b in self_pairs if b not in set(moving)})
-        self._base_spheres = SphereSet.fit(m, np.array(base_geoms, dtype=int))
         base_pose = (d.xpos[base_id].copy(), d.xmat[base_id].reshape(3, 3).copy())
-        self._base_centre = self._to_base(
-            m, d, self._base_spheres, base_id, base_pose
-        )  # (Sb, 3) in the base frame
-        sid = self.spheres.geom[: self._coarse]
-        pairs_i, pairs_k = [], []
-        for a, b in self_pairs:
-            ia = np.nonzero(sid == a)[0]
-            if b in set(moving):
-                ib = np.nonzero(sid == b)[0]
-            else:
-                ib = len(self.spheres.geom) + np.nonzero(self._base_spheres.geom == b)[0]
-            pairs_i.append(np.repeat(ia, len(ib)))
-            pairs_k.append(np.tile(ib, len(ia)))
-        self._pi = np.concatenate(pairs_i) if pairs_i else np.zeros(0, dtype=int)
-        self._pk = np.concatenate(pairs_k) if pairs_k else np.zeros(0, dtype=int)
-        # The cell: which spheres face it, planes, geoms on the base body, a grid for the rest.
-        facing = sorted({a for a, _ in cell_pairs})
-        self._facing = np.isin(self.spheres.geom, facing)
-        self._facing[: self._coarse] = False
-        targets = sorted({g for _, g in cell_pairs})
-        self._planes, self._on_base, bounded = [], [], []
-        for g in targets:
+        # The robot's geoms as primitives (:mod:`clearance_pairs`), each in its body's
+        # frame; those welded to the base (its pedestal) in the base frame, fixed.
+        used = sorted({a for a, _ in self_pairs} | {b for _, b in self_pairs})
+        used = sorted(set(used) | {a for a, _ in cell_pairs})
+        self._prims = [self._primitive(m, d, g, body_row, base_id, base_pose) for g in used]
+        index = {g: i for i, g in enumerate(used)}
+        self._self_pairs = np.array(
+            [(index[a], index[b]) for a, b in self_pairs], dtype=np.int64
+        ).reshape(-1, 2)
+        # The cell: planes (world, or on the base body), primitives, and a distance grid
+        # for any other type (with the fine spheres of the robot geoms that face it).
+        self._planes, self._on_base, self._cell, self._grid_geoms = [], [], [], []
+        plane_pairs, base_pairs, prim_pairs, grid_facing = [], [], [], set()
+        for a, g in cell_pairs:
             pos, rot = d.geom_xpos[g].copy(), d.geom_xmat[g].reshape(3, 3).copy()
+            kind = int(m.geom_type[g])
             if m.geom_bodyid[g] == base_id or weld[m.geom_bodyid[g]] == weld[base_id] != 0:
+                if kind != PLANE:
+                    raise ValueError("only planes are bounded among the cell's geoms on the base")
                 bpos, brot = base_pose
-                self._on_base.append((g, brot.T @ (pos - bpos), brot.T @ rot))
-            elif int(m.geom_type[g]) == _PLANE:
-                self._planes.append((pos, rot[:, 2].copy()))
+                base_pairs.append(
+                    (
+                        index[a],
+                        self._slot(self._on_base, g, (brot.T @ (pos - bpos), brot.T @ rot[:, 2])),
+                    )
+                )
+            elif kind == PLANE:
+                plane_pairs.append((index[a], self._slot(self._planes, g, (pos, rot[:, 2].copy()))))
+            elif kind in PRIMITIVES:
+                prim_pairs.append(
+                    (index[a], self._slot(self._cell, g, (kind, m.geom_size[g].copy(), pos, rot)))
+                )
             else:
-                bounded.append((g, pos, rot))
+                self._slot(self._grid_geoms, g, (g, pos, rot))
+                grid_facing.add(a)
+        self._plane_pairs = np.array(plane_pairs, dtype=np.int64).reshape(-1, 2)
+        self._base_pairs = np.array(base_pairs, dtype=np.int64).reshape(-1, 2)
+        self._prim_pairs = np.array(prim_pairs, dtype=np.int64).reshape(-1, 2)
+        bounded = [x for _, x in self._grid_geoms]
         self._bounded = bounded
         self._grid = distance_grid(m, bounded) if bounded else None
+        self.spheres = SphereSet.fit(m, np.array(sorted(grid_facing), dtype=int), FINE_EXCESS)
+        self._sphere_body = np.array([body_row[b] for b in self.spheres.body], dtype=int)
         self._model = m
         self._flat = self._flatten(m)
+
+    @staticmethod
+    def _slot(table: list, g: int, value) -> int:
+        """The index of geom g in ``table`` ((g, value) rows), appended if new."""
+        for i, (h, _) in enumerate(table):
+            if h == g:
+                return i
+        table.append((g, value))
+        return len(table) - 1
+
+    @staticmethod
+    def _primitive(m, d, g: int, body_row: dict, base_id: int, base_pose) -> tuple:
+        """(kind, size (3,), body row or -1, pos (3,), rot (3, 3), corners (K, 3)) of robot
+        geom g: its primitive (any other type: its local bounding box), placed in its body's
+        frame (in the base frame for a geom welded to the base); the corners in that frame
+        too (:func:`placement.fitness.clearance_pairs.corners`)."""
+        kind, size = int(m.geom_type[g]), m.geom_size[g].copy()
+        rot = np.zeros(9)
+        mujoco.mju_quat2Mat(rot, m.geom_quat[g])
+        rot = rot.reshape(3, 3)
+        pos = m.geom_pos[g].copy()
+        if kind not in PRIMITIVES:
+            kind, size = BOX, m.geom_aabb[g][3:].copy()
+            pos = pos + rot @ m.geom_aabb[g][:3]
+        b = int(m.geom_bodyid[g])
+        row = body_row.get(b, -1)
+        if row < 0:  # welded to the base: its pose in the base frame
+            bpos, brot = base_pose
+            world_rot = d.xmat[b].reshape(3, 3) @ rot
+            pos = brot.T @ (d.xpos[b] + d.xmat[b].reshape(3, 3) @ pos - bpos)
+            rot = brot.T @ world_rot
+        return kind, size, row, pos, rot, pos + corners(kind, size) @ rot.T
 
     def _flatten(self, m: mujoco.MjModel) -> tuple:
         """The arguments of the compiled kernel (after the rows' own)."""
@@ -234,14 +260,23 @@ class Clearance:
         jaxis = np.array([j[2] for j in joints], dtype=float).reshape(-1, 3)
         janchor = np.array([j[3] for j in joints], dtype=float).reshape(-1, 3)
         jq0 = np.array([j[4] for j in joints], dtype=float)
-        if any(int(m.geom_type[g]) != _PLANE for g, _, _ in self._on_base):
-            raise ValueError("only planes are bounded among the non-robot geoms on the base")
-        base_pt = np.array([p for _, p, _ in self._on_base], dtype=float).reshape(-1, 3)
-        base_n = np.array([r[:, 2] for _, _, r in self._on_base], dtype=float).reshape(-1, 3)
-        plane_pt = np.array([p for p, _ in self._planes], dtype=float).reshape(-1, 3)
-        plane_n = np.array([n for _, n in self._planes], dtype=float).reshape(-1, 3)
-        kinds = {_SPHERE: 0, _CAPSULE: 1, _CYLINDER: 2, _BOX: 3}
-        gkind = np.array([kinds.get(int(m.geom_type[g]), 4) for g, _, _ in self._bounded])
+        prims = self._prims
+        ekind = np.array([e[0] for e in prims], dtype=np.int64)
+        esize = np.array([e[1] for e in prims], dtype=float).reshape(-1, 3)
+        ebody = np.array([e[2] for e in prims], dtype=np.int64)
+        epos = np.array([e[3] for e in prims], dtype=float).reshape(-1, 3)
+        erot = np.array([e[4] for e in prims], dtype=float).reshape(-1, 3, 3)
+        ecorner = np.vstack([e[5] for e in prims]) if prims else np.zeros((0, 3))
+        cstart = np.concatenate([[0], np.cumsum([len(e[5]) for e in prims])]).astype(np.int64)
+        base_pt = np.array([v[0] for _, v in self._on_base], dtype=float).reshape(-1, 3)
+        base_n = np.array([v[1] for _, v in self._on_base], dtype=float).reshape(-1, 3)
+        plane_pt = np.array([v[0] for _, v in self._planes], dtype=float).reshape(-1, 3)
+        plane_n = np.array([v[1] for _, v in self._planes], dtype=float).reshape(-1, 3)
+        ckind = np.array([v[0] for _, v in self._cell], dtype=np.int64)
+        csize = np.array([v[1] for _, v in self._cell], dtype=float).reshape(-1, 3)
+        cpos = np.array([v[2] for _, v in self._cell], dtype=float).reshape(-1, 3)
+        crot = np.array([v[3] for _, v in self._cell], dtype=float).reshape(-1, 3, 3)
+        gkind = np.array([int(m.geom_type[g]) for g, _, _ in self._bounded], dtype=np.int64)
         gpos = np.array([p for _, p, _ in self._bounded], dtype=float).reshape(-1, 3)
         grot = np.array([r for _, _, r in self._bounded], dtype=float).reshape(-1, 3, 3)
         gsize = np.array([m.geom_size[g] for g, _, _ in self._bounded]).reshape(-1, 3)
@@ -251,12 +286,13 @@ class Clearance:
         step = grid.step if grid is not None else 1.0
         values = grid.values if grid is not None else np.zeros((1, 1, 1))
         flat = (
-            parent, lpos, lrot, jstart, jkind, jarm, jaxis, janchor, jq0,
-            self._sphere_body.astype(np.int64), self.spheres.centre, self.spheres.radius,
-            self._facing, self._moves, self._base_centre.reshape(-1, 3),
-            self._base_spheres.radius, self._pi.astype(np.int64), self._pk.astype(np.int64),
-            plane_pt, plane_n, base_pt, base_n, origin, float(step), values, grid is not None,
-            gkind.astype(np.int64), gpos, grot, gsize.astype(float), gaabb.astype(float),
+            parent, lpos, lrot, jstart, jkind, jarm, jaxis, janchor, jq0, self._moves,
+            ekind, esize, ebody, epos, erot, ecorner, cstart, self._self_pairs,
+            ckind, csize, cpos, crot, self._prim_pairs, plane_pt, plane_n, self._plane_pairs,
+            base_pt, base_n, self._base_pairs,
+            self._sphere_body.astype(np.int64), self.spheres.centre.reshape(-1, 3),
+            self.spheres.radius, origin, float(step), values, grid is not None,
+            gkind, gpos, grot, gsize.astype(float), gaabb.astype(float),
         )  # fmt: skip
         # One signature for the compiled kernel (its disk cache holds one build).
         out = []
@@ -277,17 +313,13 @@ class Clearance:
             b = int(m.body_parentid[b])
         return b == root
 
-    @staticmethod
-    def _to_base(m, d, spheres: SphereSet, base_id: int, base_pose) -> np.ndarray:
-        bpos, brot = base_pose
-        out = np.zeros((len(spheres.radius), 3))
-        for i, (b, c) in enumerate(zip(spheres.body, spheres.centre, strict=True)):
-            world = d.xpos[b] + d.xmat[b].reshape(3, 3) @ c
-            out[i] = brot.T @ (world - bpos)
-        return out
-
     def bound(
-        self, pos: np.ndarray, rot: np.ndarray, q_mid: np.ndarray, delta: np.ndarray
+        self,
+        pos: np.ndarray,
+        rot: np.ndarray,
+        q_mid: np.ndarray,
+        delta: np.ndarray,
+        high: float = np.inf,
     ) -> np.ndarray:
         """Less than the distance [m] of every tested pair at every configuration in the
         box, per row, where that distance is positive (a value <= 0: a contact is
@@ -301,18 +333,27 @@ class Clearance:
             rot: Base rotations (R, 3, 3).
             q_mid: Box centres (R, n) [rad].
             delta: Box half-widths (R, n) [rad] (>= 0).
+            high: Finite: the values are clipped to [0, high] [m], for a caller that only
+                asks whether a row clears a threshold below ``high`` (the screen): the
+                kernel then skips the pairs that cannot change the clipped value.
         """
         kernel = bound_kernel()
+        low = 0.0 if np.isfinite(high) else -np.inf
         if not kernel or not len(q_mid):
-            return self.bound_numpy(pos, rot, q_mid, delta)
+            return self.bound_numpy(pos, rot, q_mid, delta, high)
         return kernel(
             np.ascontiguousarray(pos, dtype=float), np.ascontiguousarray(rot, dtype=float),
             np.ascontiguousarray(q_mid, dtype=float), np.ascontiguousarray(delta, dtype=float),
-            *self._flat,
+            *self._flat, np.float64(low), np.float64(high),
         )  # fmt: skip
 
     def bound_numpy(
-        self, pos: np.ndarray, rot: np.ndarray, q_mid: np.ndarray, delta: np.ndarray
+        self,
+        pos: np.ndarray,
+        rot: np.ndarray,
+        q_mid: np.ndarray,
+        delta: np.ndarray,
+        high: float = np.inf,
     ) -> np.ndarray:
         """:meth:`bound` in numpy (the reference of the compiled kernel).
 
@@ -321,6 +362,7 @@ class Clearance:
             rot: Base rotations (R, 3, 3).
             q_mid: Box centres (R, n) [rad].
             delta: Box half-widths (R, n) [rad] (>= 0).
+            high: Finite: clip the values to [0, high] [m] (see :meth:`bound`).
         """
         rows = len(q_mid)
         nb = len(self._chain)
@@ -338,7 +380,7 @@ class Clearance:
                 half = delta[:, k] if k >= 0 else np.zeros(rows)
                 a_w = p + r @ anchor
                 ax_w = r @ axis
-                if kind == _HINGE:
+                if kind == HINGE:
                     turn = _axis_rot(axis, q - q0)
                     r_new = r @ turn
                     p = a_w - r_new @ anchor
@@ -351,54 +393,72 @@ class Clearance:
                 widths.append(half)
                 kinds.append(kind)
             bpos[:, i], brot[:, i] = p, r
-        sb = self._sphere_body
-        centre = bpos[:, sb] + np.einsum("rsij,sj->rsi", brot[:, sb], self.spheres.centre)
-        # Motion of each sphere over the box, from the last joint to the first.
-        reach = np.zeros(centre.shape[:2])
-        moved = np.zeros(centre.shape[:2])
-        for jj in range(len(self._joint_list) - 1, -1, -1):
-            mask = self._moves[:, jj]
-            if not mask.any():
+        prims = self._prims
+        reach = []  # per primitive: its motion bound over the box (rows,) [m]
+        pose = []  # its centre (rows, 3) and rotation (rows, 3, 3) in the base frame
+        for _, _, row, ppos, prot, pts in prims:
+            if row < 0:
+                pose.append((np.broadcast_to(ppos, (rows, 3)), np.broadcast_to(prot, (rows, 3, 3))))
+                reach.append(np.zeros(rows))
                 continue
-            if kinds[jj] == _HINGE:
-                off = centre - anchors[jj][:, None]
-                along = np.einsum("rsi,ri->rs", off, axes_w[jj])
-                arm = np.sqrt(np.maximum((off * off).sum(-1) - along**2, 0.0)) + moved
-            else:
-                arm = np.ones(centre.shape[:2])
-            step = np.where(mask, arm * widths[jj][:, None], 0.0)
-            reach += step
-            moved += step
-        radius = self.spheres.radius[None] + reach
+            pose.append((bpos[:, row] + brot[:, row] @ ppos, brot[:, row] @ prot))
+            at = bpos[:, row, None] + np.einsum("rij,kj->rki", brot[:, row], pts)
+            reach.append(self._reach(at, row, anchors, axes_w, widths, kinds).max(axis=1))
         out = np.full(rows, np.inf)
-        if len(self._pi):
-            allc = np.concatenate(
-                [centre, np.broadcast_to(self._base_centre, (rows, *self._base_centre.shape))],
-                axis=1,
-            )
-            fixed = np.broadcast_to(self._base_spheres.radius, (rows, len(self._base_centre)))
-            allr = np.concatenate([radius, fixed], axis=1)
-            gap = np.linalg.norm(allc[:, self._pi] - allc[:, self._pk], axis=-1)
-            out = np.minimum(out, (gap - allr[:, self._pi] - allr[:, self._pk]).min(axis=1))
-        if self._facing.any():
-            c, r = centre[:, self._facing], radius[:, self._facing]
-            for g, gpos, grot in self._on_base:
-                local = (c - gpos) @ grot
-                out = np.minimum(out, (geom_distance(self._model, g, local) - r).min(axis=1))
-            if self._planes or self._grid is not None:
-                world = pos[:, None] + np.einsum("rij,rsj->rsi", rot, c)
-                for ppos, normal in self._planes:
-                    out = np.minimum(out, (((world - ppos) @ normal) - r).min(axis=1))
-                if self._grid is not None:
-                    near = self._grid.lower(world) - r
-                    exact = np.full(near.shape, np.inf)
-                    for g, gpos, grot in self._bounded:
-                        exact = np.minimum(
-                            exact, geom_distance(self._model, g, (world - gpos) @ grot)
-                        )
-                    near = np.where(near > 0.0, near, exact - r)
-                    out = np.minimum(out, near.min(axis=1))
-        return out
+        for e1, e2 in self._self_pairs:
+            (k1, s1, *_), (k2, s2, *_) = prims[e1], prims[e2]
+            low = pair_lower(k1, s1, *pose[e1], k2, s2, *pose[e2])
+            out = np.minimum(out, low - reach[e1] - reach[e2])
+        world = [(pos + np.einsum("rij,rj->ri", rot, c), rot @ r) for c, r in pose]
+        for e, t in self._prim_pairs:
+            kind, size = prims[e][:2]
+            ck, cs, cp, cr = self._cell[t][1]
+            low = pair_lower(
+                kind, size, *world[e], ck, cs, np.broadcast_to(cp, (rows, 3)),
+                np.broadcast_to(cr, (rows, 3, 3)),
+            )  # fmt: skip
+            out = np.minimum(out, low - reach[e])
+        for pairs, planes, frame in (
+            (self._plane_pairs, self._planes, world),
+            (self._base_pairs, self._on_base, pose),
+        ):
+            for e, t in pairs:
+                kind, size = prims[e][:2]
+                point, normal = planes[t][1]
+                out = np.minimum(out, plane_lower(kind, size, *frame[e], point, normal) - reach[e])
+        if self._grid is not None and len(self.spheres.radius):
+            sb = self._sphere_body
+            centre = bpos[:, sb] + np.einsum("rsij,sj->rsi", brot[:, sb], self.spheres.centre)
+            radius = self.spheres.radius[None] + np.stack(
+                [self._reach(centre[:, [i]], b, anchors, axes_w, widths, kinds)[:, 0]
+                 for i, b in enumerate(sb)], axis=1,
+            )  # fmt: skip
+            wpt = pos[:, None] + np.einsum("rij,rsj->rsi", rot, centre)
+            near = self._grid.lower(wpt) - radius
+            exact = np.full(near.shape, np.inf)
+            for g, gpos, grot in self._bounded:
+                exact = np.minimum(exact, geom_distance(self._model, g, (wpt - gpos) @ grot))
+            near = np.where(near > 0.0, near, exact - radius)
+            out = np.minimum(out, near.min(axis=1))
+        return np.clip(out, 0.0, high) if np.isfinite(high) else out
+
+    def _reach(self, at, row, anchors, axes_w, widths, kinds) -> np.ndarray:
+        """How far points ``at`` (R, K, 3) of body ``row`` (base frame, at the box centre)
+        move over the box (R, K) [m]: from the last joint to the first, each hinge's arm
+        (the point's distance from its axis plus what the joints after it move it) times
+        its half-width, a slide's half-width."""
+        reach = np.zeros(at.shape[:2])
+        for jj in range(len(self._joint_list) - 1, -1, -1):
+            if not self._moves[row, jj]:
+                continue
+            if kinds[jj] == HINGE:
+                off = at - anchors[jj][:, None]
+                along = np.einsum("rki,ri->rk", off, axes_w[jj])
+                arm = np.sqrt(np.maximum((off * off).sum(-1) - along**2, 0.0)) + reach
+            else:
+                arm = np.ones(at.shape[:2])
+            reach = reach + arm * widths[jj][:, None]
+        return reach
 
     def _index(self, body: int) -> int:
         for i, entry in enumerate(self._chain):

@@ -14,50 +14,246 @@ from __future__ import annotations
 
 import numpy as np
 
+from placement.fitness.clearance_pairs import PROJECTIONS, TINY
+from placement.fitness.spheres import BOX, CAPSULE, CYLINDER, HINGE, SPHERE
 from placement.robot.chain_kernels import mat_mat3, mat_vec3
 from placement.robot.jit import njit, numba
 
 
-@njit()
-def _sdf(kind, size, aabb, x, y, z):  # geom_distance for one local point
-    if kind == 0:
-        return np.sqrt(x * x + y * y + z * z) - size[0]
-    if kind == 1:
-        zc = min(max(z, -size[1]), size[1])
-        return np.sqrt(x * x + y * y + (z - zc) ** 2) - size[0]
-    if kind == 2:
-        dr = np.sqrt(x * x + y * y) - size[0]
-        dz = abs(z) - size[1]
-        return np.sqrt(max(dr, 0.0) ** 2 + max(dz, 0.0) ** 2) + min(max(dr, dz), 0.0)
-    if kind == 3:
-        qx, qy, qz = abs(x) - size[0], abs(y) - size[1], abs(z) - size[2]
-    else:
-        qx = abs(x - aabb[0]) - aabb[3]
-        qy = abs(y - aabb[1]) - aabb[4]
-        qz = abs(z - aabb[2]) - aabb[5]
+@njit(inline="always")
+def _box_sdf(hx, hy, hz, x, y, z):  # signed distance to the box [-h, h] at (x, y, z)
+    qx, qy, qz = abs(x) - hx, abs(y) - hy, abs(z) - hz
     outside = np.sqrt(max(qx, 0.0) ** 2 + max(qy, 0.0) ** 2 + max(qz, 0.0) ** 2)
     return outside + min(max(qx, qy, qz), 0.0)
 
 
+@njit(inline="always")
+def _point_sdf(kind, s, x, y, z):  # clearance_pairs.point_distance for one local point
+    if kind == SPHERE:
+        return np.sqrt(x * x + y * y + z * z) - s[0]
+    if kind == CAPSULE:
+        zc = min(max(z, -s[1]), s[1])
+        return np.sqrt(x * x + y * y + (z - zc) ** 2) - s[0]
+    if kind == CYLINDER:
+        dr = np.sqrt(x * x + y * y) - s[0]
+        dz = abs(z) - s[1]
+        return np.sqrt(max(dr, 0.0) ** 2 + max(dz, 0.0) ** 2) + min(max(dr, dz), 0.0)
+    return _box_sdf(s[0], s[1], s[2], x, y, z)
+
+
+@njit(inline="always")
+def _sdf(kind, size, aabb, x, y, z):  # distance_grid.geom_distance for one local point
+    if kind == SPHERE or kind == CAPSULE or kind == CYLINDER or kind == BOX:  # noqa: SIM109
+        return _point_sdf(kind, size, x, y, z)
+    return _box_sdf(aabb[3], aabb[4], aabb[5], x - aabb[0], y - aabb[1], z - aabb[2])
+
+
+# The pair bounds work on tuples (a geom's size s, centre c, rotation r row-major), not
+# array views: a view per argument costs more than the arithmetic.
+
+
+@njit(inline="always")
+def _support(kind, s, a0, a1, a2):  # clearance_pairs.support, one local direction
+    if kind == SPHERE:
+        return s[0]
+    if kind == CAPSULE:
+        return s[1] * abs(a2) + s[0]
+    if kind == CYLINDER:
+        return s[1] * abs(a2) + s[0] * np.sqrt(max(0.0, 1.0 - a2 * a2))
+    return s[0] * abs(a0) + s[1] * abs(a1) + s[2] * abs(a2)
+
+
+@njit(inline="always")
+def _radius(kind, s):  # clearance_pairs.bounding_radius
+    if kind == SPHERE:
+        return s[0]
+    if kind == CAPSULE:
+        return s[0] + s[1]
+    if kind == CYLINDER:
+        return np.sqrt(s[0] * s[0] + s[1] * s[1])
+    return np.sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2])
+
+
+@njit(inline="always")
+def _core(kind, s):  # the radius about the core of clearance_pairs.project
+    if kind == SPHERE or kind == CAPSULE:  # noqa: SIM109 (numba)
+        return s[0]
+    return 0.0
+
+
+@njit(inline="always")
+def _local(c, r, p0, p1, p2):  # a world point in the frame (c, r)
+    d0, d1, d2 = p0 - c[0], p1 - c[1], p2 - c[2]
+    return (
+        d0 * r[0] + d1 * r[3] + d2 * r[6],
+        d0 * r[1] + d1 * r[4] + d2 * r[7],
+        d0 * r[2] + d1 * r[5] + d2 * r[8],
+    )
+
+
+@njit(inline="always")
+def _project(kind, s, c, r, p0, p1, p2):  # clearance_pairs.project, in the world frame
+    x, y, z = _local(c, r, p0, p1, p2)
+    if kind == SPHERE:
+        x, y, z = 0.0, 0.0, 0.0
+    elif kind == CAPSULE:
+        x, y, z = 0.0, 0.0, min(max(z, -s[1]), s[1])
+    elif kind == CYLINDER:
+        rho = np.sqrt(x * x + y * y)
+        if rho > s[0]:
+            scale = s[0] / max(rho, TINY)
+            x, y = x * scale, y * scale
+        z = min(max(z, -s[1]), s[1])
+    else:
+        x = min(max(x, -s[0]), s[0])
+        y = min(max(y, -s[1]), s[1])
+        z = min(max(z, -s[2]), s[2])
+    return (
+        c[0] + r[0] * x + r[1] * y + r[2] * z,
+        c[1] + r[3] * x + r[4] * y + r[5] * z,
+        c[2] + r[6] * x + r[7] * y + r[8] * z,
+    )
+
+
+@njit(inline="always")
+def _along(ka, sa, ca, ra, kb, sb, cb, rb, u0, u1, u2):  # L(u) of clearance_pairs
+    value = u0 * (ca[0] - cb[0]) + u1 * (ca[1] - cb[1]) + u2 * (ca[2] - cb[2])
+    a0 = -(ra[0] * u0 + ra[3] * u1 + ra[6] * u2)
+    a1 = -(ra[1] * u0 + ra[4] * u1 + ra[7] * u2)
+    a2 = -(ra[2] * u0 + ra[5] * u1 + ra[8] * u2)
+    b0 = rb[0] * u0 + rb[3] * u1 + rb[6] * u2
+    b1 = rb[1] * u0 + rb[4] * u1 + rb[7] * u2
+    b2 = rb[2] * u0 + rb[5] * u1 + rb[8] * u2
+    return value - _support(ka, sa, a0, a1, a2) - _support(kb, sb, b0, b1, b2)
+
+
+@njit(inline="always")
+def _axes(kind):  # clearance_pairs.axes: the first local axis and their count
+    if kind == SPHERE:
+        return 0, 0
+    if kind == CAPSULE or kind == CYLINDER:  # noqa: SIM109 (numba)
+        return 2, 1
+    return 0, 3
+
+
+@njit(inline="always")
+def _geom(size, centre, rot, i):  # geom i of the arrays as tuples
+    s = (size[i, 0], size[i, 1], size[i, 2])
+    c = (centre[i, 0], centre[i, 1], centre[i, 2])
+    r = (
+        rot[i, 0, 0], rot[i, 0, 1], rot[i, 0, 2], rot[i, 1, 0], rot[i, 1, 1], rot[i, 1, 2],
+        rot[i, 2, 0], rot[i, 2, 1], rot[i, 2, 2],
+    )  # fmt: skip
+    return s, c, r
+
+
+@njit()
+def _pair_lower(ka, sa, ca, ra, kb, sb, cb, rb, skip, floor):
+    """clearance_pairs.pair_lower for one row, where the caller keeps the least value
+    clipped below: it returns as soon as the value is not below ``skip`` (no change to
+    that least), or with the distance of two points of the geoms (above the value) once
+    that is not above ``floor`` (the least is then at the clip)."""
+    g0, g1, g2 = ca[0] - cb[0], ca[1] - cb[1], ca[2] - cb[2]
+    rad_a, rad_b = _radius(ka, sa), _radius(kb, sb)
+    best = np.sqrt(g0 * g0 + g1 * g1 + g2 * g2) - rad_a - rad_b
+    if best >= skip:  # every later value is larger still: the caller's least is kept
+        return best
+    x, y, z = _local(cb, rb, ca[0], ca[1], ca[2])
+    best = max(best, _point_sdf(kb, sb, x, y, z) - rad_a)
+    if best >= skip:
+        return best
+    x, y, z = _local(ca, ra, cb[0], cb[1], cb[2])
+    best = max(best, _point_sdf(ka, sa, x, y, z) - rad_b)
+    if best >= skip:
+        return best
+    cores = _core(ka, sa) + _core(kb, sb)
+    p0, p1, p2 = ca[0], ca[1], ca[2]
+    for _ in range(PROJECTIONS):
+        b0, b1, b2 = _project(kb, sb, cb, rb, p0, p1, p2)
+        a0, a1, a2 = _project(ka, sa, ca, ra, b0, b1, b2)
+        u0, u1, u2 = a0 - b0, a1 - b1, a2 - b2
+        n = np.sqrt(u0 * u0 + u1 * u1 + u2 * u2)
+        if n - cores <= floor:
+            return n - cores
+        if n > TINY:
+            best = max(best, _along(ka, sa, ca, ra, kb, sb, cb, rb, u0 / n, u1 / n, u2 / n))
+            if best >= skip:
+                return best
+        if p0 == a0 and p1 == a1 and p2 == a2:
+            break  # converged: the next steps repeat this one
+        p0, p1, p2 = a0, a1, a2
+    fa, na = _axes(ka)
+    fb, nb = _axes(kb)
+    for i in range(na + nb + na * nb):
+        if i < na:
+            j = fa + i
+            u0, u1, u2 = ra[j], ra[3 + j], ra[6 + j]
+        elif i < na + nb:
+            j = fb + i - na
+            u0, u1, u2 = rb[j], rb[3 + j], rb[6 + j]
+        else:
+            k = i - na - nb
+            x_, y_ = fa + k // nb, fb + k % nb
+            u0 = ra[3 + x_] * rb[6 + y_] - ra[6 + x_] * rb[3 + y_]
+            u1 = ra[6 + x_] * rb[y_] - ra[x_] * rb[6 + y_]
+            u2 = ra[x_] * rb[3 + y_] - ra[3 + x_] * rb[y_]
+        n = np.sqrt(u0 * u0 + u1 * u1 + u2 * u2)
+        if n <= TINY:
+            continue
+        u0, u1, u2 = u0 / n, u1 / n, u2 / n
+        if u0 * g0 + u1 * g1 + u2 * g2 < 0.0:
+            u0, u1, u2 = -u0, -u1, -u2
+        best = max(best, _along(ka, sa, ca, ra, kb, sb, cb, rb, u0, u1, u2))
+        if best >= skip:
+            return best
+    return best
+
+
+@njit(inline="always")
+def _plane_lower(kind, s, c, r, point, normal):  # clearance_pairs.plane_lower
+    n0, n1, n2 = normal[0], normal[1], normal[2]
+    a0 = -(r[0] * n0 + r[3] * n1 + r[6] * n2)
+    a1 = -(r[1] * n0 + r[4] * n1 + r[7] * n2)
+    a2 = -(r[2] * n0 + r[5] * n1 + r[8] * n2)
+    h = (c[0] - point[0]) * n0 + (c[1] - point[1]) * n1 + (c[2] - point[2]) * n2
+    return h - _support(kind, s, a0, a1, a2)
+
+
+@njit(inline="always")
+def _reach(px, py, pz, b, anc, axw, wid, jkind, bmoves):  # Clearance._reach, one point
+    moved = 0.0
+    for jj in range(len(jkind) - 1, -1, -1):
+        if not bmoves[b, jj]:
+            continue
+        arm = 1.0
+        if jkind[jj] == HINGE:
+            o0, o1, o2 = px - anc[jj, 0], py - anc[jj, 1], pz - anc[jj, 2]
+            along = o0 * axw[jj, 0] + o1 * axw[jj, 1] + o2 * axw[jj, 2]
+            arm = np.sqrt(max(o0 * o0 + o1 * o1 + o2 * o2 - along * along, 0.0)) + moved
+        moved += arm * wid[jj]
+    return moved
+
+
 @njit()
 def _bound_rows(
-    pos, rot, qm, delta, parent, lpos, lrot, jstart, jkind, jarm, jaxis, janchor, jq0,
-    sbody, scentre, sradius, sfacing, smoves, bcentre, bradius, pi, pk,
-    plane_pt, plane_n, base_pt, base_n, origin, step, grid, has_grid,
-    gkind, gpos, grot, gsize, gaabb,
+    pos, rot, qm, delta, parent, lpos, lrot, jstart, jkind, jarm, jaxis, janchor, jq0, bmoves,
+    ekind, esize, ebody, epos, erot, ecorner, cstart, self_pairs,
+    ckind, csize, cpos, crot, prim_pairs, plane_pt, plane_n, plane_pairs,
+    base_pt, base_n, base_pairs, sbody, scentre, sradius, origin, step, grid, has_grid,
+    gkind, gpos, grot, gsize, gaabb, low, high,
 ):  # fmt: skip
-    rows, nb, nj, ns, nfix = len(qm), len(parent), len(jkind), len(sbody), len(bcentre)
+    rows, nb, nj, ne, ns = len(qm), len(parent), len(jkind), len(ekind), len(sbody)
     out = np.empty(rows)
     bp = np.zeros((nb, 3))
     br = np.zeros((nb, 3, 3))
     anc = np.zeros((nj, 3))
     axw = np.zeros((nj, 3))
     wid = np.zeros(nj)
-    cen = np.zeros((ns + nfix, 3))
-    rad = np.zeros(ns + nfix)
-    for s in range(nfix):
-        cen[ns + s] = bcentre[s]
-        rad[ns + s] = bradius[s]
+    ec = np.zeros((ne, 3))  # primitives in the base frame
+    er = np.zeros((ne, 3, 3))
+    wc = np.zeros((ne, 3))  # and in the world
+    wr = np.zeros((ne, 3, 3))
+    reach = np.zeros(ne)
     eye = np.eye(3)
     zero = np.zeros(3)
     x = np.zeros(3)
@@ -71,11 +267,11 @@ def _bound_rows(
     for r in range(rows):
         for i in range(nb):
             p = parent[i]
-            pp = zero if p < 0 else bp[p]
+            pp_ = zero if p < 0 else bp[p]
             pr = eye if p < 0 else br[p]
             mat_vec3(pr, lpos[i], x)
             for d in range(3):
-                x[d] += pp[d]
+                x[d] += pp_[d]
             mat_mat3(pr, lrot[i], m)
             for jj in range(jstart[i], jstart[i + 1]):
                 k = jarm[jj]
@@ -92,7 +288,7 @@ def _bound_rows(
                     axw[jj, d] = tmp[d]
                 wid[jj] = w
                 ang = q - jq0[jj]
-                if jkind[jj] == 3:  # hinge: turn about the anchor
+                if jkind[jj] == HINGE:  # turn about the anchor
                     u = jaxis[jj]
                     c, sn = np.cos(ang), np.sin(ang)
                     t = 1.0 - c
@@ -115,61 +311,88 @@ def _bound_rows(
                         x[d] += axw[jj, d] * ang
             bp[i] = x
             br[i] = m
-        for s in range(ns):
-            b = sbody[s]
-            mat_vec3(br[b], scentre[s], c3)
-            for d in range(3):
-                c3[d] += bp[b, d]
-            moved = 0.0
-            for jj in range(nj - 1, -1, -1):
-                if not smoves[s, jj]:
-                    continue
-                arm = 1.0
-                if jkind[jj] == 3:
-                    o0 = c3[0] - anc[jj, 0]
-                    o1 = c3[1] - anc[jj, 1]
-                    o2 = c3[2] - anc[jj, 2]
-                    along = o0 * axw[jj, 0] + o1 * axw[jj, 1] + o2 * axw[jj, 2]
-                    arm = np.sqrt(max(o0 * o0 + o1 * o1 + o2 * o2 - along * along, 0.0))
-                    arm += moved
-                moved += arm * wid[jj]
-            cen[s] = c3
-            rad[s] = sradius[s] + moved
-        best = np.inf
-        for e in range(len(pi)):
-            i1, i2 = pi[e], pk[e]
-            dx = cen[i1, 0] - cen[i2, 0]
-            dy = cen[i1, 1] - cen[i2, 1]
-            dz = cen[i1, 2] - cen[i2, 2]
-            g = np.sqrt(dx * dx + dy * dy + dz * dz) - rad[i1] - rad[i2]
-            if g < best:
-                best = g
-        for s in range(ns):
-            if not sfacing[s]:
-                continue
-            for e in range(len(base_pt)):
-                g = -rad[s]
+        still = 0  # joints that do not move over the box (a single configuration: all)
+        for jj in range(nj):
+            if wid[jj] == 0.0:
+                still += 1
+        for e in range(ne):
+            b = ebody[e]
+            if b < 0:  # welded to the base
+                ec[e] = epos[e]
+                er[e] = erot[e]
+                reach[e] = 0.0
+            else:
+                mat_vec3(br[b], epos[e], c3)
                 for d in range(3):
-                    g += (cen[s, d] - base_pt[e, d]) * base_n[e, d]
-                if g < best:
-                    best = g
-            mat_vec3(rot[r], cen[s], wpt)
+                    ec[e, d] = c3[d] + bp[b, d]
+                mat_mat3(br[b], erot[e], m)
+                er[e] = m
+                most = 0.0
+                for k in range(cstart[e], cstart[e + 1] if still < nj else cstart[e]):
+                    mat_vec3(br[b], ecorner[k], c3)
+                    most = max(
+                        most,
+                        _reach(c3[0] + bp[b, 0], c3[1] + bp[b, 1], c3[2] + bp[b, 2], b, anc,
+                               axw, wid, jkind, bmoves),
+                    )  # fmt: skip
+                reach[e] = most
+            mat_vec3(rot[r], ec[e], c3)
             for d in range(3):
-                wpt[d] += pos[r, d]
-            for e in range(len(plane_pt)):
-                g = -rad[s]
+                wc[e, d] = c3[d] + pos[r, d]
+            mat_mat3(rot[r], er[e], m)
+            wr[e] = m
+        # The least value over the pairs, clipped to [low, high]: a pair that cannot go
+        # below the least so far (or below high) stops early, and once the least is at
+        # low the row is done.
+        best = high
+        for i in range(len(self_pairs)):
+            if best <= low:
+                break
+            e1, e2 = self_pairs[i, 0], self_pairs[i, 1]
+            slack = reach[e1] + reach[e2]
+            s1, c1, r1 = _geom(esize, ec, er, e1)
+            s2, c2, r2 = _geom(esize, ec, er, e2)
+            g = _pair_lower(
+                ekind[e1], s1, c1, r1, ekind[e2], s2, c2, r2, best + slack, low + slack
+            ) - slack  # fmt: skip
+            best = min(best, g)
+        for i in range(len(prim_pairs)):
+            if best <= low:
+                break
+            e, t = prim_pairs[i, 0], prim_pairs[i, 1]
+            s1, c1, r1 = _geom(esize, wc, wr, e)
+            s2, c2, r2 = _geom(csize, cpos, crot, t)
+            g = _pair_lower(
+                ekind[e], s1, c1, r1, ckind[t], s2, c2, r2, best + reach[e], low + reach[e]
+            ) - reach[e]  # fmt: skip
+            best = min(best, g)
+        for i in range(len(plane_pairs)):
+            e, t = plane_pairs[i, 0], plane_pairs[i, 1]
+            s1, c1, r1 = _geom(esize, wc, wr, e)
+            g = _plane_lower(ekind[e], s1, c1, r1, plane_pt[t], plane_n[t])
+            best = min(best, g - reach[e])
+        for i in range(len(base_pairs)):
+            e, t = base_pairs[i, 0], base_pairs[i, 1]
+            s1, c1, r1 = _geom(esize, ec, er, e)
+            g = _plane_lower(ekind[e], s1, c1, r1, base_pt[t], base_n[t])
+            best = min(best, g - reach[e])
+        if has_grid and best > low:
+            for s in range(ns):
+                b = sbody[s]
+                mat_vec3(br[b], scentre[s], c3)
                 for d in range(3):
-                    g += (wpt[d] - plane_pt[e, d]) * plane_n[e, d]
-                if g < best:
-                    best = g
-            if has_grid:
+                    c3[d] += bp[b, d]
+                rad = sradius[s] + _reach(c3[0], c3[1], c3[2], b, anc, axw, wid, jkind, bmoves)
+                mat_vec3(rot[r], c3, wpt)
+                for d in range(3):
+                    wpt[d] += pos[r, d]
                 ix = min(max(int(np.rint((wpt[0] - origin[0]) / step)), 0), shape[0] - 1)
                 iy = min(max(int(np.rint((wpt[1] - origin[1]) / step)), 0), shape[1] - 1)
                 iz = min(max(int(np.rint((wpt[2] - origin[2]) / step)), 0), shape[2] - 1)
                 vx = wpt[0] - (origin[0] + ix * step)
                 vy = wpt[1] - (origin[1] + iy * step)
                 vz = wpt[2] - (origin[2] + iz * step)
-                g = grid[ix, iy, iz] - np.sqrt(vx * vx + vy * vy + vz * vz) - rad[s]
+                g = grid[ix, iy, iz] - np.sqrt(vx * vx + vy * vy + vz * vz) - rad
                 if g <= 0.0:  # near the cell: the exact distance to each geom
                     g = np.inf
                     for e in range(len(gkind)):
@@ -185,10 +408,9 @@ def _bound_rows(
                             tmp[0] * grot[e, 0, 2] + tmp[1] * grot[e, 1, 2] + tmp[2] * grot[e, 2, 2]
                         )
                         g = min(g, _sdf(gkind[e], gsize[e], gaabb[e], lx, ly, lz))
-                    g -= rad[s]
-                if g < best:
-                    best = g
-        out[r] = best
+                    g -= rad
+                best = min(best, g)
+        out[r] = max(best, low)
     return out
 
 

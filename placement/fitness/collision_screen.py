@@ -171,7 +171,10 @@ class CollisionScreen:
         clearance = None if self.exact else self.clearance
         if clearance is None:
             return np.ones(len(c), dtype=bool)
-        near = clearance.bound(wpos[c], wrot[c], 0.5 * (lo + hi), 0.5 * (hi - lo)) <= BOUND_EPS
+        bound = clearance.bound(
+            wpos[c], wrot[c], 0.5 * (lo + hi), 0.5 * (hi - lo), high=2.0 * BOUND_EPS
+        )  # only whether it clears BOUND_EPS matters here
+        near = bound <= BOUND_EPS
         if len(self.tables):
             near |= ~self.tables.free(lo, hi)
         return near

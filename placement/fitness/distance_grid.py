@@ -18,11 +18,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-_PLANE = int(mujoco.mjtGeom.mjGEOM_PLANE)
-_SPHERE = int(mujoco.mjtGeom.mjGEOM_SPHERE)
-_CAPSULE = int(mujoco.mjtGeom.mjGEOM_CAPSULE)
-_CYLINDER = int(mujoco.mjtGeom.mjGEOM_CYLINDER)
-_BOX = int(mujoco.mjtGeom.mjGEOM_BOX)
+from placement.fitness.spheres import BOX, CAPSULE, CYLINDER, PLANE, SPHERE
 
 GRID_POINTS = 64
 """Grid vertices along the cell's longest side (the spacing follows); where the grid's
@@ -38,19 +34,19 @@ def geom_distance(m: mujoco.MjModel, g: int, p: np.ndarray) -> np.ndarray:
     planes, spheres, capsules, boxes and cylinders; to the geom's local bounding box (a
     lower bound) for any other type."""
     kind, size = int(m.geom_type[g]), m.geom_size[g]
-    if kind == _PLANE:
+    if kind == PLANE:
         return p[..., 2]
-    if kind == _SPHERE:
+    if kind == SPHERE:
         return np.linalg.norm(p, axis=-1) - size[0]
-    if kind == _CAPSULE:
+    if kind == CAPSULE:
         z = np.clip(p[..., 2], -size[1], size[1])
         return np.sqrt(p[..., 0] ** 2 + p[..., 1] ** 2 + (p[..., 2] - z) ** 2) - size[0]
-    if kind == _CYLINDER:
+    if kind == CYLINDER:
         dr = np.hypot(p[..., 0], p[..., 1]) - size[0]
         dz = np.abs(p[..., 2]) - size[1]
         outside = np.hypot(np.maximum(dr, 0.0), np.maximum(dz, 0.0))
         return outside + np.minimum(np.maximum(dr, dz), 0.0)
-    if kind == _BOX:
+    if kind == BOX:
         centre, half = np.zeros(3), size[:3]
     else:
         centre, half = m.geom_aabb[g][:3], m.geom_aabb[g][3:]

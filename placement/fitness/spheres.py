@@ -29,13 +29,18 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-_SPHERE = int(mujoco.mjtGeom.mjGEOM_SPHERE)
-_CAPSULE = int(mujoco.mjtGeom.mjGEOM_CAPSULE)
-_CYLINDER = int(mujoco.mjtGeom.mjGEOM_CYLINDER)
-_BOX = int(mujoco.mjtGeom.mjGEOM_BOX)
-_ELLIPSOID = int(mujoco.mjtGeom.mjGEOM_ELLIPSOID)
-_MESH = int(mujoco.mjtGeom.mjGEOM_MESH)
-_PLANE = int(mujoco.mjtGeom.mjGEOM_PLANE)
+# MuJoCo's geom and joint types: the one place the collision modules take them from.
+PLANE = int(mujoco.mjtGeom.mjGEOM_PLANE)
+SPHERE = int(mujoco.mjtGeom.mjGEOM_SPHERE)
+CAPSULE = int(mujoco.mjtGeom.mjGEOM_CAPSULE)
+ELLIPSOID = int(mujoco.mjtGeom.mjGEOM_ELLIPSOID)
+CYLINDER = int(mujoco.mjtGeom.mjGEOM_CYLINDER)
+BOX = int(mujoco.mjtGeom.mjGEOM_BOX)
+MESH = int(mujoco.mjtGeom.mjGEOM_MESH)
+HINGE = int(mujoco.mjtJoint.mjJNT_HINGE)
+SLIDE = int(mujoco.mjtJoint.mjJNT_SLIDE)
+PRIMITIVES = (SPHERE, CAPSULE, CYLINDER, BOX)
+"""The convex types bounded exactly by :mod:`placement.fitness.clearance_pairs`."""
 
 CELL_FRACTION = 0.5
 """Box cells per side: at most this fraction of the box's largest side, and never below
@@ -54,17 +59,17 @@ def geom_support(m: mujoco.MjModel, d: mujoco.MjData, g: int, u: np.ndarray) -> 
     c, rot = d.geom_xpos[g], d.geom_xmat[g].reshape(3, 3)
     size, kind = m.geom_size[g], int(m.geom_type[g])
     a = rot.T @ u  # the direction in the geom frame
-    if kind == _SPHERE:
+    if kind == SPHERE:
         return float(c @ u + size[0])
-    if kind == _CAPSULE:
+    if kind == CAPSULE:
         return float(c @ u + abs(a[2]) * size[1] + size[0])
-    if kind == _CYLINDER:
+    if kind == CYLINDER:
         return float(c @ u + abs(a[2]) * size[1] + size[0] * math.sqrt(max(0.0, 1 - a[2] ** 2)))
-    if kind == _BOX:
+    if kind == BOX:
         return float(c @ u + np.abs(a) @ size)
-    if kind == _ELLIPSOID:
+    if kind == ELLIPSOID:
         return float(c @ u + np.linalg.norm(a * size))
-    if kind == _MESH:
+    if kind == MESH:
         adr, num = m.mesh_vertadr[m.geom_dataid[g]], m.mesh_vertnum[m.geom_dataid[g]]
         return float(c @ u + (m.mesh_vert[adr : adr + num] @ a).max())
     return float(c @ u + m.geom_rbound[g])
@@ -84,14 +89,14 @@ def geom_spheres(
             coarse set (k = ceil(h / r)).
     """
     size, kind = m.geom_size[g], int(m.geom_type[g])
-    if kind == _SPHERE:
+    if kind == SPHERE:
         return np.zeros((1, 3)), np.array([size[0]])
-    if kind in (_CAPSULE, _CYLINDER):
+    if kind in (CAPSULE, CYLINDER):
         r, h = float(size[0]), float(size[1])
-        fine = excess is not None and kind == _CAPSULE  # a cylinder's flat ends: coarse
+        fine = excess is not None and kind == CAPSULE  # a cylinder's flat ends: coarse
         half = math.sqrt(excess * (2.0 * r + excess)) if fine else r
         k = max(1, math.ceil(h / half - 1e-9))
-        if kind == _CAPSULE:
+        if kind == CAPSULE:
             z = np.linspace(-h, h, k + 1)
         else:
             z = (2.0 * np.arange(k) + 1.0 - k) * (h / k)
@@ -129,7 +134,7 @@ class SphereSet:
         see :func:`geom_spheres`)."""
         out_g, out_c, out_r = [], [], []
         for g in np.asarray(geoms, dtype=int):
-            if int(m.geom_type[g]) == _PLANE:
+            if int(m.geom_type[g]) == PLANE:
                 raise ValueError(f"geom {g}: a plane has no bounded sphere set")
             centres, radii = geom_spheres(m, int(g), excess)
             rot = np.zeros(9)
