@@ -254,8 +254,6 @@ def _bound_rows(
     wc = np.zeros((ne, 3))  # and in the world
     wr = np.zeros((ne, 3, 3))
     reach = np.zeros(ne)
-    eye = np.eye(3)
-    zero = np.zeros(3)
     x = np.zeros(3)
     m = np.zeros((3, 3))
     m2 = np.zeros((3, 3))
@@ -267,12 +265,20 @@ def _bound_rows(
     for r in range(rows):
         for i in range(nb):
             p = parent[i]
-            pp_ = zero if p < 0 else bp[p]
-            pr = eye if p < 0 else br[p]
-            mat_vec3(pr, lpos[i], x)
-            for d in range(3):
-                x[d] += pp_[d]
-            mat_mat3(pr, lrot[i], m)
+            for d in range(3):  # the body's frame before its joints: parent @ (lpos, lrot)
+                if p < 0:
+                    x[d] = lpos[i, d]
+                    for e in range(3):
+                        m[d, e] = lrot[i, d, e]
+                else:
+                    x[d] = bp[p, d]
+                    for k in range(3):
+                        x[d] += br[p, d, k] * lpos[i, k]
+                    for e in range(3):
+                        m[d, e] = (
+                            br[p, d, 0] * lrot[i, 0, e] + br[p, d, 1] * lrot[i, 1, e]
+                            + br[p, d, 2] * lrot[i, 2, e]
+                        )  # fmt: skip
             for jj in range(jstart[i], jstart[i + 1]):
                 k = jarm[jj]
                 q = jq0[jj]
@@ -280,67 +286,85 @@ def _bound_rows(
                 if k >= 0:
                     q = qm[r, k]
                     w = delta[r, k]
-                mat_vec3(m, janchor[jj], tmp)
                 for d in range(3):
-                    anc[jj, d] = x[d] + tmp[d]
-                mat_vec3(m, jaxis[jj], tmp)
-                for d in range(3):
-                    axw[jj, d] = tmp[d]
+                    anc[jj, d] = x[d] + (
+                        m[d, 0] * janchor[jj, 0] + m[d, 1] * janchor[jj, 1]
+                        + m[d, 2] * janchor[jj, 2]
+                    )  # fmt: skip
+                    axw[jj, d] = (
+                        m[d, 0] * jaxis[jj, 0] + m[d, 1] * jaxis[jj, 1] + m[d, 2] * jaxis[jj, 2]
+                    )
                 wid[jj] = w
                 ang = q - jq0[jj]
                 if jkind[jj] == HINGE:  # turn about the anchor
-                    u = jaxis[jj]
+                    u0, u1, u2 = jaxis[jj, 0], jaxis[jj, 1], jaxis[jj, 2]
                     c, sn = np.cos(ang), np.sin(ang)
                     t = 1.0 - c
-                    turn[0, 0] = t * u[0] * u[0] + c
-                    turn[0, 1] = t * u[0] * u[1] - sn * u[2]
-                    turn[0, 2] = t * u[0] * u[2] + sn * u[1]
-                    turn[1, 0] = t * u[0] * u[1] + sn * u[2]
-                    turn[1, 1] = t * u[1] * u[1] + c
-                    turn[1, 2] = t * u[1] * u[2] - sn * u[0]
-                    turn[2, 0] = t * u[0] * u[2] - sn * u[1]
-                    turn[2, 1] = t * u[1] * u[2] + sn * u[0]
-                    turn[2, 2] = t * u[2] * u[2] + c
+                    turn[0, 0] = t * u0 * u0 + c
+                    turn[0, 1] = t * u0 * u1 - sn * u2
+                    turn[0, 2] = t * u0 * u2 + sn * u1
+                    turn[1, 0] = t * u0 * u1 + sn * u2
+                    turn[1, 1] = t * u1 * u1 + c
+                    turn[1, 2] = t * u1 * u2 - sn * u0
+                    turn[2, 0] = t * u0 * u2 - sn * u1
+                    turn[2, 1] = t * u1 * u2 + sn * u0
+                    turn[2, 2] = t * u2 * u2 + c
                     mat_mat3(m, turn, m2)
-                    m[:, :] = m2
-                    mat_vec3(m, janchor[jj], tmp)
                     for d in range(3):
-                        x[d] = anc[jj, d] - tmp[d]
+                        for e in range(3):
+                            m[d, e] = m2[d, e]
+                    for d in range(3):
+                        x[d] = anc[jj, d] - (
+                            m[d, 0] * janchor[jj, 0] + m[d, 1] * janchor[jj, 1]
+                            + m[d, 2] * janchor[jj, 2]
+                        )  # fmt: skip
                 else:  # slide
                     for d in range(3):
                         x[d] += axw[jj, d] * ang
-            bp[i] = x
-            br[i] = m
+            for d in range(3):
+                bp[i, d] = x[d]
+                for e in range(3):
+                    br[i, d, e] = m[d, e]
         still = 0  # joints that do not move over the box (a single configuration: all)
         for jj in range(nj):
             if wid[jj] == 0.0:
                 still += 1
         for e in range(ne):
             b = ebody[e]
-            if b < 0:  # welded to the base
-                ec[e] = epos[e]
-                er[e] = erot[e]
-                reach[e] = 0.0
-            else:
-                mat_vec3(br[b], epos[e], c3)
-                for d in range(3):
-                    ec[e, d] = c3[d] + bp[b, d]
-                mat_mat3(br[b], erot[e], m)
-                er[e] = m
-                most = 0.0
-                for k in range(cstart[e], cstart[e + 1] if still < nj else cstart[e]):
-                    mat_vec3(br[b], ecorner[k], c3)
-                    most = max(
-                        most,
-                        _reach(c3[0] + bp[b, 0], c3[1] + bp[b, 1], c3[2] + bp[b, 2], b, anc,
-                               axw, wid, jkind, bmoves),
-                    )  # fmt: skip
-                reach[e] = most
-            mat_vec3(rot[r], ec[e], c3)
             for d in range(3):
-                wc[e, d] = c3[d] + pos[r, d]
-            mat_mat3(rot[r], er[e], m)
-            wr[e] = m
+                if b < 0:  # welded to the base
+                    ec[e, d] = epos[e, d]
+                    for k in range(3):
+                        er[e, d, k] = erot[e, d, k]
+                else:
+                    ec[e, d] = bp[b, d] + (
+                        br[b, d, 0] * epos[e, 0] + br[b, d, 1] * epos[e, 1]
+                        + br[b, d, 2] * epos[e, 2]
+                    )  # fmt: skip
+                    for k in range(3):
+                        er[e, d, k] = (
+                            br[b, d, 0] * erot[e, 0, k] + br[b, d, 1] * erot[e, 1, k]
+                            + br[b, d, 2] * erot[e, 2, k]
+                        )  # fmt: skip
+            most = 0.0
+            if b >= 0 and still < nj:
+                for k in range(cstart[e], cstart[e + 1]):
+                    for d in range(3):
+                        c3[d] = bp[b, d] + (
+                            br[b, d, 0] * ecorner[k, 0] + br[b, d, 1] * ecorner[k, 1]
+                            + br[b, d, 2] * ecorner[k, 2]
+                        )  # fmt: skip
+                    most = max(most, _reach(c3[0], c3[1], c3[2], b, anc, axw, wid, jkind, bmoves))
+            reach[e] = most
+            for d in range(3):
+                wc[e, d] = pos[r, d] + (
+                    rot[r, d, 0] * ec[e, 0] + rot[r, d, 1] * ec[e, 1] + rot[r, d, 2] * ec[e, 2]
+                )
+                for k in range(3):
+                    wr[e, d, k] = (
+                        rot[r, d, 0] * er[e, 0, k] + rot[r, d, 1] * er[e, 1, k]
+                        + rot[r, d, 2] * er[e, 2, k]
+                    )  # fmt: skip
         # The least value over the pairs, clipped to [low, high]: a pair that cannot go
         # below the least so far (or below high) stops early, and once the least is at
         # low the row is done.

@@ -7,13 +7,14 @@ order, each stage only for the candidates still free:
 
 1. the base against the cell, once per distinct base pose (bounding spheres, then
    ``mj_geomDistance`` for the pairs that meet);
-2. the nodes: the sphere bound of :mod:`placement.fitness.clearance` (and the joint
+2. the nodes: the clearance bound of :mod:`placement.fitness.clearance` (and the joint
    tables of :mod:`placement.fitness.collision_tables`) at each node, MuJoCo's exact check
    (``mj_kinematics`` + ``mj_collision``) where the bound is not above :data:`BOUND_EPS`;
 3. the spline between the nodes, piece by piece, vectorized over all candidates: a piece
-   (a whole segment first, halved while uncertain) is free when the bound over its
-   joint-space hull (:func:`placement.fitness.collision_samples.spline_hull`) is above
-   :data:`BOUND_EPS` and the tables clear it. A piece with at most :data:`LEAF_POINTS`
+   (a segment cut into :data:`FIRST_PIECES` first, halved while uncertain) is free when
+   the bound over its joint-space hull
+   (:func:`placement.fitness.collision_samples.spline_hull`) is above :data:`BOUND_EPS`
+   and the tables clear it. A piece with at most :data:`LEAF_POINTS`
    configurations of the full grid is a leaf: each of its grid configurations is bounded
    alone, and only those not certified go to MuJoCo, in order of arc length.
 
@@ -44,6 +45,9 @@ exceeds this [m] (the slack covers rounding between the bound and MuJoCo's dista
 LEAF_POINTS = 8
 """A piece with at most this many configurations of the full grid is checked point by
 point (bounded alone, then MuJoCo)."""
+FIRST_PIECES = 8
+"""Pieces each segment is cut into before the first bound: a whole segment (and its
+halves, quarters) is seldom cleared on the shipped cells, its joint-space hull too wide."""
 
 
 @dataclass(frozen=True)
@@ -193,6 +197,12 @@ class CollisionScreen:
         inner[stop - 1] = False
         k = np.nonzero(inner & alive[cand])[0]
         c, sa, sb = cand[k], s[k], s[k + 1]
+        if FIRST_PIECES > 1:
+            f = np.arange(FIRST_PIECES) / FIRST_PIECES
+            k, c = np.repeat(k, FIRST_PIECES), np.repeat(c, FIRST_PIECES)
+            h = np.repeat(sb - sa, FIRST_PIECES)
+            sa = np.repeat(sa, FIRST_PIECES) + np.tile(f, len(sa)) * h
+            sb = sa + h / FIRST_PIECES
         per = self.options.samples_per_segment
         r_all = self._s_replay
         tiny = 1e-9
