@@ -1,4 +1,4 @@
-"""The collision screen's sphere bound: spheres contain their geoms, the bound is below
+"""The collision screen's clearance bound: spheres contain their geoms, the bound is below
 MuJoCo's distances, and the compiled kernel equals the numpy reference."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ import pytest
 
 from placement.fitness.clearance import geom_distance
 from placement.fitness.collision import CollisionChecker
-from placement.fitness.spheres import SphereSet
+from placement.fitness.spheres import CAPSULE, CYLINDER, SPHERE, SphereSet
 from placement.geometry.pose import Pose
 from placement.scene.scene import load_scene
 
@@ -59,6 +59,13 @@ def test_the_bound_is_below_mujocos_distances(checker):
     rot = np.repeat(np.eye(3)[None], rows, 0)
     bound = cl.bound(pos, rot, q_mid, delta)
     np.testing.assert_allclose(bound, cl.bound_numpy(pos, rot, q_mid, delta), atol=1e-9)
+    # The screen's clipped call (pairs that cannot change the clipped value skipped):
+    # the same clip of the same values, so the same verdicts.
+    high = 2e-6
+    clipped = cl.bound(pos, rot, q_mid, delta, high)
+    np.testing.assert_allclose(clipped, cl.bound_numpy(pos, rot, q_mid, delta, high), atol=1e-9)
+    np.testing.assert_allclose(clipped, np.clip(bound, 0.0, high), atol=1e-9)
+    assert 0 < np.count_nonzero(clipped > 1e-6) < rows
     m.geom_margin[checker._collides] = 1.0
     checked = 0
     tabulated = checker.tables.pairs() | {(b, a) for a, b in checker.tables.pairs()}
@@ -107,3 +114,41 @@ def test_the_screen_gives_the_exact_checks_verdicts_on_seeded_configurations(che
     assert verdicts[0] == verdicts[1] == reference
     assert 5 <= sum(reference) <= n - 5
     assert checks[0] < checks[1]
+
+
+def test_a_cell_geom_of_another_type_is_bounded_by_the_grid(monkeypatch):
+    """Cell boxes taken as if they were meshes (not primitives): the fine spheres of the
+    robot against the distance grid, compiled equal to numpy, below MuJoCo's distances."""
+    import placement.fitness.clearance as clearance_module
+
+    monkeypatch.setattr(clearance_module, "PRIMITIVES", (SPHERE, CAPSULE, CYLINDER))
+    checker = CollisionChecker(load_scene(ROOT / "scenes" / "pipe_weld_puma560.yaml"))
+    cl = checker.clearance
+    assert cl._grid is not None and len(cl.spheres.radius) > 0
+    m, d = checker.model, checker.data
+    rng = np.random.default_rng(3)
+    robot = checker.scene.robot
+    rows = 300
+    q = rng.uniform(robot.lower, robot.upper, (rows, len(robot.lower)))
+    pos = np.asarray(checker.scene.placement.pos) + rng.normal(scale=0.3, size=(rows, 3)) * [
+        1.0, 1.0, 0.0
+    ]  # fmt: skip
+    rot = np.repeat(np.eye(3)[None], rows, 0)
+    delta = np.zeros_like(q)
+    bound = cl.bound(pos, rot, q, delta)
+    np.testing.assert_allclose(bound, cl.bound_numpy(pos, rot, q, delta), atol=1e-9)
+    m.geom_margin[checker._collides] = 1.0
+    checked = 0
+    try:
+        for i in np.nonzero(bound > 0.0)[0]:
+            checker._place(Pose(pos[i], rot[i]))
+            d.qpos[checker._qslice] = q[i]
+            mujoco.mj_kinematics(m, d)
+            mujoco.mj_collision(m, d)
+            for (g1, g2), x in zip(d.contact.geom[: d.ncon], d.contact.dist[: d.ncon], strict=True):
+                if checker.counted[g1, g2]:
+                    assert x >= bound[i] - 1e-9, (checker.names[g1], checker.names[g2])
+                    checked += 1
+    finally:
+        m.geom_margin[checker._collides] = 0.0
+    assert checked >= 20

@@ -17,7 +17,7 @@ import numpy as np
 from placement.fitness.clearance_pairs import PROJECTIONS, TINY
 from placement.fitness.spheres import BOX, CAPSULE, CYLINDER, HINGE, SPHERE
 from placement.robot.chain_kernels import mat_mat3, mat_vec3
-from placement.robot.jit import njit, numba
+from placement.robot.jit import njit, use_compiled
 
 
 @njit(inline="always")
@@ -440,5 +440,5 @@ def _bound_rows(
 
 def bound_kernel():
     """The compiled kernel of :meth:`placement.fitness.clearance.Clearance.bound`, or None
-    without numba (then its numpy reference runs)."""
-    return _bound_rows if numba is not None else None
+    without numba or with ``PLACEMENT_NUMBA=0`` (then its numpy reference runs)."""
+    return _bound_rows if use_compiled() else None
