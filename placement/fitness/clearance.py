@@ -7,22 +7,27 @@ a number below the distance of every geom pair MuJoCo would test, at every confi
 of the box. Where it is above the tolerated penetration, no configuration of the piece is
 in contact; only the rest goes to MuJoCo's exact check. Three conservative steps:
 
-- **Spheres.** Each moving robot geom is contained in a set of spheres
-  (:class:`placement.fitness.spheres.SphereSet`).
-- **Motion.** Over the box, a sphere centre p moves at most D = sum_j R_j delta_j from its
-  place at q_mid, where R_j bounds its distance from joint j's axis: R_j = |p - a_j| at
-  q_mid plus sum_{k after j} R_k delta_k (the joints after j move p relative to a_j by no
-  more), from the last joint to the first (a slide moves it by delta_j: R_j = 1). Each
-  sphere is inflated by D.
-- **Distances.** Robot vs robot: sphere vs sphere, over the geom pairs MuJoCo tests
-  (not welded together, not parent and child, not excluded, contype/conaffinity match,
-  plus the explicit pairs; the coarse spheres). Robot vs the static cell: the finer
-  spheres (capsules to :data:`FINE_EXCESS`) against the signed-distance grid of the
-  cell's bounded geoms (:mod:`placement.fitness.distance_grid`, cached per cell; exact
-  primitive distances where the grid cannot clear a sphere), and planes as exact
-  half-spaces. Geoms fixed to the base body (the floor under a base of a scene without
-  a workcell) are evaluated in the base frame. The compiled kernel is
-  :mod:`placement.fitness.clearance_kernel`.
+- **Geoms.** Each robot geom is taken as the primitive it is (sphere, capsule, cylinder
+  or box; any other type as its local bounding box, which contains it).
+- **Motion.** Over the box, a point p of a link moves at most D = sum_j R_j delta_j from
+  its place at q_mid, where R_j bounds its distance from joint j's axis: R_j = |p - a_j|
+  at q_mid plus sum_{k after j} R_k delta_k (the joints after j move p relative to a_j by
+  no more), from the last joint to the first (a slide moves it by delta_j: R_j = 1). D is
+  convex in p, so its largest value over a geom is at one of its corners
+  (:func:`placement.fitness.clearance_pairs.corners`), and the geom over the whole box
+  lies within that distance of itself at q_mid.
+- **Distances.** Robot vs robot, over the geom pairs MuJoCo tests (not welded together,
+  not parent and child, not excluded, contype/conaffinity match, plus the explicit
+  pairs), and robot vs the cell's primitives: the pair bound of
+  :func:`placement.fitness.clearance_pairs.pair_lower` (tight where the closest features
+  meet, below ``mj_geomDistance`` always) less both geoms' D; planes: the exact signed
+  distance of the geom (:func:`placement.fitness.clearance_pairs.plane_lower`). Any other
+  cell geom (a mesh): fine spheres of the robot geoms that face it (capsules to
+  :data:`FINE_EXCESS`) against the signed-distance grid of those geoms
+  (:mod:`placement.fitness.distance_grid`, cached per cell; exact distances to their
+  bounding boxes where the grid cannot clear a sphere). Geoms fixed to the base body (the
+  floor under a base of a scene without a workcell) are evaluated in the base frame. The
+  compiled kernel is :mod:`placement.fitness.clearance_kernel`.
 """
 
 from __future__ import annotations
@@ -268,6 +273,9 @@ class Clearance:
         erot = np.array([e[4] for e in prims], dtype=float).reshape(-1, 3, 3)
         ecorner = np.vstack([e[5] for e in prims]) if prims else np.zeros((0, 3))
         cstart = np.concatenate([[0], np.cumsum([len(e[5]) for e in prims])]).astype(np.int64)
+        eball = np.array(
+            [np.linalg.norm(e[5] - e[3], axis=1).max() if len(e[5]) else 0.0 for e in prims]
+        )  # the farthest corner from the geom's centre
         base_pt = np.array([v[0] for _, v in self._on_base], dtype=float).reshape(-1, 3)
         base_n = np.array([v[1] for _, v in self._on_base], dtype=float).reshape(-1, 3)
         plane_pt = np.array([v[0] for _, v in self._planes], dtype=float).reshape(-1, 3)
@@ -287,7 +295,7 @@ class Clearance:
         values = grid.values if grid is not None else np.zeros((1, 1, 1))
         flat = (
             parent, lpos, lrot, jstart, jkind, jarm, jaxis, janchor, jq0, self._moves,
-            ekind, esize, ebody, epos, erot, ecorner, cstart, self._self_pairs,
+            ekind, esize, ebody, epos, erot, ecorner, cstart, eball, self._self_pairs,
             ckind, csize, cpos, crot, self._prim_pairs, plane_pt, plane_n, self._plane_pairs,
             base_pt, base_n, self._base_pairs,
             self._sphere_body.astype(np.int64), self.spheres.centre.reshape(-1, 3),

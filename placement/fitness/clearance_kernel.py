@@ -1,13 +1,17 @@
 """The compiled kernel of the clearance bound (:mod:`placement.fitness.clearance`).
 
 :func:`bound_kernel` returns ``_bound_rows``, numba-compiled and cached to disk (the first
-run compiles once), or None without numba: then
+run compiles once), or None without numba or with ``PLACEMENT_NUMBA=0``: then
 :meth:`placement.fitness.clearance.Clearance.bound_numpy`, the reference it equals to
 1e-9 (``tests/test_clearance.py``), runs instead. Per row: the forward kinematics of the
-robot's bodies, each sphere's centre and its motion bound over the box of configurations,
-the sphere pairs, the planes and the distance grid of the cell with the exact primitive
-distances where the grid cannot clear a sphere (``_sdf``, the compiled
-:func:`placement.fitness.distance_grid.geom_distance`).
+robot's bodies, each robot geom's pose and its motion bound over the box of
+configurations, the geom pairs (``_pair_lower``, the compiled
+:func:`placement.fitness.clearance_pairs.pair_lower`), the planes, and for a cell geom
+that is no primitive the distance grid with the exact distances where the grid cannot
+clear a sphere (``_sdf``, the compiled :func:`placement.fitness.distance_grid.geom_distance`).
+With a finite ``high`` the values are clipped to [0, high]: a pair whose cheap bounds
+already clear the least so far returns at once, and a row stops at its first pair that
+cannot clear 0.
 """
 
 from __future__ import annotations
@@ -147,6 +151,17 @@ def _geom(size, centre, rot, i):  # geom i of the arrays as tuples
     return s, c, r
 
 
+@njit(inline="always")
+def _pair_cheap(ka, sa, ca, ra, kb, sb, cb, rb):  # the first three bounds of _pair_lower
+    g0, g1, g2 = ca[0] - cb[0], ca[1] - cb[1], ca[2] - cb[2]
+    rad_a, rad_b = _radius(ka, sa), _radius(kb, sb)
+    best = np.sqrt(g0 * g0 + g1 * g1 + g2 * g2) - rad_a - rad_b
+    x, y, z = _local(cb, rb, ca[0], ca[1], ca[2])
+    best = max(best, _point_sdf(kb, sb, x, y, z) - rad_a)
+    x, y, z = _local(ca, ra, cb[0], cb[1], cb[2])
+    return max(best, _point_sdf(ka, sa, x, y, z) - rad_b)
+
+
 @njit()
 def _pair_lower(ka, sa, ca, ra, kb, sb, cb, rb, skip, floor):
     """clearance_pairs.pair_lower for one row, where the caller keeps the least value
@@ -220,7 +235,8 @@ def _plane_lower(kind, s, c, r, point, normal):  # clearance_pairs.plane_lower
 
 
 @njit(inline="always")
-def _reach(px, py, pz, b, anc, axw, wid, jkind, bmoves):  # Clearance._reach, one point
+def _reach(px, py, pz, b, anc, axw, wid, jkind, bmoves, ball=0.0):  # Clearance._reach
+    # ball > 0: for every point within ``ball`` of p (each arm longer by at most ball)
     moved = 0.0
     for jj in range(len(jkind) - 1, -1, -1):
         if not bmoves[b, jj]:
@@ -229,15 +245,30 @@ def _reach(px, py, pz, b, anc, axw, wid, jkind, bmoves):  # Clearance._reach, on
         if jkind[jj] == HINGE:
             o0, o1, o2 = px - anc[jj, 0], py - anc[jj, 1], pz - anc[jj, 2]
             along = o0 * axw[jj, 0] + o1 * axw[jj, 1] + o2 * axw[jj, 2]
-            arm = np.sqrt(max(o0 * o0 + o1 * o1 + o2 * o2 - along * along, 0.0)) + moved
+            arm = np.sqrt(max(o0 * o0 + o1 * o1 + o2 * o2 - along * along, 0.0)) + moved + ball
         moved += arm * wid[jj]
     return moved
 
 
 @njit()
+def _corner_reach(e, b, bp, br, ecorner, cstart, anc, axw, wid, jkind, bmoves):
+    # The motion bound of geom e (on body b): its largest value at the geom's corners.
+    most = 0.0
+    for k in range(cstart[e], cstart[e + 1]):
+        p0 = bp[b, 0] + br[b, 0, 0] * ecorner[k, 0] + br[b, 0, 1] * ecorner[k, 1]
+        p0 += br[b, 0, 2] * ecorner[k, 2]
+        p1 = bp[b, 1] + br[b, 1, 0] * ecorner[k, 0] + br[b, 1, 1] * ecorner[k, 1]
+        p1 += br[b, 1, 2] * ecorner[k, 2]
+        p2 = bp[b, 2] + br[b, 2, 0] * ecorner[k, 0] + br[b, 2, 1] * ecorner[k, 1]
+        p2 += br[b, 2, 2] * ecorner[k, 2]
+        most = max(most, _reach(p0, p1, p2, b, anc, axw, wid, jkind, bmoves))
+    return most
+
+
+@njit()
 def _bound_rows(
     pos, rot, qm, delta, parent, lpos, lrot, jstart, jkind, jarm, jaxis, janchor, jq0, bmoves,
-    ekind, esize, ebody, epos, erot, ecorner, cstart, self_pairs,
+    ekind, esize, ebody, epos, erot, ecorner, cstart, eball, self_pairs,
     ckind, csize, cpos, crot, prim_pairs, plane_pt, plane_n, plane_pairs,
     base_pt, base_n, base_pairs, sbody, scentre, sradius, origin, step, grid, has_grid,
     gkind, gpos, grot, gsize, gaabb, low, high,
@@ -254,6 +285,7 @@ def _bound_rows(
     wc = np.zeros((ne, 3))  # and in the world
     wr = np.zeros((ne, 3, 3))
     reach = np.zeros(ne)
+    cheap = np.zeros(ne)
     x = np.zeros(3)
     m = np.zeros((3, 3))
     m2 = np.zeros((3, 3))
@@ -346,16 +378,15 @@ def _bound_rows(
                             br[b, d, 0] * erot[e, 0, k] + br[b, d, 1] * erot[e, 1, k]
                             + br[b, d, 2] * erot[e, 2, k]
                         )  # fmt: skip
-            most = 0.0
+            # The motion bound: first a cheap one over the geom's bounding ball (above
+            # the corners' one), the corners' own only for a pair that needs it.
+            reach[e] = 0.0
+            cheap[e] = 0.0
             if b >= 0 and still < nj:
-                for k in range(cstart[e], cstart[e + 1]):
-                    for d in range(3):
-                        c3[d] = bp[b, d] + (
-                            br[b, d, 0] * ecorner[k, 0] + br[b, d, 1] * ecorner[k, 1]
-                            + br[b, d, 2] * ecorner[k, 2]
-                        )  # fmt: skip
-                    most = max(most, _reach(c3[0], c3[1], c3[2], b, anc, axw, wid, jkind, bmoves))
-            reach[e] = most
+                reach[e] = -1.0  # not computed yet
+                cheap[e] = _reach(
+                    ec[e, 0], ec[e, 1], ec[e, 2], b, anc, axw, wid, jkind, bmoves, eball[e]
+                )
             for d in range(3):
                 wc[e, d] = pos[r, d] + (
                     rot[r, d, 0] * ec[e, 0] + rot[r, d, 1] * ec[e, 1] + rot[r, d, 2] * ec[e, 2]
@@ -373,9 +404,18 @@ def _bound_rows(
             if best <= low:
                 break
             e1, e2 = self_pairs[i, 0], self_pairs[i, 1]
-            slack = reach[e1] + reach[e2]
             s1, c1, r1 = _geom(esize, ec, er, e1)
             s2, c2, r2 = _geom(esize, ec, er, e2)
+            if _pair_cheap(ekind[e1], s1, c1, r1, ekind[e2], s2, c2, r2) >= (
+                best + cheap[e1] + cheap[e2]
+            ):
+                continue  # not below the least even with the cheap motion bounds
+            for e in (e1, e2):
+                if reach[e] < 0.0:
+                    reach[e] = _corner_reach(
+                        e, ebody[e], bp, br, ecorner, cstart, anc, axw, wid, jkind, bmoves
+                    )
+            slack = reach[e1] + reach[e2]
             g = _pair_lower(
                 ekind[e1], s1, c1, r1, ekind[e2], s2, c2, r2, best + slack, low + slack
             ) - slack  # fmt: skip
@@ -386,6 +426,12 @@ def _bound_rows(
             e, t = prim_pairs[i, 0], prim_pairs[i, 1]
             s1, c1, r1 = _geom(esize, wc, wr, e)
             s2, c2, r2 = _geom(csize, cpos, crot, t)
+            if _pair_cheap(ekind[e], s1, c1, r1, ckind[t], s2, c2, r2) >= best + cheap[e]:
+                continue
+            if reach[e] < 0.0:
+                reach[e] = _corner_reach(
+                    e, ebody[e], bp, br, ecorner, cstart, anc, axw, wid, jkind, bmoves
+                )
             g = _pair_lower(
                 ekind[e], s1, c1, r1, ckind[t], s2, c2, r2, best + reach[e], low + reach[e]
             ) - reach[e]  # fmt: skip
@@ -394,12 +440,22 @@ def _bound_rows(
             e, t = plane_pairs[i, 0], plane_pairs[i, 1]
             s1, c1, r1 = _geom(esize, wc, wr, e)
             g = _plane_lower(ekind[e], s1, c1, r1, plane_pt[t], plane_n[t])
-            best = min(best, g - reach[e])
+            if g - cheap[e] < best:
+                if reach[e] < 0.0:
+                    reach[e] = _corner_reach(
+                        e, ebody[e], bp, br, ecorner, cstart, anc, axw, wid, jkind, bmoves
+                    )
+                best = min(best, g - reach[e])
         for i in range(len(base_pairs)):
             e, t = base_pairs[i, 0], base_pairs[i, 1]
             s1, c1, r1 = _geom(esize, ec, er, e)
             g = _plane_lower(ekind[e], s1, c1, r1, base_pt[t], base_n[t])
-            best = min(best, g - reach[e])
+            if g - cheap[e] < best:
+                if reach[e] < 0.0:
+                    reach[e] = _corner_reach(
+                        e, ebody[e], bp, br, ecorner, cstart, anc, axw, wid, jkind, bmoves
+                    )
+                best = min(best, g - reach[e])
         if has_grid and best > low:
             for s in range(ns):
                 b = sbody[s]

@@ -11,11 +11,11 @@ order, each stage only for the candidates still free:
    tables of :mod:`placement.fitness.collision_tables`) at each node, MuJoCo's exact check
    (``mj_kinematics`` + ``mj_collision``) where the bound is not above :data:`BOUND_EPS`;
 3. the spline between the nodes, piece by piece, vectorized over all candidates: a piece
-   (a segment cut into :data:`FIRST_PIECES` first, halved while uncertain) is free when
-   the bound over its joint-space hull
+   (a whole segment first, cut into :data:`FIRST_SPLIT` when uncertain, then halved) is
+   free when the bound over its joint-space hull
    (:func:`placement.fitness.collision_samples.spline_hull`) is above :data:`BOUND_EPS`
-   and the tables clear it. A piece with at most :data:`LEAF_POINTS`
-   configurations of the full grid is a leaf: each of its grid configurations is bounded
+   and the tables clear it. A piece with at most :data:`LEAF_POINTS` configurations of
+   the full grid is a leaf: each of its grid configurations is bounded
    alone, and only those not certified go to MuJoCo, in order of arc length.
 
 Every configuration of the full grid is either certified free by a bound below every
@@ -45,9 +45,9 @@ exceeds this [m] (the slack covers rounding between the bound and MuJoCo's dista
 LEAF_POINTS = 8
 """A piece with at most this many configurations of the full grid is checked point by
 point (bounded alone, then MuJoCo)."""
-FIRST_PIECES = 8
-"""Pieces each segment is cut into before the first bound: a whole segment (and its
-halves, quarters) is seldom cleared on the shipped cells, its joint-space hull too wide."""
+FIRST_SPLIT = 8
+"""Pieces a whole segment the bound cannot clear is cut into (later pieces are halved): on
+the cluttered cells its halves and quarters are seldom cleared either."""
 
 
 @dataclass(frozen=True)
@@ -197,16 +197,11 @@ class CollisionScreen:
         inner[stop - 1] = False
         k = np.nonzero(inner & alive[cand])[0]
         c, sa, sb = cand[k], s[k], s[k + 1]
-        if FIRST_PIECES > 1:
-            f = np.arange(FIRST_PIECES) / FIRST_PIECES
-            k, c = np.repeat(k, FIRST_PIECES), np.repeat(c, FIRST_PIECES)
-            h = np.repeat(sb - sa, FIRST_PIECES)
-            sa = np.repeat(sa, FIRST_PIECES) + np.tile(f, len(sa)) * h
-            sb = sa + h / FIRST_PIECES
         per = self.options.samples_per_segment
         r_all = self._s_replay
         tiny = 1e-9
         leaves: list[tuple[np.ndarray, ...]] = []
+        first = True
         while len(k):
             h = s[k + 1] - s[k]
             ta, tb = (sa - s[k]) / h, (sb - s[k]) / h
@@ -220,10 +215,13 @@ class CollisionScreen:
             leaf = (count <= LEAF_POINTS) | (sb - sa <= tiny * max(float(s[-1]), 1.0))
             leaves.append((c[leaf], k[leaf], sa[leaf], sb[leaf], j0[leaf], j1[leaf]))
             split = ~leaf
-            mid = 0.5 * (sa[split] + sb[split])
-            k = np.tile(k[split], 2)
-            c = np.tile(c[split], 2)
-            sa, sb = np.concatenate([sa[split], mid]), np.concatenate([mid, sb[split]])
+            parts = FIRST_SPLIT if first else 2  # a whole segment not cleared: cut finer
+            first = False
+            f = np.arange(parts) / parts
+            k, c = np.repeat(k[split], parts), np.repeat(c[split], parts)
+            h = np.repeat(sb[split] - sa[split], parts)
+            sa = np.repeat(sa[split], parts) + np.tile(f, int(split.sum())) * h
+            sb = sa + h / parts
         if not leaves:
             return
         lc, lk, lsa, lsb, lj0, lj1 = (np.concatenate(x) for x in zip(*leaves, strict=True))
