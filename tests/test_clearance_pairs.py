@@ -87,6 +87,9 @@ def test_the_pair_bound_is_below_and_close_to_mj_geomDistance(ka, kb):
     assert np.median(gap) < 1e-6
     if numba is not None:
         np.testing.assert_allclose(_compiled(ka, sa, ca, ra, kb, sb, cb, rb), low, atol=1e-9)
+        # The rows kernel of the base screen: the same values, clipped to [0, 1 cm].
+        rows = clearance_kernel._pair_rows(ka, sa, ca, ra, kb, sb, cb, rb, 0.01)
+        np.testing.assert_allclose(rows, np.clip(low, 0.0, 0.01), atol=1e-9)
 
 
 @pytest.mark.parametrize("ka", list(NAMES))

@@ -494,6 +494,26 @@ def _bound_rows(
     return out
 
 
+@njit()
+def _pair_rows(ka, sa, ca, ra, kb, sb, cb, rb, high):
+    """pair_lower of one geom pair per row (sizes (3,), centres (R, 3), rotations
+    (R, 3, 3)), clipped to [0, high] as :meth:`Clearance.bound` with a finite high."""
+    out = np.empty(len(ca))
+    s1 = (sa[0], sa[1], sa[2])
+    s2 = (sb[0], sb[1], sb[2])
+    for i in range(len(ca)):
+        _, c1, r1 = _geom(ra[:, :, 0], ca, ra, i)
+        _, c2, r2 = _geom(rb[:, :, 0], cb, rb, i)
+        value = _pair_lower(ka, s1, c1, r1, kb, s2, c2, r2, high, 0.0)
+        out[i] = min(max(value, 0.0), high)
+    return out
+
+
+def pair_kernel():
+    """The compiled pair bound over rows (``_pair_rows``), or None (numpy then)."""
+    return _pair_rows if use_compiled() else None
+
+
 def bound_kernel():
     """The compiled kernel of :meth:`placement.fitness.clearance.Clearance.bound`, or None
     without numba or with ``PLACEMENT_NUMBA=0`` (then its numpy reference runs)."""

@@ -5,8 +5,9 @@
 check). For a population of candidates (node arrays, candidate by candidate), in this
 order, each stage only for the candidates still free:
 
-1. the base against the cell, once per distinct base pose (bounding spheres, then
-   ``mj_geomDistance`` for the pairs that meet);
+1. the base against the cell, once per distinct base pose (bounding spheres, then the
+   primitive pair bound of :mod:`placement.fitness.clearance_pairs`, then
+   ``mj_geomDistance`` for the pairs neither clears);
 2. the nodes: the clearance bound of :mod:`placement.fitness.clearance` (and the joint
    tables of :mod:`placement.fitness.collision_tables`) at each node, MuJoCo's exact check
    (``mj_kinematics`` + ``mj_collision``) where the bound is not above :data:`BOUND_EPS`;
@@ -36,7 +37,10 @@ import mujoco
 import numpy as np
 
 from placement.fitness.clearance import Clearance
+from placement.fitness.clearance_kernel import pair_kernel
+from placement.fitness.clearance_pairs import pair_lower
 from placement.fitness.collision_samples import hermite_rows, spline_hull
+from placement.fitness.spheres import BOX, PRIMITIVES
 from placement.geometry.pose import Pose
 
 BOUND_EPS = 1e-6
@@ -88,6 +92,7 @@ class CollisionScreen:
 
     exact: bool = False
     exact_checks: int = 0
+    _base_prims: list | None = None  # the base pairs as primitives, built on first use
 
     # The checker's attributes used here (set by its constructor).
     model: mujoco.MjModel
@@ -254,6 +259,10 @@ class CollisionScreen:
         if not self.base_pairs:
             return
         near = self._near_pairs(bases)
+        if not self.exact:  # the pairs the primitive bound clears need no MuJoCo
+            ci, pi = np.nonzero(near)
+            cleared = self._base_bound(bases, ci, pi) > BOUND_EPS
+            near[ci[cleared], pi[cleared]] = False
         m, d = self.model, self.data
         margin = self.options.margin
         done: dict[bytes, Contact | None] = {}
@@ -277,6 +286,56 @@ class CollisionScreen:
             if done[key] is not None:
                 out[c] = done[key]
                 alive[c] = False
+
+    def _base_bound(self, bases: Pose, ci: np.ndarray, pi: np.ndarray) -> np.ndarray:
+        """A lower bound of the distance [m] of base pair pi (R,) at the base of candidate
+        ci (R,) (:func:`placement.fitness.clearance_pairs.pair_lower`; -inf for a pair
+        with a cell geom that is no primitive)."""
+        if self._base_prims is None:
+            self._base_prims = [self._base_prim(a, b) for a, b in self.base_pairs]
+        out = np.full(len(ci), -np.inf)
+        wpos = np.atleast_2d(np.asarray(bases.pos, dtype=float))
+        wrot = np.asarray(bases.rot, dtype=float).reshape(-1, 3, 3)
+        for p in np.unique(pi):
+            prim = self._base_prims[p]
+            if prim is None:
+                continue
+            (ka, sa, la, ra), (kb, sb, cb, rb) = prim
+            rows = np.nonzero(pi == p)[0]
+            rot = wrot[ci[rows]]
+            ca = wpos[ci[rows]] + rot @ la
+            n = len(rows)
+            args = (
+                ka, sa, ca, np.ascontiguousarray(rot @ ra), kb, sb,
+                np.ascontiguousarray(np.broadcast_to(cb, (n, 3))),
+                np.ascontiguousarray(np.broadcast_to(rb, (n, 3, 3))),
+            )  # fmt: skip
+            kernel = pair_kernel()
+            if kernel is not None:
+                out[rows] = kernel(*args, 2.0 * BOUND_EPS)
+            else:
+                out[rows] = np.clip(pair_lower(*args), 0.0, 2.0 * BOUND_EPS)
+        return out
+
+    def _base_prim(self, a: int, b: int):
+        """(kind, size, pos, rot) of base geom a in the base frame and of cell geom b in
+        the world, as primitives (a robot geom of another type: its bounding box), or
+        None when b is no primitive."""
+        m, d = self.model, self.data
+        if int(m.geom_type[b]) not in PRIMITIVES:
+            return None
+        mujoco.mj_kinematics(m, d)  # the cell assembled with the base at the identity
+        base_rot = d.xmat[self.base_id].reshape(3, 3)
+        base_pos = d.xpos[self.base_id]
+        ka, sa = int(m.geom_type[a]), m.geom_size[a].copy()
+        pa, ra = d.geom_xpos[a].copy(), d.geom_xmat[a].reshape(3, 3).copy()
+        if ka not in PRIMITIVES:
+            ka, sa = BOX, m.geom_aabb[a][3:].copy()
+            pa = pa + ra @ m.geom_aabb[a][:3]
+        local = (ka, sa, base_rot.T @ (pa - base_pos), base_rot.T @ ra)
+        world = (int(m.geom_type[b]), m.geom_size[b].copy(), d.geom_xpos[b].copy(),
+                 d.geom_xmat[b].reshape(3, 3).copy())  # fmt: skip
+        return local, world
 
     def _screen_points(self, cand, x, qx, alive, out, pos, quat) -> None:
         """MuJoCo's exact check of configurations qx (R, n) [rad] at arc lengths x (R,)
