@@ -11,7 +11,8 @@ on the same candidates:
 
 - ``off``: collisions off (``collisions=None``);
 - ``screened``: the default, :meth:`placement.fitness.collision.CollisionChecker.screen`
-  (the sphere bound first, MuJoCo where it cannot clear);
+  (the clearance bound of :mod:`placement.fitness.clearance` first, MuJoCo where it
+  cannot clear);
 - ``exact``: the same screen with nothing certified (``CollisionChecker.exact``): MuJoCo
   at every configuration of the full check.
 
