@@ -36,8 +36,8 @@ import mujoco
 import numpy as np
 
 from placement.fitness.clearance_kernel import bound_kernel
-from placement.fitness.clearance_pairs import corners, pair_lower, plane_lower
-from placement.fitness.distance_grid import distance_grid, geom_distance
+from placement.fitness.clearance_pairs import bounding_radius, corners, pair_lower, plane_lower
+from placement.fitness.distance_grid import DistanceGrid, distance_grid, geom_distance
 from placement.fitness.spheres import BOX, HINGE, PLANE, PRIMITIVES, SLIDE, SphereSet
 
 FINE_EXCESS = 0.003
@@ -215,6 +215,10 @@ class Clearance:
         bounded = [x for _, x in self._grid_geoms]
         self._bounded = bounded
         self._grid = distance_grid(m, bounded) if bounded else None
+        # The cell's primitives as one grid too: a look-up per robot geom that skips all
+        # its pairs with the cell when the whole cell is farther than the least so far.
+        prims = [(g, v[2], v[3]) for g, v in self._cell]
+        self._broad = distance_grid(m, prims) if prims else None
         self.spheres = SphereSet.fit(m, np.array(sorted(grid_facing), dtype=int), FINE_EXCESS)
         self._sphere_body = np.array([body_row[b] for b in self.spheres.body], dtype=int)
         self._model = m
@@ -289,6 +293,7 @@ class Clearance:
         grot = np.array([r for _, _, r in self._bounded], dtype=float).reshape(-1, 3, 3)
         gsize = np.array([m.geom_size[g] for g, _, _ in self._bounded]).reshape(-1, 3)
         gaabb = np.array([m.geom_aabb[g] for g, _, _ in self._bounded]).reshape(-1, 6)
+        broad = self._broad or DistanceGrid(np.zeros(3), 1.0, np.full((1, 1, 1), -np.inf))
         grid = self._grid
         origin = grid.origin if grid is not None else np.zeros(3)
         step = grid.step if grid is not None else 1.0
@@ -296,7 +301,8 @@ class Clearance:
         flat = (
             parent, lpos, lrot, jstart, jkind, jarm, jaxis, janchor, jq0, self._moves,
             ekind, esize, ebody, epos, erot, ecorner, cstart, eball, self._self_pairs,
-            ckind, csize, cpos, crot, self._prim_pairs, plane_pt, plane_n, self._plane_pairs,
+            ckind, csize, cpos, crot, self._prim_pairs, broad.origin, float(broad.step),
+            broad.values, plane_pt, plane_n, self._plane_pairs,
             base_pt, base_n, self._base_pairs,
             self._sphere_body.astype(np.int64), self.spheres.centre.reshape(-1, 3),
             self.spheres.radius, origin, float(step), values, grid is not None,
@@ -418,14 +424,17 @@ class Clearance:
             low = pair_lower(k1, s1, *pose[e1], k2, s2, *pose[e2])
             out = np.minimum(out, low - reach[e1] - reach[e2])
         world = [(pos + np.einsum("rij,rj->ri", rot, c), rot @ r) for c, r in pose]
+        broad = {}  # per robot geom: the cell's grid at its centre less its bounding radius
         for e, t in self._prim_pairs:
             kind, size = prims[e][:2]
+            if e not in broad:
+                broad[e] = self._broad.lower(world[e][0]) - bounding_radius(kind, size)
             ck, cs, cp, cr = self._cell[t][1]
             low = pair_lower(
                 kind, size, *world[e], ck, cs, np.broadcast_to(cp, (rows, 3)),
                 np.broadcast_to(cr, (rows, 3, 3)),
             )  # fmt: skip
-            out = np.minimum(out, low - reach[e])
+            out = np.minimum(out, np.maximum(low, broad[e]) - reach[e])
         for pairs, planes, frame in (
             (self._plane_pairs, self._planes, world),
             (self._base_pairs, self._on_base, pose),

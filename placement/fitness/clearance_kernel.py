@@ -152,6 +152,17 @@ def _geom(size, centre, rot, i):  # geom i of the arrays as tuples
 
 
 @njit(inline="always")
+def _grid_lower(origin, step, grid, x, y, z):  # distance_grid.DistanceGrid.lower, one point
+    ix = min(max(int(np.rint((x - origin[0]) / step)), 0), grid.shape[0] - 1)
+    iy = min(max(int(np.rint((y - origin[1]) / step)), 0), grid.shape[1] - 1)
+    iz = min(max(int(np.rint((z - origin[2]) / step)), 0), grid.shape[2] - 1)
+    vx = x - (origin[0] + ix * step)
+    vy = y - (origin[1] + iy * step)
+    vz = z - (origin[2] + iz * step)
+    return grid[ix, iy, iz] - np.sqrt(vx * vx + vy * vy + vz * vz)
+
+
+@njit(inline="always")
 def _pair_cheap(ka, sa, ca, ra, kb, sb, cb, rb):  # the first three bounds of _pair_lower
     g0, g1, g2 = ca[0] - cb[0], ca[1] - cb[1], ca[2] - cb[2]
     rad_a, rad_b = _radius(ka, sa), _radius(kb, sb)
@@ -269,7 +280,8 @@ def _corner_reach(e, b, bp, br, ecorner, cstart, anc, axw, wid, jkind, bmoves):
 def _bound_rows(
     pos, rot, qm, delta, parent, lpos, lrot, jstart, jkind, jarm, jaxis, janchor, jq0, bmoves,
     ekind, esize, ebody, epos, erot, ecorner, cstart, eball, self_pairs,
-    ckind, csize, cpos, crot, prim_pairs, plane_pt, plane_n, plane_pairs,
+    ckind, csize, cpos, crot, prim_pairs, bgrid_origin, bgrid_step, bgrid, plane_pt, plane_n,
+    plane_pairs,
     base_pt, base_n, base_pairs, sbody, scentre, sradius, origin, step, grid, has_grid,
     gkind, gpos, grot, gsize, gaabb, low, high,
 ):  # fmt: skip
@@ -420,10 +432,21 @@ def _bound_rows(
                 ekind[e1], s1, c1, r1, ekind[e2], s2, c2, r2, best + slack, low + slack
             ) - slack  # fmt: skip
             best = min(best, g)
+        last = -1
+        far = False
+        broad = -np.inf
         for i in range(len(prim_pairs)):
             if best <= low:
                 break
             e, t = prim_pairs[i, 0], prim_pairs[i, 1]
+            if e != last:  # the pairs of a geom are listed together: one look-up for all
+                last = e
+                broad = _grid_lower(
+                    bgrid_origin, bgrid_step, bgrid, wc[e, 0], wc[e, 1], wc[e, 2]
+                ) - _radius(ekind[e], (esize[e, 0], esize[e, 1], esize[e, 2]))
+                far = broad - cheap[e] >= best
+            if far:  # the whole cell is farther than the least so far (best only falls)
+                continue
             s1, c1, r1 = _geom(esize, wc, wr, e)
             s2, c2, r2 = _geom(csize, cpos, crot, t)
             if _pair_cheap(ekind[e], s1, c1, r1, ckind[t], s2, c2, r2) >= best + cheap[e]:
@@ -434,8 +457,8 @@ def _bound_rows(
                 )
             g = _pair_lower(
                 ekind[e], s1, c1, r1, ckind[t], s2, c2, r2, best + reach[e], low + reach[e]
-            ) - reach[e]  # fmt: skip
-            best = min(best, g)
+            )  # fmt: skip
+            best = min(best, max(g, broad) - reach[e])  # the grid's bound is one too
         for i in range(len(plane_pairs)):
             e, t = plane_pairs[i, 0], plane_pairs[i, 1]
             s1, c1, r1 = _geom(esize, wc, wr, e)
