@@ -26,8 +26,10 @@ in contact; only the rest goes to MuJoCo's exact check. Three conservative steps
   :data:`FINE_EXCESS`) against the signed-distance grid of those geoms
   (:mod:`placement.fitness.distance_grid`, cached per cell; exact distances to their
   bounding boxes where the grid cannot clear a sphere). Geoms fixed to the base body (the
-  floor under a base of a scene without a workcell) are evaluated in the base frame. The
-  compiled kernel is :mod:`placement.fitness.clearance_kernel`.
+  floor under a base of a scene without a workcell) are evaluated in the base frame. A
+  grid of the cell's primitives is a further bound of each robot geom against the whole
+  cell (one look-up skips all its cell pairs in the kernel when it is farther than the
+  least so far). The compiled kernel is :mod:`placement.fitness.clearance_kernel`.
 """
 
 from __future__ import annotations
