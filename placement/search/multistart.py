@@ -45,6 +45,7 @@ from placement.search.engine import (
     check_bounds,
     checked_fitness,
 )
+from placement.search.ladder import Ladder, binds
 
 SEPARATION = 0.1
 """Least distance between two starts, in the box scaled to [0, 1] per gene."""
@@ -55,6 +56,10 @@ MORE_SAMPLES = 3
 are drawn again (in chunks, until there are enough): where the joint accelerations bind
 on most of the box (an S spline at 3.25 s on the paper PUMA: 5 feasible in 20,000), the
 starts would otherwise be the few first found."""
+GUIDED_STARTS = 2
+"""Where the limits bind (:func:`placement.search.ladder.binds`), this many times the
+starts: the feasible set is then many small pockets, and the best of them is found from
+a start inside it (the S spline at 3.25 s, seed 0: 20 starts end at 1.2213, 40 at 1.2803)."""
 
 
 @dataclass(frozen=True)
@@ -113,6 +118,7 @@ def distinct(
     lower: np.ndarray,
     upper: np.ndarray,
     separation: float = SEPARATION,
+    taken: list[int] | None = None,
 ) -> np.ndarray:
     """Indices of up to ``count`` feasible rows of x, best first, pairwise apart.
 
@@ -127,11 +133,12 @@ def distinct(
         lower: Box lower bounds (d,).
         upper: Box upper bounds (d,).
         separation: Least scaled distance between two returned rows.
+        taken: Rows taken already (counted in ``count``, returned first).
     """
     span = np.where(upper > lower, upper - lower, np.inf)
     z = (x - lower) / span
     order = [i for i in np.argsort(-f, kind="stable") if f[i] > 0]
-    taken: list[int] = []
+    taken = list(taken or [])
     for i in order:
         if len(taken) == count:
             break
@@ -153,6 +160,8 @@ def run_multistart(
     progress: Callable[[GenerationStats], None] | None = None,
     archive: int = ARCHIVE,
     screen: Fitness | None = None,
+    ladder: Ladder | None = None,
+    screen_ladder: Ladder | None = None,
 ) -> MultistartResult:
     """Maximizes a non-negative batch fitness over a box by multi-start local CMA-ES.
 
@@ -170,6 +179,12 @@ def run_multistart(
         archive: How many best distinct feasible candidates to keep.
         screen: A cheaper fitness with screen(x) >= fitness(x) everywhere, for the
             samples (None: the samples are scored by ``fitness``).
+        ladder: The duration ladder of ``fitness`` (:mod:`placement.search.ladder`), or
+            None. When the limits bind on the first batch of samples
+            (:func:`~placement.search.ladder.binds`), the starts that the feasible
+            samples do not give are the best-graded infeasible ones, and the local
+            searches rank their infeasible candidates by the ladder.
+        screen_ladder: The ladder of ``screen``, for the samples (None: ``ladder``).
 
     Returns:
         The runs and the record of the whole search.
@@ -194,6 +209,12 @@ def run_multistart(
         rec.scored(x, f, archive=screen is None)
         xs.append(x)
         fs.append(f)
+    # Whether the limits bind (on the first batch, as scored: by the screen if any): then
+    # GUIDED_STARTS x the starts, the samples to give them and the ladder's guidance.
+    graded = screen_ladder if screen_ladder is not None and screen is not None else ladder
+    guided = graded is not None and binds(graded, xs[0], fs[0])
+    if guided:
+        starts *= GUIDED_STARTS
     # Stage 1b: a feasible set too small to give every start (accelerations that bind on
     # most of the box) gets more samples, up to MORE_SAMPLES x as many again, until it does.
     more = np.random.default_rng([seed, 0x5A3C])  # its own stream: stage 1 is unchanged
@@ -217,6 +238,8 @@ def run_multistart(
     else:
         f_all = _confirm(fitness, x_all, f_all, starts, lo, hi, rec)
         picks = distinct(x_all, f_all, starts, lo, hi)
+    if guided and graded is not None and picks.size < starts:  # the nearest-feasible fill up
+        picks = _nearly_feasible(x_all, f_all, graded, starts, lo, hi, picks)
     rec.improve(x_all, f_all, 0)
     rec.record(f_all, 0)
     if picks.size == 0:
@@ -253,10 +276,12 @@ def run_multistart(
         x = to_x(z)
         f = checked_fitness(fitness, x)
         rec.scored(x, f)
+        # By (level, AMMVR) where the limits bind.
+        told = ladder.rank(x, f, gate_first=False) if guided and ladder is not None else f
         at = 0
         for s, a in zip(active, asked, strict=True):
             part = f[at : at + len(a)]
-            s[0].tell(a, (-part).tolist())
+            s[0].tell(a, (-told[at : at + len(a)]).tolist())
             k = int(np.argmax(part))
             if part[k] > s[2]:
                 s[1], s[2] = x[at + k].copy(), float(part[k])
@@ -277,6 +302,41 @@ def run_multistart(
     return MultistartResult(
         rec.result("max_iterations" if capped else "converged"), tuple(runs), drawn, feasible
     )
+
+
+def _nearly_feasible(
+    x: np.ndarray,
+    f: np.ndarray,
+    ladder: Ladder,
+    count: int,
+    lower: np.ndarray,
+    upper: np.ndarray,
+    taken: np.ndarray,
+) -> np.ndarray:
+    """``taken`` and, up to ``count`` in all, the infeasible samples that are feasible at a
+    level of the ladder: one per level in turn (from the fastest), each the highest AMMVR
+    of its level apart from every one taken (:func:`distinct`'s ``separation``).
+
+    Turn by turn, not level by level: the fastest level's samples are the nearest to
+    feasible but not the best; a pocket of the highest AMMVR that passes the limits may
+    show in the samples only at a slower level (the S spline: its constrained best has
+    level-2 samples about it, the level-1 samples are all in poorer pockets)."""
+    level, value = ladder.grade(x, f)
+    out = [int(i) for i in taken]
+    span = np.where(upper > lower, upper - lower, np.inf)
+    z = (x - lower) / span
+    queues = []
+    for k in range(1, ladder.none):
+        rows = np.nonzero(level == k)[0]
+        queues.append(list(rows[np.argsort(-value[rows], kind="stable")]))
+    while len(out) < count and any(queues):
+        for queue in queues:
+            while queue and len(out) < count:
+                i = queue.pop(0)
+                if not out or np.min(np.linalg.norm(z[out] - z[i], axis=1)) >= SEPARATION:
+                    out.append(int(i))
+                    break
+    return np.array(out, dtype=int)
 
 
 def _confirm(

@@ -46,6 +46,7 @@ from placement.search.config import (
 from placement.search.de import de_population_size, run_de
 from placement.search.engine import ARCHIVE, GenerationStats, SearchResult
 from placement.search.ga import GaSettings, run_ga
+from placement.search.ladder import Ladder, relievable, slowed
 from placement.search.multistart import LocalRun, MultistartResult, run_multistart
 from placement.search.objectives import with_cycle_time
 from placement.search.result import (
@@ -93,9 +94,13 @@ def _search(
     screen: BaseMode | None = None,
     fitness: Callable[[np.ndarray], np.ndarray] | None = None,
 ) -> SearchResult | MultistartResult:
+    # The ladder grades the nominal fitness (not the robust one).
+    nominal = isinstance(fitness, _BestSoFar) and fitness.fitness == mode.fitness
+    guided = fitness is None or nominal
     fitness = fitness if fitness is not None else mode.fitness
     if cfg.method == "multistart":
         samples, starts, iterations = multistart_budget(cfg, mode.lower.size)
+        ladder = _ladder(mode, cfg) if guided else None  # not for the robust fitness
         return run_multistart(
             fitness,
             mode.lower,
@@ -107,6 +112,8 @@ def _search(
             seed=cfg.seed,
             progress=progress,
             screen=None if screen is None else screen.fitness,
+            ladder=ladder,
+            screen_ladder=None if screen is None or ladder is None else _ladder(screen, cfg),
         )
     init, extra = _initial_population(mode, cfg, fitness)
     if cfg.method == "de":
@@ -136,6 +143,23 @@ def _search(
     )
     res = run_ga(fitness, mode.lower, mode.upper, settings, progress=progress, init=init)
     return dataclasses.replace(res, evaluations=res.evaluations + extra)
+
+
+def _ladder(mode: BaseMode, cfg: OptimizerConfig) -> Ladder | None:
+    """The duration ladder of a base mode's problem (:mod:`placement.search.ladder`), or
+    None when no limit it checks is relieved by a slower traversal."""
+    if not relievable(mode.scene):
+        return None
+    kind = mode.score.kind
+
+    def make(factor: float) -> Callable[[np.ndarray], np.ndarray]:
+        slow = slowed(mode.scene, factor)
+        return make_mode(
+            slow, cfg.mode, constraints=cfg.constraints, floor=cfg.floor,
+            score=PopulationFitness(slow, kind),
+        ).fitness  # fmt: skip
+
+    return Ladder(make)
 
 
 def _initial_population(
