@@ -125,8 +125,46 @@ def best_known(names: list[str], factor: int, seeds: list[int], de: bool) -> Non
         BEST_KNOWN.write_text(json.dumps(known, indent=2) + "\n")
 
 
+XARM6 = "xarm6_pybullet"
+"""The third-party URDF arm: pybullet_data's xArm6 as installed (no edits), the circle of
+tests/data/arm6_scene.yaml, floor mode (the scene of tests/test_urdf.py, seed 1 there)."""
+
+
+def xarm6_scene() -> Path:
+    """Writes the xArm6 scene (:data:`XARM6`) into the temporary folder (the URDF's path
+    is this machine's) and returns it."""
+    import yaml
+
+    try:
+        import pybullet_data
+    except ImportError:
+        raise SystemExit(f"--scenes {XARM6}: needs pybullet (pip install pybullet)") from None
+    raw = yaml.safe_load((ROOT / "tests" / "data" / "arm6_scene.yaml").read_text())
+    raw.pop("base")
+    raw["name"] = XARM6
+    urdf = Path(pybullet_data.getDataPath()) / "xarm" / "xarm6_robot.urdf"
+    raw["robot"] = {
+        "model": str(urdf),
+        "ik": "newton",
+        "tcp": {"link": "link6", "pos": [0, 0, 0.05]},
+    }
+    region = {"box": {"x": [-0.3, 0.1], "y": [-0.4, 0.4]}}
+    raw["optimizer"] = {
+        "method": "multistart",
+        "mode": "floor",
+        "seed": 0,
+        "floor": {"height": 0.0, "region": region},
+    }
+    out = Path(tempfile.gettempdir()) / f"{XARM6}.yaml"
+    out.write_text(yaml.safe_dump(raw, sort_keys=False))
+    return out
+
+
 def scene_file(name: str) -> Path:
-    """A shipped scene (scenes/NAME.yaml) or a benchmark scene (benchmarks/scenes/NAME.yaml)."""
+    """A shipped scene (scenes/NAME.yaml), a benchmark scene (benchmarks/scenes/NAME.yaml)
+    or the generated xArm6 scene (:data:`XARM6`)."""
+    if name == XARM6:
+        return xarm6_scene()
     for folder in (ROOT / "scenes", BENCH_SCENES):
         if (folder / f"{name}.yaml").is_file():
             return folder / f"{name}.yaml"

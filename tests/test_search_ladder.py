@@ -8,13 +8,16 @@ import dataclasses
 import numpy as np
 import pytest
 
-from placement.api import load_scene
+from placement.api import load_scene, optimize
 from placement.path.speed_law import ConstantSpeed, Trapezoidal
+from placement.search.config import with_options
 from placement.search.ladder import FACTORS, LEVEL_STEP, Ladder, Slowed, binds, relievable
-from placement.search.multistart import distinct, run_multistart
+from placement.search.multistart import GUIDED_STARTS, distinct, run_multistart
+from placement.search.optimize import optimize as search_optimize
 
 from conftest import ROOT
 
+S_CURVE = ROOT / "benchmarks" / "scenes" / "s_curve_paper_puma.yaml"
 CENTER = np.array([0.7, 0.7])
 RADIUS = 0.02
 """The toy's feasible disk at the scene's speed: radius RADIUS k^2 at a factor k."""
@@ -101,3 +104,30 @@ def test_relievable_follows_the_limits():
     options = dataclasses.replace(scene.options, spline_limits=False)
     assert not relievable(dataclasses.replace(scene, robot=robot, options=options))
     assert relievable(dataclasses.replace(scene, options=options))  # the speeds (Eq. 16)
+
+
+def test_an_acceleration_bound_scene_is_searched_with_the_ladder():
+    """The S spline at 3.25 s (benchmarks/scenes): the limits bind (1 feasible sample of
+    4,000, 939 at the gate), so the search takes twice the starts (a small budget here;
+    the slow test below validates the answer)."""
+    scene = load_scene(S_CURVE)
+    cfg = with_options(scene.optimizer, samples=800, starts=2, local_iterations=6)
+    r = search_optimize(scene, cfg)
+    assert r.starts == 2 * GUIDED_STARTS
+
+
+def test_a_scene_whose_limits_bind_little_is_not_guided():
+    """The pipe weld (449 feasible samples of 4,000, 505 at the gate): as before."""
+    scene = load_scene(ROOT / "scenes" / "pipe_weld_puma560.yaml")
+    cfg = with_options(scene.optimizer, samples=400, starts=2, local_iterations=3)
+    r = search_optimize(scene, cfg)
+    assert r.starts == 2
+
+
+@pytest.mark.slow
+def test_the_guided_search_finds_a_placement_that_passes():
+    scene = load_scene(S_CURVE)
+    r = optimize(scene, seed=0, samples=1500, starts=3, local_iterations=25)
+    assert r.starts == 3 * GUIDED_STARTS
+    assert r.feasible and r.validation is not None and r.validation.passed
+    assert r.best.evaluation.ammvr > 1.0

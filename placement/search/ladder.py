@@ -42,12 +42,13 @@ __all__ = ["BIND_RATIO", "FACTORS", "Ladder", "Slowed", "binds", "relievable", "
 FACTORS = (1.1, 1.25, 1.5, 2.0)
 """Time-scale factors of the ladder's levels 1..4 (accelerations at 83, 64, 44, 25 % of
 the scene's); the last is the gate."""
-BIND_RATIO = 3.0
+BIND_RATIO = 5.0
 """The ladder is used when the gate accepts at least this many times as many samples as
 the scene's own speed (and at least :data:`BIND_LEAST`). Below, the plain multistart
-suffices and costs a third: the paper scene (19 feasible samples of the first 4,000, 40
-at the gate) reaches 99.98-100 % of its best known unguided; the S spline at 3.25 s (1 and
-939) does not (99.05 %)."""
+suffices and costs a third to a half: on the paper scene (14-26 feasible samples of the
+first 4,000 on seeds 0-3, 40-47 at the gate: 1.8-3.4x) it reaches 99.98-100 % of its best
+known unguided; the S spline at 3.25 s (1 and 939) does not (99.05 %), the UR5e wave of
+``benchmarks/scenes/s_wave_ur5e.yaml`` has 193 of 3,755 (19x)."""
 BIND_LEAST = 3
 """Least samples the gate must accept beyond the scene's own speed to use the ladder."""
 LEVEL_STEP = 1e6
