@@ -94,13 +94,12 @@ def _search(
     screen: BaseMode | None = None,
     fitness: Callable[[np.ndarray], np.ndarray] | None = None,
 ) -> SearchResult | MultistartResult:
-    # The ladder grades the nominal fitness (not the robust one).
-    nominal = isinstance(fitness, _BestSoFar) and fitness.fitness == mode.fitness
-    guided = fitness is None or nominal
     fitness = fitness if fitness is not None else mode.fitness
     if cfg.method == "multistart":
         samples, starts, iterations = multistart_budget(cfg, mode.lower.size)
-        ladder = _ladder(mode, cfg) if guided else None  # not for the robust fitness
+        # The ladder grades by the nominal fitness, also under a robust search's (which is
+        # 0 wherever the nominal one is).
+        ladder = _ladder(mode, cfg)
         return run_multistart(
             fitness,
             mode.lower,
