@@ -21,6 +21,11 @@ search instead:
    of each gene's range), all starts' candidates scored together in one fitness call per
    iteration, until each stops (``cma``'s own tests) or ``iterations`` run out.
 
+Where the trajectory's limits bind (joint accelerations on most of the box), a duration
+ladder (:mod:`placement.search.ladder`) grades the infeasible candidates: twice the
+starts, the missing ones from the nearly feasible samples, and the local searches rank
+their infeasible candidates by how much slower they would pass.
+
 It reports every local run, so that :func:`placement.search.optimize.optimize` can say
 how many independent starts agreed on the best value and which other basins come next.
 Each local search has its own seeded generator: the same seed gives the same result.
