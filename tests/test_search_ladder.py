@@ -12,7 +12,7 @@ from placement.api import load_scene, optimize
 from placement.path.speed_law import ConstantSpeed, Trapezoidal
 from placement.search.config import with_options
 from placement.search.ladder import FACTORS, LEVEL_STEP, Ladder, Slowed, binds, relievable
-from placement.search.multistart import GUIDED_STARTS, distinct, run_multistart
+from placement.search.multistart import GUIDED_STARTS, run_multistart
 from placement.search.optimize import optimize as search_optimize
 
 from conftest import ROOT
@@ -69,13 +69,6 @@ def test_binds_only_where_the_gate_accepts_far_more():
     assert binds(Ladder(_disk), x, _disk(1.0)(x))
     same = Ladder(lambda k: _disk(1.0))
     assert not binds(same, x, _disk(1.0)(x))
-
-
-def test_distinct_keeps_the_rows_taken():
-    x = np.array([[0.0, 0.0], [0.5, 0.5], [0.52, 0.5], [1.0, 1.0]])
-    f = np.array([0.0, 1.0, 3.0, 2.0])
-    picks = distinct(x, f, 3, np.zeros(2), np.ones(2), taken=[0])
-    np.testing.assert_array_equal(picks, [0, 2, 3])
 
 
 def test_the_ladder_leads_the_multistart_into_a_small_pocket():

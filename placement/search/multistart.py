@@ -123,13 +123,14 @@ def distinct(
     lower: np.ndarray,
     upper: np.ndarray,
     separation: float = SEPARATION,
-    taken: list[int] | None = None,
+    avoid: np.ndarray | None = None,
 ) -> np.ndarray:
     """Indices of up to ``count`` feasible rows of x, best first, pairwise apart.
 
     Greedy: the best feasible row, then the next best whose distance to every one taken
     is at least ``separation`` in the box scaled to [0, 1] per gene (a fixed gene, lower
-    = upper, does not count).
+    = upper, does not count), and as far from every row of ``avoid`` (points (A, d)
+    taken already, e.g. the seeded starts), when given.
 
     Args:
         x: Points (P, d).
@@ -138,16 +139,17 @@ def distinct(
         lower: Box lower bounds (d,).
         upper: Box upper bounds (d,).
         separation: Least scaled distance between two returned rows.
-        taken: Rows taken already (counted in ``count``, returned first).
     """
     span = np.where(upper > lower, upper - lower, np.inf)
     z = (x - lower) / span
+    near = np.zeros((0, z.shape[1])) if avoid is None else (np.atleast_2d(avoid) - lower) / span
     order = [i for i in np.argsort(-f, kind="stable") if f[i] > 0]
-    taken = list(taken or [])
+    taken: list[int] = []
     for i in order:
         if len(taken) == count:
             break
-        if not taken or np.min(np.linalg.norm(z[taken] - z[i], axis=1)) >= separation:
+        seen = np.vstack([near, z[taken]])
+        if not len(seen) or np.min(np.linalg.norm(seen - z[i], axis=1)) >= separation:
             taken.append(i)
     return np.array(taken, dtype=int)
 
@@ -167,6 +169,7 @@ def run_multistart(
     screen: Fitness | None = None,
     ladder: Ladder | None = None,
     screen_ladder: Ladder | None = None,
+    seeds: np.ndarray | None = None,
 ) -> MultistartResult:
     """Maximizes a non-negative batch fitness over a box by multi-start local CMA-ES.
 
@@ -190,6 +193,10 @@ def run_multistart(
             samples do not give are the best-graded infeasible ones, and the local
             searches rank their infeasible candidates by the ladder.
         screen_ladder: The ladder of ``screen``, for the samples (None: ``ladder``).
+        seeds: Points (A, d) that become starts before any sample (scored by ``fitness``;
+            the feasible ones, pairwise apart, up to ``starts``): known good answers to
+            refine, e.g. a fixed tool axis's answers in a free-axis search; the samples
+            fill the remaining starts, apart from them.
 
     Returns:
         The runs and the record of the whole search.
@@ -237,12 +244,29 @@ def run_multistart(
     x_all, f_all = np.vstack(xs), np.concatenate(fs)
     feasible = int(np.count_nonzero(f_all > 0))
 
-    # Stage 2: distinct starts (with a screen: confirmed by the real fitness, in rounds).
-    if screen is None:
-        picks = distinct(x_all, f_all, starts, lo, hi)
+    # Stage 2: distinct starts (with a screen: confirmed by the real fitness, in rounds),
+    # the seeds first.
+    first = np.zeros(0, dtype=int)
+    avoid = None
+    if seeds is not None and len(seeds):
+        sx = np.clip(np.atleast_2d(np.asarray(seeds, dtype=float)), lo, hi)
+        sf = checked_fitness(fitness, sx)
+        rec.scored(sx, sf)
+        first = distinct(sx, sf, starts, lo, hi)
+        avoid = sx[first]
+        mask = np.concatenate([np.zeros(len(sx)), np.ones(len(f_all))])  # samples only
+        x_all, f_all = np.vstack([sx, x_all]), np.concatenate([sf, f_all])
+        rest = starts - first.size
     else:
-        f_all = _confirm(fitness, x_all, f_all, starts, lo, hi, rec)
-        picks = distinct(x_all, f_all, starts, lo, hi)
+        rest, mask = starts, np.ones(len(f_all))
+    if screen is None:
+        picks = distinct(x_all, f_all * mask, rest, lo, hi, avoid=avoid) if rest > 0 else first
+    else:
+        f_conf = _confirm(fitness, x_all, f_all * mask, rest, lo, hi, rec, avoid)
+        f_all = np.where(mask > 0, f_conf, f_all)
+        picks = distinct(x_all, f_conf, rest, lo, hi, avoid=avoid) if rest > 0 else first
+    if first.size and rest > 0:
+        picks = np.concatenate([first, picks])
     if guided and graded is not None and picks.size < starts:  # the nearest-feasible fill up
         picks = _nearly_feasible(x_all, f_all, graded, starts, lo, hi, picks)
     rec.improve(x_all, f_all, 0)
@@ -323,9 +347,9 @@ def _nearly_feasible(
     of its level apart from every one taken (:func:`distinct`'s ``separation``).
 
     Turn by turn, not level by level: the fastest level's samples are the nearest to
-    feasible but not the best; a pocket of the highest AMMVR that passes the limits may
-    show in the samples only at a slower level (the S spline: its constrained best has
-    level-2 samples about it, the level-1 samples are all in poorer pockets)."""
+    feasible but not the best; a pocket of a higher AMMVR may show in the samples only at
+    a slower level (the S spline at 3.25 s, seed 2: its best, 1.2792, grew from a start
+    the ladder gave)."""
     level, value = ladder.grade(x, f)
     out = [int(i) for i in taken]
     span = np.where(upper > lower, upper - lower, np.inf)
@@ -352,6 +376,7 @@ def _confirm(
     lower: np.ndarray,
     upper: np.ndarray,
     rec: SearchRecord,
+    avoid: np.ndarray | None = None,
 ) -> np.ndarray:
     """The real fitness of the samples that would become starts, 0 for the rest.
 
@@ -362,7 +387,8 @@ def _confirm(
     current = screened.copy()
     known = np.zeros(len(x), bool)
     while True:
-        picks = distinct(x, current, starts, lower, upper)
+        picks = distinct(x, current, starts, lower, upper, avoid=avoid) if starts > 0 else []
+        picks = np.asarray(picks, dtype=int)
         todo = picks[~known[picks]]
         if todo.size == 0:
             break

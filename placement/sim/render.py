@@ -43,6 +43,7 @@ from placement.fitness.trajectory import (
 )
 from placement.geometry.pose import Pose
 from placement.sim import gl
+from placement.sim.arguments import check_q_start
 
 TRACE_RGBA = (1.0, 0.45, 0.05, 1.0)
 """Colour of the TCP trace (orange)."""
@@ -211,16 +212,7 @@ def _check_placements(scene: Problem, placements: Any) -> list[Any]:
                 f"placements[{i}]", "not a (q_start, base, nodes) triple", "use placement.placed"
             )
         q, base, nodes = p
-        try:
-            q = np.asarray(q, dtype=float)
-        except (TypeError, ValueError):
-            q = np.full(0, np.nan)
-        if q.shape != (scene.robot.n,) or not np.all(np.isfinite(q)):
-            raise ArgumentError(
-                f"placements[{i}].q_start",
-                f"must be {scene.robot.n} finite joint values [rad]",
-                "give the placement's start configuration",
-            )
+        q = check_q_start(scene, q, f"placements[{i}].q_start")
         if not isinstance(base, Pose):
             raise ArgumentError(
                 f"placements[{i}].base",
@@ -253,13 +245,6 @@ def _check_captions(captions: Any, count: int) -> list[str] | None:
 
 
 # ------------------------------------------------------------------------------ rendering
-
-
-def _umask_permissions(path: Path) -> None:
-    """Gives a finished temporary file the usual permissions (mkstemp makes it 0600)."""
-    mask = os.umask(0)
-    os.umask(mask)
-    os.chmod(path, 0o666 & ~mask)
 
 
 def make_renderer(
@@ -752,7 +737,6 @@ def render_video(
         for image in frames:
             w.add_image(image)
         w.close()
-        _umask_permissions(tmp)
     return out
 
 
@@ -849,8 +833,7 @@ def render_stills(
         for at, out in checked:
             image = stage.frame(float(at) * stage.duration)
             with atomic_path(out, suffix=".png") as tmp:
-                mediapy.write_image(tmp, image)
-                _umask_permissions(tmp)
+                mediapy.write_image(tmp, image)  # the mode atomic_path gave tmp is kept
             written.append(out)
     finally:
         stage.close()
