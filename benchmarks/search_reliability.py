@@ -67,6 +67,16 @@ def _budget(scene, factor: int) -> dict:
             "local_iterations": 2 * iterations}  # fmt: skip
 
 
+def _previous(entry: dict) -> dict:
+    """The ``previous`` field of a rewritten entry: the old unconstrained entry itself, or
+    the one a constrained entry carries already (kept, not dropped)."""
+    if not entry:
+        return {}
+    if not entry.get("constrained"):
+        return {"previous": entry}
+    return {"previous": entry["previous"]} if "previous" in entry else {}
+
+
 def best_known(names: list[str], factor: int, seeds: list[int], de: bool) -> None:
     """The long search: writes benchmarks/best_known.json.
 
@@ -117,7 +127,7 @@ def best_known(names: list[str], factor: int, seeds: list[int], de: bool) -> Non
                 "ammvr": top["ammvr"],
                 "found_by": f"{top['method']}, seed {top['seed']}",
                 "constrained": True,
-                **({"previous": entry} if entry and not entry.get("constrained") else {}),
+                **_previous(entry),
                 "runs": [*old, *runs],
                 "command": f"python benchmarks/search_reliability.py --best-known --factor "
                 f"{factor} --best-seeds {' '.join(map(str, seeds))} --scenes {name}",
