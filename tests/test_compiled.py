@@ -277,3 +277,75 @@ def test_tight_limits_equal():
     assert np.abs(a.fitness - b.fitness).max() < TOL
     named = {CHECKS[r] for r in a.reason}
     assert {"joint_acceleration", "joint_torque"} <= named  # both checks decided something
+
+
+def _failure_fields(out):
+    return (out.code, out.s, out.joint, out.value, out.limit)
+
+
+@pytest.mark.parametrize("law", ["constant", "trapezoidal"])
+def test_spline_limit_kernels(law):
+    """check_splines and check_torques compiled (limit_kernels) against numpy on random
+    splines of many candidates, with limits cut so that every check decides some: the
+    same failures (check, s, joint, value, limit: the same messages) and torque rows."""
+    from placement.fitness.approximation import CHECKS
+    from placement.fitness.dynamics import Splines, check_splines, check_torques
+    from placement.path.speed_law import ConstantSpeed, Trapezoidal
+
+    scene = load_scene(ROOT / "scenes" / "paper_puma560.yaml").paths[0]
+    robot, length = scene.robot, scene.path.length
+    speed_law = ConstantSpeed(duration=6.0) if law == "constant" else Trapezoidal(6.0, 0.3)
+    rng = np.random.default_rng(11)
+    npop, n = 60, robot.n
+    c, s = [], []
+    for p in range(npop - 2):  # the last two candidates have no segment (they pass)
+        k = int(rng.integers(2, 7))
+        c += [p] * k
+        s += [0.0, length, *rng.uniform(0.0, length, k - 2)]
+    c, s = np.array(c), np.array(s)
+    mid, half = 0.5 * (robot.lower + robot.upper), 0.5 * (robot.upper - robot.lower)
+    q = mid + 0.3 * half * rng.uniform(-1.0, 1.0, (len(c), n))
+    dq = rng.normal(size=(len(c), n)) * 1.5
+    sp, _ = Splines.from_nodes(c, s, q, dq)
+    dyn = InverseDynamics(robot, compiled=False)
+    gravity = base_gravity(robot, _random_bases(rng, npop).rot)
+    t_check = scene.options.check_points()
+    base = dataclasses.replace(BatchedEvaluator(scene, compiled=False).limits, torque_margin=0.9)
+    seen = {name: 0 for name in ("joint_limit", "joint_speed", "joint_acceleration",
+                                 "joint_torque")}  # fmt: skip
+    inf = np.full(n, np.inf)
+    cuts = [  # each binds one check
+        dict(lower=mid - 0.3 * half, upper=mid + 0.3 * half),
+        dict(speed=base.speed * 0.1),
+        dict(speed=inf, accel=base.accel * 0.02),
+        dict(speed=inf, accel=inf, torque=base.torque * 0.02),
+    ]
+    for cut in cuts:
+        lim = dataclasses.replace(base, **cut)
+        alive = np.ones(npop, dtype=bool)
+        alive[::7] = False  # the torques run on these only
+        runs = []
+        for compiled in (False, True):
+            rows: list = []
+
+            def torques(cand, qv, qd, qdd, rows=rows):
+                rows.append((cand.copy(), qv.copy(), qd.copy(), qdd.copy()))
+                return dyn.torques(qv, qd, qdd, gravity[cand])
+
+            out, points = check_splines(sp, npop, speed_law, length, lim, compiled)
+            kin = [a.copy() for a in _failure_fields(out)]
+            check_torques(points, out, alive, lim, torques, t_check, compiled)
+            runs.append((kin, _failure_fields(out), rows))
+        (ka, fa, ra), (kb, fb, rb) = runs
+        for x, y in [*zip(ka, kb, strict=True), *zip(fa, fb, strict=True)]:
+            assert x.dtype.kind == y.dtype.kind
+            np.testing.assert_allclose(x, y, rtol=1e-12, atol=TOL)
+        assert len(ra) == len(rb)
+        for x, y in zip(ra, rb, strict=True):
+            assert np.array_equal(x[0], y[0])
+            for u, v in zip(x[1:], y[1:], strict=True):
+                np.testing.assert_allclose(u, v, rtol=1e-12, atol=TOL)
+        for code in fa[0]:
+            if code:
+                seen[CHECKS[code]] += 1
+    assert min(seen.values()) >= 3, seen  # every check decided candidates

@@ -44,7 +44,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from placement.fitness import kernels
+from placement.fitness import kernels, limit_kernels
 from placement.fitness.approximation import CHECKS, Infeasibility, hermite_coefficients
 from placement.fitness.cycle_time import joint_accel_limits, quadratic_roots
 from placement.geometry.rotations import quat_to_mat
@@ -53,6 +53,7 @@ from placement.robot.jit import use_compiled
 from placement.robot.model import Robot
 
 _CODE = {name: i for i, name in enumerate(CHECKS)}
+_KINEMATIC = np.array([_CODE[k] for k in ("joint_limit", "joint_speed", "joint_acceleration")])
 TORQUE_SCREEN = 0.9
 """A candidate whose torques stay below this share of the margin at its piece ends, peak
 vertices and middle check points is not evaluated at its other check points."""
@@ -253,29 +254,38 @@ def check_splines(
         law: The speed law (s_ddot constant between its breakpoints).
         length: Path length L [m].
         limits: The limits.
-        compiled: Evaluate the spline's rates by the compiled kernel
-            (:func:`placement.fitness.kernels.spline_rates`) or numpy; None:
-            :func:`placement.robot.jit.use_compiled`.
+        compiled: The whole check by the compiled kernel
+            (:func:`placement.fitness.limit_kernels.spline_limits`) or numpy (the
+            reference); None: :func:`placement.robot.jit.use_compiled`.
 
     Returns:
         The failures per candidate, and the points where the torques are to be evaluated.
     """
     fails = _Failures(npop)
     if not len(sp.c):
-        return fails.out, TorquePoints(sp, None, [])
+        return fails.out, TorquePoints(sp, None, None)
     h = sp.sb - sp.sa
     _, b, c, d = hermite_coefficients(h, sp.qa, sp.qb, sp.da, sp.db)
     x0, x1, alpha, beta = _pieces(sp, law, length)
     nseg, n = b.shape
+    terms = (h, b, c, d, x0, alpha, beta, x1)
 
     fast = use_compiled(compiled)
+    if fast:  # the whole check in one kernel (limit_kernels.spline_limits)
+        terms = tuple(np.ascontiguousarray(a, dtype=float) for a in terms)
+        o = fails.out
+        vert = limit_kernels.spline_limits(
+            np.ascontiguousarray(sp.c), np.ascontiguousarray(sp.sa, dtype=float),
+            terms[0], np.ascontiguousarray(sp.qa, dtype=float), *terms[1:4],
+            terms[4], terms[7], terms[5], terms[6],
+            *(np.ascontiguousarray(a, dtype=float) for a in (limits.lower, limits.upper,
+                                                              limits.speed)),
+            np.empty(0) if limits.accel is None else np.ascontiguousarray(limits.accel, float),
+            _KINEMATIC, o.code, o.s, o.joint, o.value, o.limit,
+        )  # fmt: skip
+        return o, TorquePoints(sp, terms, vert)
 
     def poly(x, k):  # q, q', and the piece's q_ddot at x (S, ..., n)
-        if fast:  # the kernel leaves q out (unused)
-            d1, acc, sd = kernels.spline_rates(
-                *(np.ascontiguousarray(a) for a in (b, c, d, x, alpha[:, k], beta[:, k]))
-            )
-            return None, d1, acc, sd
         bb, cc, dd = b[:, None], c[:, None], d[:, None]
         q = sp.qa[:, None] + bb * x + cc * x**2 + dd * x**3
         d1 = bb + 2.0 * cc * x + 3.0 * dd * x**2
@@ -314,7 +324,7 @@ def check_splines(
         acc_pts.append((k, pts, acc))
         # A vertex where |q_ddot| peaks inside the piece is a torque point too.
         peak = np.abs(acc[:, 2]) > np.maximum(np.abs(acc[:, 0]), np.abs(acc[:, 1]))
-        tau_pts.append((k, lo[:, 0], hi[:, 0], np.where(peak, vert[:, 0], np.nan)))
+        tau_pts.append(np.where(peak, vert[:, 0], np.nan))
     for k, x in speed_pts:
         _, d1, _, sd = poly(x, k)
         m = x.shape[1]
@@ -327,16 +337,24 @@ def check_splines(
             fails.add(_CODE["joint_acceleration"], np.repeat(sp.c, m),
                       (sp.sa[:, None, None] + x).reshape(-1, n), acc.reshape(-1, n),
                       limits.accel)  # fmt: skip
-    return fails.out, TorquePoints(sp, (h, b, c, d, x0, alpha, beta, x1), tau_pts)
+    return fails.out, TorquePoints(sp, terms, np.stack(tau_pts, axis=1))
 
 
 class TorquePoints:
     """Where :func:`check_torques` evaluates a spline's torques: both one-sided ends of
     every piece, the vertices where a joint's |q_ddot| peaks inside one (from
-    :func:`check_splines`), and the check points."""
+    :func:`check_splines`), and the check points.
 
-    def __init__(self, sp: Splines, terms, pieces: list):
-        self.sp, self.terms, self.pieces = sp, terms, pieces
+    Attributes:
+        sp: The segments.
+        terms: (h, b, c, d, x0, alpha, beta, x1): the segments' lengths (S,) [m], Hermite
+            coefficients (S, n) and pieces (S, K) (None where there is no segment).
+        vert: The peak vertices (S, K, n) [m] (NaN where a joint's |q_ddot| does not peak
+            inside the piece).
+    """
+
+    def __init__(self, sp: Splines, terms, vert):
+        self.sp, self.terms, self.vert = sp, terms, vert
 
 
 def check_torques(
@@ -359,9 +377,11 @@ def check_torques(
         torques: Callable (c (M,), q, q_dot, q_ddot (M, n)) -> tau (M, n) [N m] of
             candidates c (their base frames' gravity).
         t_check: Interior fractions of each segment where torques are evaluated too.
-        compiled: The spline's states at the points by the compiled kernel
-            (:func:`placement.fitness.kernels.point_states`) or numpy; None:
-            :func:`placement.robot.jit.use_compiled`.
+        compiled: The points, the spline's states there and the bookkeeping by the
+            compiled kernels (:func:`placement.fitness.limit_kernels.torque_points`,
+            :func:`~placement.fitness.limit_kernels.add_failures`,
+            :func:`~placement.fitness.limit_kernels.torque_peaks`) or numpy (the
+            reference); None: :func:`placement.robot.jit.use_compiled`.
     """
     sp = points.sp
     if limits.torque is None or points.terms is None:
@@ -373,15 +393,26 @@ def check_torques(
         return
     h, b, c, d, x0, alpha, beta, x1 = points.terms
     fast = use_compiled(compiled)
-    if fast:
-        b, c, d, alpha, beta = (np.ascontiguousarray(a) for a in (b, c, d, alpha, beta))
+    o = failure
+    if fast:  # the points and the bookkeeping compiled (limit_kernels)
+        h, b, c, d, x0, alpha, beta, x1 = (np.ascontiguousarray(a, dtype=float)
+                                           for a in points.terms)  # fmt: skip
+        qa, vert = np.ascontiguousarray(sp.qa, dtype=float), np.ascontiguousarray(points.vert)
+        cs, sa = np.ascontiguousarray(sp.c), np.ascontiguousarray(sp.sa, dtype=float)
 
     def evaluate(seg: np.ndarray, fractions: np.ndarray, ends: bool) -> tuple:
         """tau at the piece ends (and peak vertices) when ``ends``, and at the fractions of
         segments seg: (candidate (M,), s (M,), tau (M, n))."""
+        if fast:
+            cand, s, qv, qd, qdd = limit_kernels.torque_points(
+                seg, np.ascontiguousarray(fractions, dtype=float), ends,
+                cs, sa, h, qa, b, c, d, x0, x1, alpha, beta, vert,
+            )  # fmt: skip
+            return cand, s, torques(cand, qv, qd, qdd)
         rows_k, rows_x = [], []
-        for k, lo, hi, vert in points.pieces:
-            parts = [lo[seg, None], hi[seg, None], vert[seg]] if ends else []
+        for k in range(x0.shape[1]):
+            lo, hi, vx = x0[:, k], x1[:, k], points.vert[:, k]
+            parts = [lo[seg, None], hi[seg, None], vx[seg]] if ends else []
             xs = np.concatenate([*parts, fractions[None, :] * h[seg, None]], axis=1)
             inpiece = (xs >= x0[seg, k, None]) & (xs <= x1[seg, k, None])
             if ends:
@@ -391,9 +422,6 @@ def check_torques(
         xs, ks = np.concatenate(rows_x, axis=1), np.concatenate(rows_k, axis=1)
         si, pj = np.nonzero(np.isfinite(xs))
         segi, x, k = seg[si], xs[si, pj], ks[si, pj]
-        if fast:
-            qv, qd, qdd = kernels.point_states(segi, x, k, sp.qa, b, c, d, alpha, beta)
-            return sp.c[segi], sp.sa[segi] + x, torques(sp.c[segi], qv, qd, qdd)
         xx = x[:, None]
         bb, cc, dd = b[segi], c[segi], d[segi]
         qv = sp.qa[segi] + bb * xx + cc * xx**2 + dd * xx**3
@@ -404,28 +432,46 @@ def check_torques(
         return sp.c[segi], sp.sa[segi] + x, torques(sp.c[segi], qv, d1 * np.sqrt(sd2), qdd)
 
     bound = limits.torque * limits.torque_margin
+    if fast:
+        bound = np.ascontiguousarray(bound, dtype=float)
+
+    def add(cand, s, tau):
+        if fast:
+            limit_kernels.add_failures(
+                _CODE["joint_torque"], cand, s, np.ascontiguousarray(tau, dtype=float), bound,
+                o.code, o.s, o.joint, o.value, o.limit,
+            )  # fmt: skip
+        else:
+            fails.add(_CODE["joint_torque"], cand, np.broadcast_to(s[:, None], tau.shape),
+                      tau, bound)  # fmt: skip
+
     # Stage 1, every candidate: the ends, the peak vertices and the middle check point.
     mid = np.array([t_check[np.argmin(np.abs(t_check - 0.5))]]) if len(t_check) else t_check
     seg = np.nonzero(keep)[0]
     cand, s, tau = evaluate(seg, mid, True)
-    fails.add(_CODE["joint_torque"], cand, np.broadcast_to(s[:, None], tau.shape), tau, bound)
+    add(cand, s, tau)
     # Stage 2, the other check points, only where stage 1 comes near the limit: between
     # those points the torque exceeded their maximum by at most 1.2 % (measured), far less
     # than the TORQUE_SCREEN gap.
     rest = np.setdiff1d(t_check, mid)
     if not len(rest):
         return
-    with np.errstate(invalid="ignore", divide="ignore"):
-        frac = np.nanmax(
-            np.where(np.isfinite(limits.torque), np.abs(tau) / limits.torque, 0.0), axis=1
-        )
-    peak = np.zeros(len(alive))
-    np.maximum.at(peak, cand, frac)
+    if fast:
+        peak = limit_kernels.torque_peaks(
+            cand, np.ascontiguousarray(tau, dtype=float),
+            np.ascontiguousarray(limits.torque, dtype=float), len(alive),
+        )  # fmt: skip
+    else:
+        with np.errstate(invalid="ignore", divide="ignore"):
+            frac = np.nanmax(
+                np.where(np.isfinite(limits.torque), np.abs(tau) / limits.torque, 0.0), axis=1
+            )
+        peak = np.zeros(len(alive))
+        np.maximum.at(peak, cand, frac)
     near = (peak >= TORQUE_SCREEN * limits.torque_margin) & fails.open()
     seg = np.nonzero(keep & near[sp.c])[0]
     if len(seg):
-        cand, s, tau = evaluate(seg, rest, False)
-        fails.add(_CODE["joint_torque"], cand, np.broadcast_to(s[:, None], tau.shape), tau, bound)
+        add(*evaluate(seg, rest, False))
 
 
 # --- inverse dynamics ----------------------------------------------------------------------
