@@ -597,14 +597,14 @@ class InverseDynamics:
             k = np.array([[0, -jaxis[2], jaxis[1]], [jaxis[2], 0, -jaxis[0]],
                           [-jaxis[1], jaxis[0], 0]], dtype=float)  # fmt: skip
             rows.append((b, p, i))
-            vecs.append((off, jpos, jaxis, ipos, inertia))
-            mats.append((roff, irot, k))
+            vecs.append((off, roff @ jpos, roff @ jaxis, ipos, jpos))
+            mats.append((roff, roff @ k, roff @ k @ k, irot @ np.diag(inertia) @ irot.T))
             scal.append((q0, mass))
         terms = np.stack([self._armature, self._damping, self._stiffness, self._springref])
         return (
             np.array(rows, dtype=np.int64).reshape(-1, 3),
             np.array(vecs, dtype=float).reshape(-1, 5, 3),
-            np.array(mats, dtype=float).reshape(-1, 3, 3, 3),
+            np.array(mats, dtype=float).reshape(-1, 4, 3, 3),
             np.array(scal, dtype=float).reshape(-1, 2),
             np.ascontiguousarray(terms, dtype=float),
         )

@@ -370,16 +370,18 @@ def _mm3(a, b, out):
 @njit()
 def rne_rows(q, qd, qdd, gravity, bodies, vecs, mats, scal, joint_terms):
     """Joint torques (M, n) [N m] by recursive Newton-Euler, as the numpy
-    :meth:`placement.fitness.dynamics.InverseDynamics.torques` (its docstring).
+    :meth:`placement.fitness.dynamics.InverseDynamics.torques` (its docstring), with the
+    bodies' constant products formed once (a joint's rotation R0 Rot(axis, angle) as
+    R0 + sin R0 K + (1 - cos) R0 K^2, the inertia in the body frame).
 
     Args:
         q, qd, qdd: Configurations, speeds, accelerations (M, n).
         gravity: Gravity in each base frame (M, 3) [m/s^2].
         bodies: Per body 1..nbody-1: (body id, parent id, joint index or -1) (B, 3).
-        vecs: Per body: offset, joint anchor, joint axis, CoM offset, principal inertia
+        vecs: Per body: offset, R0 joint anchor, R0 joint axis, CoM offset, joint anchor
             (B, 5, 3).
-        mats: Per body: offset rotation, inertia frame rotation, joint cross matrix K
-            (B, 3, 3, 3).
+        mats: Per body: offset rotation R0, R0 K, R0 K^2 (K the joint axis' cross
+            matrix), inertia about the CoM in the body frame (B, 4, 3, 3).
         scal: Per body: q0 (the joint's reference angle), mass (B, 2).
         joint_terms: armature, damping, stiffness, spring reference (4, n).
     """
@@ -392,9 +394,10 @@ def rne_rows(q, qd, qdd, gravity, bodies, vecs, mats, scal, joint_terms):
     rot = np.empty((size, 3, 3))
     force, moment = np.empty((size, 3)), np.empty((size, 3))
     anchor, axis = np.empty((size, 3)), np.empty((size, 3))
-    v = np.empty((9, 3))
+    v = np.empty((10, 3))
     d, r, ab, wb, dwb, t1, t2, t3, t4 = v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]
-    rr, tm, tk = np.empty((3, 3)), np.empty((3, 3)), np.empty((3, 3))
+    t5 = v[9]
+    rr, tm = np.empty((3, 3)), np.empty((3, 3))
     for row in range(nrow):
         for k in range(3):
             pos[0, k] = 0.0
@@ -405,30 +408,29 @@ def rne_rows(q, qd, qdd, gravity, bodies, vecs, mats, scal, joint_terms):
                 rot[0, k, j] = 1.0 if k == j else 0.0
         for e in range(nb):
             b, p, i = bodies[e, 0], bodies[e, 1], bodies[e, 2]
-            _mv3(rot[p], vecs[e, 0], d)
+            rp = rot[p]
+            _mv3(rp, vecs[e, 0], d)
             for k in range(3):
                 r[k] = pos[p, k] + d[k]
                 wb[k] = w[p, k]
                 dwb[k] = dw[p, k]
-            _mm3(rot[p], mats[e, 0], rr)
             _rigid3(acc[p], dw[p], w[p], d, ab, t1, t2)
             if i >= 0:
-                _mv3(rr, vecs[e, 1], d)
+                _mv3(rp, vecs[e, 1], d)
                 for k in range(3):
                     anchor[b, k] = r[k] + d[k]
-                _mv3(rr, vecs[e, 2], t3)
+                _mv3(rp, vecs[e, 2], t3)
                 for k in range(3):
                     axis[b, k] = t3[k]
                 _rigid3(ab, dwb, wb, d, t4, t1, t2)  # the anchor's acceleration
                 angle = q[row, i] - scal[e, 0]
-                sn, cs = np.sin(angle), np.cos(angle)
-                km = mats[e, 2]
-                _mm3(rr, km, tm)
-                _mm3(tm, km, tk)
+                sn, cs = np.sin(angle), 1.0 - np.cos(angle)
+                m0, m1, m2 = mats[e, 0], mats[e, 1], mats[e, 2]
                 for a in range(3):
                     for c in range(3):
-                        rr[a, c] = rr[a, c] + sn * tm[a, c] + (1.0 - cs) * tk[a, c]
-                _mv3(rr, vecs[e, 1], d)
+                        tm[a, c] = m0[a, c] + sn * m1[a, c] + cs * m2[a, c]
+                _mm3(rp, tm, rr)
+                _mv3(rr, vecs[e, 4], d)
                 for k in range(3):
                     d[k] = -d[k]
                     r[k] = anchor[b, k] + d[k]
@@ -438,6 +440,8 @@ def rne_rows(q, qd, qdd, gravity, bodies, vecs, mats, scal, joint_terms):
                     dwb[k] = dwb[k] + axis[b, k] * qdd[row, i] + t1[k]
                     wb[k] = wb[k] + t3[k]
                 _rigid3(t4, dwb, wb, d, ab, t1, t2)
+            else:
+                _mm3(rp, mats[e, 0], rr)
             for k in range(3):
                 pos[b, k], w[b, k], dw[b, k], acc[b, k] = r[k], wb[k], dwb[k], ab[k]
             for a in range(3):
@@ -449,17 +453,14 @@ def rne_rows(q, qd, qdd, gravity, bodies, vecs, mats, scal, joint_terms):
             for k in range(3):
                 force[b, k] = mass * t4[k]
                 t4[k] = r[k] + d[k]  # the CoM
-            _mm3(rr, mats[e, 1], tm)  # principal axes of inertia
-            inertia = vecs[e, 4]
-            _mtv3(tm, dwb, t1)
-            for k in range(3):
-                t1[k] *= inertia[k]
-            _mv3(tm, t1, t2)  # I dw
-            _mtv3(tm, wb, t1)
-            for k in range(3):
-                t1[k] *= inertia[k]
-            _mv3(tm, t1, t3)  # I w
-            _cross3(wb, t3, t1)
+            ib = mats[e, 3]
+            _mtv3(rr, dwb, t1)
+            _mv3(ib, t1, t3)
+            _mv3(rr, t3, t2)  # I dw
+            _mtv3(rr, wb, t1)
+            _mv3(ib, t1, t3)
+            _mv3(rr, t3, t5)  # I w
+            _cross3(wb, t5, t1)
             _cross3(t4, force[b], t3)
             for k in range(3):
                 moment[b, k] = t2[k] + t1[k] + t3[k]
