@@ -389,81 +389,126 @@ def rne_rows(q, qd, qdd, gravity, bodies, vecs, mats, scal, joint_terms):
     nb = bodies.shape[0]
     size = nb + 1
     tau = np.zeros((nrow, n))
-    pos, w, dw = np.empty((size, 3)), np.empty((size, 3)), np.empty((size, 3))
-    acc = np.empty((size, 3))
-    rot = np.empty((size, 3, 3))
-    force, moment = np.empty((size, 3)), np.empty((size, 3))
-    anchor, axis = np.empty((size, 3)), np.empty((size, 3))
-    v = np.empty((10, 3))
-    d, r, ab, wb, dwb, t1, t2, t3, t4 = v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]
-    t5 = v[9]
-    rr, tm = np.empty((3, 3)), np.empty((3, 3))
+    # Per body: position, rotation (row-major 9), angular velocity and acceleration, linear
+    # acceleration, force, moment, joint anchor and axis; scalars within a body (no views).
+    pos, rot = np.zeros((size, 3)), np.zeros((size, 9))
+    w, dw, acc = np.zeros((size, 3)), np.zeros((size, 3)), np.zeros((size, 3))
+    force, moment = np.zeros((size, 3)), np.zeros((size, 3))
+    anchor, axis = np.zeros((size, 3)), np.zeros((size, 3))
+    rot[0, 0] = rot[0, 4] = rot[0, 8] = 1.0
+    t = np.empty(9)  # the body's rotation relative to its parent
     for row in range(nrow):
-        for k in range(3):
-            pos[0, k] = 0.0
-            w[0, k] = 0.0
-            dw[0, k] = 0.0
-            acc[0, k] = -gravity[row, k]
-            for j in range(3):
-                rot[0, k, j] = 1.0 if k == j else 0.0
+        acc[0, 0], acc[0, 1], acc[0, 2] = -gravity[row, 0], -gravity[row, 1], -gravity[row, 2]
         for e in range(nb):
             b, p, i = bodies[e, 0], bodies[e, 1], bodies[e, 2]
-            rp = rot[p]
-            _mv3(rp, vecs[e, 0], d)
-            for k in range(3):
-                r[k] = pos[p, k] + d[k]
-                wb[k] = w[p, k]
-                dwb[k] = dw[p, k]
-            _rigid3(acc[p], dw[p], w[p], d, ab, t1, t2)
+            p0, p1, p2, p3, p4, p5, p6, p7, p8 = (rot[p, 0], rot[p, 1], rot[p, 2], rot[p, 3],
+                rot[p, 4], rot[p, 5], rot[p, 6], rot[p, 7], rot[p, 8])  # fmt: skip
+            wx, wy, wz = w[p, 0], w[p, 1], w[p, 2]
+            ax, ay, az = dw[p, 0], dw[p, 1], dw[p, 2]
+            o = vecs[e, 0]
+            dx = p0 * o[0] + p1 * o[1] + p2 * o[2]
+            dy = p3 * o[0] + p4 * o[1] + p5 * o[2]
+            dz = p6 * o[0] + p7 * o[1] + p8 * o[2]
+            rx, ry, rz = pos[p, 0] + dx, pos[p, 1] + dy, pos[p, 2] + dz
+            # a + dw x d + w x (w x d)
+            cx, cy, cz = wy * dz - wz * dy, wz * dx - wx * dz, wx * dy - wy * dx
+            lx = acc[p, 0] + (ay * dz - az * dy) + (wy * cz - wz * cy)
+            ly = acc[p, 1] + (az * dx - ax * dz) + (wz * cx - wx * cz)
+            lz = acc[p, 2] + (ax * dy - ay * dx) + (wx * cy - wy * cx)
+            m0 = mats[e, 0]
             if i >= 0:
-                _mv3(rp, vecs[e, 1], d)
-                for k in range(3):
-                    anchor[b, k] = r[k] + d[k]
-                _mv3(rp, vecs[e, 2], t3)
-                for k in range(3):
-                    axis[b, k] = t3[k]
-                _rigid3(ab, dwb, wb, d, t4, t1, t2)  # the anchor's acceleration
+                o = vecs[e, 1]
+                dx = p0 * o[0] + p1 * o[1] + p2 * o[2]
+                dy = p3 * o[0] + p4 * o[1] + p5 * o[2]
+                dz = p6 * o[0] + p7 * o[1] + p8 * o[2]
+                nx, ny, nz = rx + dx, ry + dy, rz + dz
+                o = vecs[e, 2]
+                ux = p0 * o[0] + p1 * o[1] + p2 * o[2]
+                uy = p3 * o[0] + p4 * o[1] + p5 * o[2]
+                uz = p6 * o[0] + p7 * o[1] + p8 * o[2]
+                anchor[b, 0], anchor[b, 1], anchor[b, 2] = nx, ny, nz
+                axis[b, 0], axis[b, 1], axis[b, 2] = ux, uy, uz
+                cx, cy, cz = wy * dz - wz * dy, wz * dx - wx * dz, wx * dy - wy * dx
+                lx = lx + (ay * dz - az * dy) + (wy * cz - wz * cy)  # the anchor's
+                ly = ly + (az * dx - ax * dz) + (wz * cx - wx * cz)
+                lz = lz + (ax * dy - ay * dx) + (wx * cy - wy * cx)
                 angle = q[row, i] - scal[e, 0]
                 sn, cs = np.sin(angle), 1.0 - np.cos(angle)
-                m0, m1, m2 = mats[e, 0], mats[e, 1], mats[e, 2]
+                m1, m2 = mats[e, 1], mats[e, 2]
+                # R0 + sin R0 K + (1 - cos) R0 K^2
                 for a in range(3):
                     for c in range(3):
-                        tm[a, c] = m0[a, c] + sn * m1[a, c] + cs * m2[a, c]
-                _mm3(rp, tm, rr)
-                _mv3(rr, vecs[e, 4], d)
-                for k in range(3):
-                    d[k] = -d[k]
-                    r[k] = anchor[b, k] + d[k]
-                    t3[k] = axis[b, k] * qd[row, i]  # spin
-                _cross3(wb, t3, t1)
-                for k in range(3):
-                    dwb[k] = dwb[k] + axis[b, k] * qdd[row, i] + t1[k]
-                    wb[k] = wb[k] + t3[k]
-                _rigid3(t4, dwb, wb, d, ab, t1, t2)
+                        t[3 * a + c] = m0[a, c] + sn * m1[a, c] + cs * m2[a, c]
             else:
-                _mm3(rp, mats[e, 0], rr)
-            for k in range(3):
-                pos[b, k], w[b, k], dw[b, k], acc[b, k] = r[k], wb[k], dwb[k], ab[k]
-            for a in range(3):
-                for c in range(3):
-                    rot[b, a, c] = rr[a, c]
-            _mv3(rr, vecs[e, 3], d)
-            _rigid3(ab, dwb, wb, d, t4, t1, t2)
+                for a in range(3):
+                    for c in range(3):
+                        t[3 * a + c] = m0[a, c]
+            r0 = p0 * t[0] + p1 * t[3] + p2 * t[6]
+            r1 = p0 * t[1] + p1 * t[4] + p2 * t[7]
+            r2 = p0 * t[2] + p1 * t[5] + p2 * t[8]
+            r3 = p3 * t[0] + p4 * t[3] + p5 * t[6]
+            r4 = p3 * t[1] + p4 * t[4] + p5 * t[7]
+            r5 = p3 * t[2] + p4 * t[5] + p5 * t[8]
+            r6 = p6 * t[0] + p7 * t[3] + p8 * t[6]
+            r7 = p6 * t[1] + p7 * t[4] + p8 * t[7]
+            r8 = p6 * t[2] + p7 * t[5] + p8 * t[8]
+            if i >= 0:
+                o = vecs[e, 4]
+                dx = -(r0 * o[0] + r1 * o[1] + r2 * o[2])
+                dy = -(r3 * o[0] + r4 * o[1] + r5 * o[2])
+                dz = -(r6 * o[0] + r7 * o[1] + r8 * o[2])
+                rx, ry, rz = nx + dx, ny + dy, nz + dz
+                sx, sy, sz = ux * qd[row, i], uy * qd[row, i], uz * qd[row, i]  # spin
+                qa = qdd[row, i]
+                ax = ax + ux * qa + (wy * sz - wz * sy)
+                ay = ay + uy * qa + (wz * sx - wx * sz)
+                az = az + uz * qa + (wx * sy - wy * sx)
+                wx, wy, wz = wx + sx, wy + sy, wz + sz
+                cx, cy, cz = wy * dz - wz * dy, wz * dx - wx * dz, wx * dy - wy * dx
+                lx = lx + (ay * dz - az * dy) + (wy * cz - wz * cy)
+                ly = ly + (az * dx - ax * dz) + (wz * cx - wx * cz)
+                lz = lz + (ax * dy - ay * dx) + (wx * cy - wy * cx)
+            pos[b, 0], pos[b, 1], pos[b, 2] = rx, ry, rz
+            w[b, 0], w[b, 1], w[b, 2] = wx, wy, wz
+            dw[b, 0], dw[b, 1], dw[b, 2] = ax, ay, az
+            acc[b, 0], acc[b, 1], acc[b, 2] = lx, ly, lz
+            rot[b, 0], rot[b, 1], rot[b, 2] = r0, r1, r2
+            rot[b, 3], rot[b, 4], rot[b, 5] = r3, r4, r5
+            rot[b, 6], rot[b, 7], rot[b, 8] = r6, r7, r8
+            o = vecs[e, 3]
+            dx = r0 * o[0] + r1 * o[1] + r2 * o[2]
+            dy = r3 * o[0] + r4 * o[1] + r5 * o[2]
+            dz = r6 * o[0] + r7 * o[1] + r8 * o[2]
+            cx, cy, cz = wy * dz - wz * dy, wz * dx - wx * dz, wx * dy - wy * dx
             mass = scal[e, 1]
-            for k in range(3):
-                force[b, k] = mass * t4[k]
-                t4[k] = r[k] + d[k]  # the CoM
+            fx = mass * (lx + (ay * dz - az * dy) + (wy * cz - wz * cy))
+            fy = mass * (ly + (az * dx - ax * dz) + (wz * cx - wx * cz))
+            fz = mass * (lz + (ax * dy - ay * dx) + (wx * cy - wy * cx))
+            gx, gy, gz = rx + dx, ry + dy, rz + dz  # the CoM
             ib = mats[e, 3]
-            _mtv3(rr, dwb, t1)
-            _mv3(ib, t1, t3)
-            _mv3(rr, t3, t2)  # I dw
-            _mtv3(rr, wb, t1)
-            _mv3(ib, t1, t3)
-            _mv3(rr, t3, t5)  # I w
-            _cross3(wb, t5, t1)
-            _cross3(t4, force[b], t3)
-            for k in range(3):
-                moment[b, k] = t2[k] + t1[k] + t3[k]
+            # I dw and I w in the base frame: R ib R^T v.
+            vx = r0 * ax + r3 * ay + r6 * az
+            vy = r1 * ax + r4 * ay + r7 * az
+            vz = r2 * ax + r5 * ay + r8 * az
+            ex = ib[0, 0] * vx + ib[0, 1] * vy + ib[0, 2] * vz
+            ey = ib[1, 0] * vx + ib[1, 1] * vy + ib[1, 2] * vz
+            ez = ib[2, 0] * vx + ib[2, 1] * vy + ib[2, 2] * vz
+            idx = r0 * ex + r1 * ey + r2 * ez
+            idy = r3 * ex + r4 * ey + r5 * ez
+            idz = r6 * ex + r7 * ey + r8 * ez
+            vx = r0 * wx + r3 * wy + r6 * wz
+            vy = r1 * wx + r4 * wy + r7 * wz
+            vz = r2 * wx + r5 * wy + r8 * wz
+            ex = ib[0, 0] * vx + ib[0, 1] * vy + ib[0, 2] * vz
+            ey = ib[1, 0] * vx + ib[1, 1] * vy + ib[1, 2] * vz
+            ez = ib[2, 0] * vx + ib[2, 1] * vy + ib[2, 2] * vz
+            iwx = r0 * ex + r1 * ey + r2 * ez
+            iwy = r3 * ex + r4 * ey + r5 * ez
+            iwz = r6 * ex + r7 * ey + r8 * ez
+            force[b, 0], force[b, 1], force[b, 2] = fx, fy, fz
+            moment[b, 0] = idx + (wy * iwz - wz * iwy) + (gy * fz - gz * fy)
+            moment[b, 1] = idy + (wz * iwx - wx * iwz) + (gz * fx - gx * fz)
+            moment[b, 2] = idz + (wx * iwy - wy * iwx) + (gx * fy - gy * fx)
         for e in range(nb - 1, -1, -1):
             b, p = bodies[e, 0], bodies[e, 1]
             if p > 0:
@@ -474,11 +519,13 @@ def rne_rows(q, qd, qdd, gravity, bodies, vecs, mats, scal, joint_terms):
             b, i = bodies[e, 0], bodies[e, 2]
             if i < 0:
                 continue
-            _cross3(anchor[b], force[b], t1)
-            acc_t = 0.0
-            for k in range(3):
-                acc_t += axis[b, k] * (moment[b, k] - t1[k])
-            tau[row, i] = acc_t
+            nx, ny, nz = anchor[b, 0], anchor[b, 1], anchor[b, 2]
+            fx, fy, fz = force[b, 0], force[b, 1], force[b, 2]
+            tau[row, i] = (
+                axis[b, 0] * (moment[b, 0] - (ny * fz - nz * fy))
+                + axis[b, 1] * (moment[b, 1] - (nz * fx - nx * fz))
+                + axis[b, 2] * (moment[b, 2] - (nx * fy - ny * fx))
+            )
         for j in range(n):
             tau[row, j] = (
                 tau[row, j]
