@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from placement.fitness.clearance_pairs import point_distance
 from placement.fitness.spheres import BOX, CAPSULE, CYLINDER, PLANE, SPHERE
 
 GRID_POINTS = 64
@@ -36,20 +37,9 @@ def geom_distance(m: mujoco.MjModel, g: int, p: np.ndarray) -> np.ndarray:
     kind, size = int(m.geom_type[g]), m.geom_size[g]
     if kind == PLANE:
         return p[..., 2]
-    if kind == SPHERE:
-        return np.linalg.norm(p, axis=-1) - size[0]
-    if kind == CAPSULE:
-        z = np.clip(p[..., 2], -size[1], size[1])
-        return np.sqrt(p[..., 0] ** 2 + p[..., 1] ** 2 + (p[..., 2] - z) ** 2) - size[0]
-    if kind == CYLINDER:
-        dr = np.hypot(p[..., 0], p[..., 1]) - size[0]
-        dz = np.abs(p[..., 2]) - size[1]
-        outside = np.hypot(np.maximum(dr, 0.0), np.maximum(dz, 0.0))
-        return outside + np.minimum(np.maximum(dr, dz), 0.0)
-    if kind == BOX:
-        centre, half = np.zeros(3), size[:3]
-    else:
-        centre, half = m.geom_aabb[g][:3], m.geom_aabb[g][3:]
+    if kind in (SPHERE, CAPSULE, CYLINDER, BOX):
+        return point_distance(kind, size, p)
+    centre, half = m.geom_aabb[g][:3], m.geom_aabb[g][3:]
     q = np.abs(p - centre) - half
     outside = np.linalg.norm(np.maximum(q, 0.0), axis=-1)
     return outside + np.minimum(q.max(axis=-1), 0.0)
