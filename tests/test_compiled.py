@@ -349,3 +349,21 @@ def test_spline_limit_kernels(law):
             if code:
                 seen[CHECKS[code]] += 1
     assert min(seen.values()) >= 3, seen  # every check decided candidates
+
+
+def test_compile_time_counts_a_fresh_build_and_not_a_built_one():
+    """The search's calibration leaves numba's one-time builds out of the cost per candidate
+    (a fresh install once estimated 1.5 h for a 1-minute search): CompileTime sees a build
+    and nothing for a call of a built kernel."""
+    numba = pytest.importorskip("numba")
+
+    @numba.njit  # not cached: its first call builds it
+    def twice(x):
+        return 2.0 * x
+
+    with jit.CompileTime() as first:
+        assert twice(1.5) == 3.0
+    with jit.CompileTime() as again:
+        assert twice(2.5) == 5.0
+    assert first.seconds > 0.0
+    assert again.seconds == 0.0

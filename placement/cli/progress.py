@@ -272,6 +272,7 @@ def estimate_search(
 
 def _calibrate(scene: Any, cfg: Any, evaluator: str, bulk: int, local: int) -> SearchEstimate:
     from placement.fitness.evaluators import PopulationFitness
+    from placement.robot.jit import CompileTime
     from placement.search.base_modes import make_mode
 
     t0 = time.perf_counter()
@@ -289,16 +290,22 @@ def _calibrate(scene: Any, cfg: Any, evaluator: str, bulk: int, local: int) -> S
     mode.fitness(rng.uniform(lo, hi, (4, lo.size)))
     setup = time.perf_counter() - t0
     x = rng.uniform(lo, hi, (CALIBRATION, lo.size))
+    # A kernel the warm-up did not reach compiles inside a timed batch on a fresh install:
+    # that is set-up (once), not the cost of each candidate.
     t = time.perf_counter()
-    f = np.asarray(blind.fitness(x))
-    sample_cost = (time.perf_counter() - t) / CALIBRATION
+    with CompileTime() as compiled:
+        f = np.asarray(blind.fitness(x))
+    setup += compiled.seconds
+    sample_cost = max(time.perf_counter() - t - compiled.seconds, 0.0) / CALIBRATION
     refined_cost = sample_cost
     if local:
         best = x[int(np.argmax(f))]
         near = np.clip(best + rng.normal(0.0, 0.03, x.shape) * (hi - lo), lo, hi)
         t = time.perf_counter()
-        mode.fitness(near)
-        refined_cost = (time.perf_counter() - t) / CALIBRATION
+        with CompileTime() as compiled:
+            mode.fitness(near)
+        setup += compiled.seconds
+        refined_cost = max(time.perf_counter() - t - compiled.seconds, 0.0) / CALIBRATION
     seconds = setup + bulk * sample_cost + local * refined_cost
     calibration = time.perf_counter() - t0
     return SearchEstimate(seconds, setup, bulk, sample_cost, local, refined_cost, calibration)

@@ -41,6 +41,39 @@ def contiguous(a, dtype=None) -> np.ndarray:
     return np.array(a, order="C")  # np.require costs ~20 us a call: this ~1 us
 
 
+class CompileTime:
+    """Seconds numba spends compiling kernels (cache misses only) inside a ``with`` block.
+
+    A fresh install compiles each kernel once, on its first call (about a minute of CPU in
+    all); a timing of the kernels' speed (the search's calibration) must leave that out,
+    or it mistakes a one-time cost for the cost of every candidate. 0 without numba.
+
+    Attributes:
+        seconds: The compile time [s] measured so far (read it after the block).
+    """
+
+    def __init__(self) -> None:
+        self.seconds = 0.0
+        self._listener = None
+
+    def __enter__(self) -> CompileTime:
+        if numba is not None:
+            from numba.core import event
+
+            self._listener = event.TimingListener()
+            event.register("numba:compile", self._listener)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self._listener is not None:
+            from numba.core import event
+
+            event.unregister("numba:compile", self._listener)
+            if self._listener.done:
+                self.seconds = float(self._listener.duration)
+            self._listener = None
+
+
 def use_compiled(requested: bool | None = None) -> bool:
     """Whether to run the compiled kernels.
 
