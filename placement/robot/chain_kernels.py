@@ -63,6 +63,13 @@ def mat_mat3(a, b, out):  # out = a @ b (3 x 3)
 
 
 @njit(inline="always")
+def mat_mat3t(a, b, out):  # out = a @ b^T (3 x 3)
+    for i in range(3):
+        for j in range(3):
+            out[i, j] = a[i, 0] * b[j, 0] + a[i, 1] * b[j, 1] + a[i, 2] * b[j, 2]
+
+
+@njit(inline="always")
 def _copy33(a, out):
     for i in range(3):
         for j in range(3):

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from placement.robot.chain_kernels import mat_mat3t
 from placement.robot.jit import njit
 
 
@@ -113,11 +114,7 @@ def opw_rows(pos, rot, signs, q_ref4, tool_pos, tool_rot, lengths, offsets, jsig
     for i in range(m):
         s_arm, s_elbow, s_wrist = signs[i, 0], signs[i, 1], signs[i, 2]
         r = rot[i]
-        for a in range(3):  # R6 = R Rt^T
-            for c in range(3):
-                r6[a, c] = (
-                    r[a, 0] * tool_rot[c, 0] + r[a, 1] * tool_rot[c, 1] + r[a, 2] * tool_rot[c, 2]
-                )
+        mat_mat3t(r, tool_rot, r6)  # R6 = R Rt^T
         cx = pos[i, 0] - (r6[0, 0] * tool_pos[0] + r6[0, 1] * tool_pos[1] + r6[0, 2] * tool_pos[2])
         cy = pos[i, 1] - (r6[1, 0] * tool_pos[0] + r6[1, 1] * tool_pos[1] + r6[1, 2] * tool_pos[2])
         cz = pos[i, 2] - (r6[2, 0] * tool_pos[0] + r6[2, 1] * tool_pos[1] + r6[2, 2] * tool_pos[2])
@@ -175,11 +172,7 @@ def ur_rows(pos, rot, signs, q_ref6, tool_pos, tool_rot, dh, slack, degenerate):
     for i in range(m):
         s_sh, s_el, s_wr = signs[i, 0], signs[i, 1], signs[i, 2]
         r = rot[i]
-        for a in range(3):  # R06 = R Rt^T
-            for c in range(3):
-                r06[a, c] = (
-                    r[a, 0] * tool_rot[c, 0] + r[a, 1] * tool_rot[c, 1] + r[a, 2] * tool_rot[c, 2]
-                )
+        mat_mat3t(r, tool_rot, r06)  # R06 = R Rt^T
         p6 = np.empty(3)
         for a in range(3):
             p6[a] = pos[i, a] - (
